@@ -1,0 +1,31 @@
+# Two commands for a new user: `make chat` and `make test` (see README).
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: venv chat test bench clean
+
+venv: $(STAMP)
+
+# Re-install only when the project's dependency list changes.
+$(STAMP): pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	@touch $(STAMP)
+
+chat: venv
+	$(BIN)/dialogs chat
+
+test: venv
+	$(BIN)/python -m pytest -q tests
+	$(BIN)/dialogs eval corpus/
+
+bench: venv
+	$(BIN)/python bench/kb.py
+	$(BIN)/python bench/parse.py
+	$(BIN)/python bench/dialogue.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache build *.egg-info

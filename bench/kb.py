@@ -1,0 +1,239 @@
+"""Benchmark of the knowledge base (issue 2, section 5): prints one table row per scene size.
+
+Workload: the common-sense ontology, a scene of N objects with 4 facts each
+(type, isOn a table, colour, label) in the robot's model, and 3 humans whose
+agent models each hold a third of the scene. Measures bulk load, add-one-fact
+-> first find that sees its inferred consequence, a 2-pattern find needing
+inference, lookup by label, event delivery latency and resident memory.
+
+``run_workload(kb, n)`` takes any KB object (embedded or remote).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import threading
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+import kb_client  # noqa: E402
+
+CLASSES = ["Bottle", "Cup", "Book", "Box", "Plate", "Banana", "Apple", "Mug"]
+COLORS = ["red", "green", "blue", "yellow", "black", "white", "orange", "grey"]
+HUMANS = ["human_1", "human_2", "human_3"]
+
+
+def scene(n: int, first: int = 0, stride: int = 1) -> list:
+    """4 facts for each object i in range(first, n, stride)."""
+    n_tables = max(1, n // 10)
+    stmts = []
+    for i in range(first, n, stride):
+        o = f"obj_{i}"
+        stmts += [f"{o} rdf:type {CLASSES[i % len(CLASSES)]}",
+                  f"{o} isOn table_{i % n_tables}",
+                  f"{o} hasColor {COLORS[i % len(COLORS)]}",
+                  f'{o} rdfs:label "thing {i}"']
+    return stmts
+
+
+def rss_mib() -> float:
+    """Resident memory of this process (MiB), from /proc or getrusage."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    import resource
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def pct(values, q):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(round(q * (len(values) - 1))))] * 1000
+
+
+def run_workload(kb, n: int, repeats: int = 200) -> dict:
+    """Run the section-5 workload on a fresh ``kb`` and return the metrics (ms, s for load, MiB)."""
+    res = {"n": n}
+    n_tables = max(1, n // 10)
+    t0 = time.perf_counter()
+    kb.add([f"{h} rdf:type Human" for h in HUMANS] + [f"table_{k} rdf:type Table" for k in range(n_tables)])
+    kb.add(scene(n))
+    for j, h in enumerate(HUMANS):
+        kb.add(scene(n, j, 3), models=[h])
+    res["load_s"] = time.perf_counter() - t0
+    assert set(HUMANS) <= set(kb.models()), "agent models were not created"
+
+    # add one fact -> first find that sees its inferred consequence (isOn => isAt, domain => Location)
+    lat = []
+    for i in range(repeats):
+        table = f"table_{i % n_tables}"
+        obj = f"new_{n}_{i}"
+        t = time.perf_counter()
+        kb.add([f"{obj} isOn {table}"])
+        rows = kb.find([f"?x isAt {table}", "?x rdf:type Location"])
+        lat.append(time.perf_counter() - t)
+        assert {"x": obj} in rows, "inferred consequence not visible"
+    res["add_p50"], res["add_p95"] = pct(lat, .5), pct(lat, .95)
+
+    lat, total = [], 0
+    for i in range(repeats):
+        table = f"table_{(i * 7) % n_tables}"
+        t = time.perf_counter()
+        rows = kb.find(["?x rdf:type Container", f"?x isAt {table}"])
+        lat.append(time.perf_counter() - t)
+        total += len(rows)
+    assert total, "the 2-pattern find found nothing"
+    res["find_p50"], res["find_p95"] = pct(lat, .5), pct(lat, .95)
+
+    lat = []
+    for i in range(repeats):
+        t = time.perf_counter()
+        found = kb.lookup(f"thing {(i * 13) % n}")
+        lat.append(time.perf_counter() - t)
+        assert found, "lookup found nothing"
+    res["lookup_p50"] = pct(lat, .5)
+
+    got = threading.Event()
+    stamp = {}
+
+    def on_event(bindings):
+        stamp["t"] = time.perf_counter()
+        got.set()
+
+    eid = kb.subscribe(["?x rdf:type Container", "?x isAt shelf_1"], on_event)
+    lat = []
+    for i in range(50):
+        got.clear()
+        t = time.perf_counter()
+        kb.add([f"evt_{n}_{i} rdf:type Bottle", f"evt_{n}_{i} isOn shelf_1"])
+        if not got.wait(2):
+            raise RuntimeError("event not delivered within 2 s")
+        lat.append(stamp["t"] - t)
+    kb.unsubscribe(eid)
+    res["event_p50"], res["event_p95"] = pct(lat, .5), pct(lat, .95)
+    res["rss_mib"] = rss_mib()
+    return res
+
+
+HEADER = ("%8s %9s %10s %10s %10s %10s %10s %10s %10s %9s" %
+          ("N", "load s", "add p50", "add p95", "find p50", "find p95", "lookup", "event p50",
+           "event p95", "RSS MiB"))
+
+
+def row(r: dict) -> str:
+    return ("%8d %9.2f %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %10.3f %9.0f" %
+            (r["n"], r["load_s"], r["add_p50"], r["add_p95"], r["find_p50"], r["find_p95"],
+             r["lookup_p50"], r["event_p50"], r["event_p95"], r["rss_mib"]))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", default="1000,10000", help="comma-separated scene sizes")
+    ap.add_argument("--repeats", type=int, default=200)
+    ap.add_argument("--remote", action="store_true",
+                    help="run the workload through RemoteKB against a dialogs-kb server it starts")
+    ap.add_argument("--peer", action="store_true",
+                    help="also run it against a knowledge_core 2.8.10 server and print the ratios")
+    ap.add_argument("--peer-repeats", type=int, default=30, help="repeats for the (slow) peer")
+    ap.add_argument("--peer-sizes", default="1000", help="scene sizes also run on the peer")
+    args = ap.parse_args(argv)
+    if args.remote or args.peer:
+        return remote_main(args)
+    print("embedded KB (times in ms unless noted; goals at N=1000: add p50<=2, find p50<=1, "
+          "lookup<=0.2, event<=20; N=10000: add p50<=10, RSS<=1024 MiB)")
+    print(HEADER)
+    for n in (int(x) for x in args.sizes.split(",")):
+        kb = kb_client.connect("embedded")
+        try:
+            print(row(run_workload(kb, n, args.repeats)), flush=True)
+        finally:
+            kb.close()
+    return 0
+
+
+# ---------------------------------------------------------------- remote and peer (issue 3)
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+
+
+def start_server(argv: list, marker: str):
+    """Start a KB server subprocess; return (process, port) once it prints its ready line."""
+    import subprocess
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT)
+    for line in proc.stdout:
+        if marker in line:
+            return proc, int(line.split(marker, 1)[1].split()[0].rsplit(":", 1)[-1])
+    raise RuntimeError(f"{argv[:3]} did not start")
+
+
+def stop_server(proc) -> float:
+    """Server's resident memory (MiB), then SIGTERM and wait."""
+    try:
+        with open(f"/proc/{proc.pid}/status") as f:
+            rss = next(int(line.split()[1]) / 1024 for line in f if line.startswith("VmRSS:"))
+    except (OSError, StopIteration):
+        rss = float("nan")
+    proc.terminate()
+    proc.wait(30)
+    return rss
+
+
+class PeerKB:
+    """knowledge_core cannot list its models: remember the ones the workload names (it creates
+    them when named), everything else goes to RemoteKB unchanged."""
+
+    def __init__(self, kb):
+        self._kb, self._models = kb, {"myself"}
+
+    def add(self, stmts, models=None, lifespan=0):
+        self._models.update(models or ())
+        return self._kb.add(stmts, models, lifespan)
+
+    def models(self):
+        return sorted(self._models)
+
+    def __getattr__(self, name):
+        return getattr(self._kb, name)
+
+
+def remote_main(args) -> int:
+    """--remote / --peer: the same workload over the socket, against dialogs-kb and knowledge_core."""
+    from kb_client.embedded import COMMONSENSE
+    servers = [("dialogs-kb", [sys.executable, "-m", "kb_client.server", "--port", "0"],
+                "dialogs-kb ready on", args.repeats)]
+    if args.peer:
+        launcher = os.path.join(ROOT, "tests", "server", "knowledgecore_server.py")
+        servers.append(("knowledge_core", [sys.executable, launcher, "0", COMMONSENSE], "READY", args.peer_repeats))
+    print("remote KB through the socket (ms unless noted; RSS is the server's; "
+          "goal: >= 10x lower add and find latency than knowledge_core at N=1000)")
+    print(f"{'server':>15}  " + HEADER)
+    for n in (int(x) for x in args.sizes.split(",")):
+        results = {}
+        for name, argv, marker, repeats in servers:
+            if name == "knowledge_core" and str(n) not in args.peer_sizes.split(","):
+                continue
+            proc, port = start_server(argv, marker)
+            kb = kb_client.connect(f"127.0.0.1:{port}", timeout=600)
+            try:
+                res = run_workload(PeerKB(kb) if name == "knowledge_core" else kb, n, repeats)
+            finally:
+                kb.close()
+                rss = stop_server(proc)
+            res["rss_mib"] = rss
+            results[name] = res
+            print(f"{name:>15}  " + row(res), flush=True)
+        if len(results) == 2:
+            ours, peer = results["dialogs-kb"], results["knowledge_core"]
+            ratios = {k: peer[k] / ours[k] for k in ("load_s", "add_p50", "add_p95", "find_p50", "find_p95",
+                                                      "lookup_p50", "event_p50") if ours[k] > 0}
+            print(f"{'ratio kc/ours':>15}  " + "  ".join(f"{k} {v:.0f}x" for k, v in ratios.items()), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,854 @@
+"""EmbeddedKB: the in-process knowledge base (ORO semantics, knowledge_core method names).
+
+One :class:`~kb_client.model.Model` per agent, all cloned (copy-on-write) from
+a base model holding the initial ontologies and their closure. A single lock
+serialises calls; an expiry thread forgets statements whose lifespan is over;
+an event thread delivers subscription callbacks.
+"""
+
+from __future__ import annotations
+
+import heapq
+import inspect
+import itertools
+import logging
+import os
+import queue
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+from kb_client import consistency, taxonomy
+from kb_client.api import (KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds)
+from kb_client.model import Model, unify
+from kb_client.query import apply_filters, solve
+from kb_client.rules import parse_rule
+from kb_client.terms import (PREFIXES, RDF_TYPE, RDFS_LABEL, from_rdflib,
+                             literal_value, parse_pattern, parse_statement, parse_term,
+                             split_literal, statement, to_rdflib, to_value)
+
+log = logging.getLogger("kb_client")
+
+VERSION = "0.1.0"
+AGENT_CLASS = "Agent"
+COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense.ttl")
+
+_FORMATS = {".ttl": "turtle", ".turtle": "turtle", ".owl": "xml", ".rdf": "xml", ".xml": "xml",
+            ".nt": "nt", ".n3": "n3", ".jsonld": "json-ld", ".json": "json-ld", ".trig": "trig"}
+
+_BASE_CACHE: dict = {}
+_BASE_LOCK = threading.Lock()
+
+
+def read_rdf(path: str) -> list:
+    """Parse an RDF file into internal triples (format by extension, else sniffed)."""
+    from rdflib import Graph
+    if not isinstance(path, str) or not path:
+        raise KbError(f"invalid path {path!r}")
+    if not os.path.isfile(path):
+        raise KbError(f"cannot load '{path}': no such file")
+    fmt = _FORMATS.get(os.path.splitext(path)[1].lower())
+    tried = [fmt] if fmt else []
+    tried += [f for f in ("turtle", "xml", "nt", "n3", "json-ld") if f not in tried]
+    errors = []
+    for f in tried:
+        g = Graph()
+        try:
+            g.parse(path, format=f)
+        except Exception as err:  # rdflib raises many different exception types
+            errors.append(f"{f}: {err}")
+            continue
+        prefix = "l%d_" % next(_LOAD_COUNTER)
+        return [(from_rdflib(s, prefix), from_rdflib(p, prefix), from_rdflib(o, prefix))
+                for s, p, o in g]
+    raise KbError(f"cannot load '{path}': not a readable RDF file ({errors[0] if errors else ''})")
+
+
+_LOAD_COUNTER = itertools.count()
+
+
+def build_base(paths: tuple) -> Model:
+    """Base model with the initial ontologies and their closure (cached per file set)."""
+    key = tuple((p, os.path.getmtime(p)) for p in paths)
+    with _BASE_LOCK:
+        base = _BASE_CACHE.get(key)
+        if base is None:
+            base = Model("__base__")
+            triples = []
+            for p in paths:
+                triples.extend(read_rdf(p))
+            base.assert_triples(triples)
+            _BASE_CACHE[key] = base
+        return base
+
+
+@dataclass(eq=False)
+class Subscription:
+    """A registered event: patterns, selected variables, and what was already delivered."""
+    id: str
+    atoms: tuple
+    variables: tuple          # internal ?names, selected
+    names: tuple              # public names
+    models: tuple
+    one_shot: bool
+    callback: Optional[Callable]
+    seen: dict = field(default_factory=dict)    # model -> set of value tuples
+    active: bool = True
+
+
+def _select(atoms, vars_) -> tuple:
+    """Selected variables (internal ?names) and their public names."""
+    order = []
+    for a in atoms:
+        for t in a:
+            if t[0] == "?" and t not in order:
+                order.append(t)
+    if vars_:
+        chosen = []
+        for v in as_list(vars_, "variables"):
+            name = v if v.startswith("?") else "?" + v
+            if name not in order:
+                raise KbError(f"variable {v} does not appear in the patterns")
+            chosen.append(name)
+        return tuple(chosen), tuple(c[1:] for c in chosen)
+    named = [v for v in order if not v.startswith("?__")]
+    if named:
+        return tuple(named), tuple(v[1:] for v in named)
+    anon = [v for v in order if v.startswith("?__")]
+    return tuple(anon), tuple("var%d" % (i + 1) for i in range(len(anon)))
+
+
+def _term_key(t: str):
+    """Sort key of a term: resources by id, then literals by value (numbers numerically)."""
+    if t[0] != '"':
+        return (0, 0, 0, t)
+    v = literal_value(t)
+    if isinstance(v, (int, float)):
+        return (1, 0, v, t)
+    return (1, 1, 0, str(v))
+
+
+def _row_key(row):
+    """Sort key of a result row."""
+    return tuple(_term_key(t) for t in row)
+
+
+class EmbeddedKB(KB):
+    """In-process knowledge base; see :class:`kb_client.api.KB` for every method."""
+
+    def __init__(self, ontologies=None, commonsense: bool = True) -> None:
+        paths = []
+        if commonsense:
+            if not os.path.isfile(COMMONSENSE):
+                raise KbError(f"the common-sense ontology is missing ({COMMONSENSE}); "
+                              "use connect('embedded', commonsense=False)")
+            paths.append(COMMONSENSE)
+        if ontologies:
+            for p in as_list(ontologies, "ontology paths"):
+                if not os.path.isfile(p):
+                    raise KbError(f"cannot load ontology '{p}': no such file")
+                paths.append(os.path.abspath(p))
+        self._lock = threading.RLock()
+        self._initial = build_base(tuple(paths))
+        self._base = self._initial          # what new models start from (empty after clear())
+        self._models: dict = {}
+        self._subs: dict = {}
+        self._evt_counter = itertools.count(1)
+        self._expiry: list = []
+        self._expiry_seq = itertools.count()
+        self.events: queue.Queue = queue.Queue()
+        self._deliveries: queue.Queue = queue.Queue()
+        self._stop = threading.Event()
+        self._closed = False
+        with self._lock:
+            self._init_models()
+        self._event_thread = threading.Thread(target=self._event_loop, name="kb-events", daemon=True)
+        self._expiry_thread = threading.Thread(target=self._expiry_loop, name="kb-expiry", daemon=True)
+        self._event_thread.start()
+        self._expiry_thread.start()
+
+    # ------------------------------------------------------------ plumbing
+    def _init_models(self) -> None:
+        """Robot model plus one model per Agent of the initial ontologies."""
+        self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+        self._create_agent_models(self._models[ROBOT_MODEL].store.subjects(RDF_TYPE, AGENT_CLASS))
+
+    def _create_agent_models(self, agents) -> None:
+        """Create a model (cloned from the base) for each new agent."""
+        for a in sorted(agents):
+            if a[0] != '"' and not a.startswith("_:") and a not in self._models:
+                self._models[a] = self._base.clone(a)
+
+    def _model_ids(self, models, create: bool = True) -> list:
+        """Normalise a ``models`` argument into existing model ids (creating named ones)."""
+        if models is None or models == [] or models == ():
+            return [ROBOT_MODEL]
+        if isinstance(models, str):
+            models = [models]
+        if not isinstance(models, (list, tuple, set, frozenset)):
+            raise KbError(f"invalid models {models!r}: expected a model id or a list of ids")
+        out = []
+        for m in models:
+            if m is None or m == "":
+                m = ROBOT_MODEL
+            if not isinstance(m, str) or any(c.isspace() for c in m):
+                raise KbError(f"invalid model id {m!r}")
+            if m == "all":
+                return self.models()
+            if m == "default":
+                m = ROBOT_MODEL
+            if m not in self._models:
+                if not create:
+                    raise KbError(f"unknown model '{m}'")
+                self._models[m] = self._base.clone(m)
+            if m not in out:
+                out.append(m)
+        return out
+
+    def _change(self, model_id: str, fn) -> None:
+        """Run a mutation on a model, then fire events and create agent models."""
+        model = self._models[model_id]
+        model.begin()
+        try:
+            fn(model)
+        finally:
+            added, removed = model.end()
+            if added or removed:
+                self._after_change(model_id, model, added, removed)
+
+    def _after_change(self, model_id, model, added, removed) -> None:
+        """Create models for new agents and match subscriptions against the delta."""
+        if model_id == ROBOT_MODEL:
+            agents = [t[0] for t in added if t[1] == RDF_TYPE and t[2] == AGENT_CLASS]
+            if agents:
+                self._create_agent_models(agents)
+        for sub in list(self._subs.values()):
+            if sub.active and model_id in sub.models:
+                self._match_subscription(sub, model_id, model, added, removed)
+
+    def _schedule(self, model_id: str, triples, expiry: float) -> None:
+        """Queue statements for expiry."""
+        if expiry:
+            for t in triples:
+                heapq.heappush(self._expiry, (expiry, next(self._expiry_seq), model_id, t))
+
+    @staticmethod
+    def _expiry_time(lifespan) -> float:
+        """Lifespan -> absolute expiry time (0 = never)."""
+        secs = lifespan_seconds(lifespan)
+        return time.time() + secs if secs > 0 else 0.0
+
+    def _check_open(self) -> None:
+        """Refuse calls after close()."""
+        if self._closed:
+            raise KbError("this knowledge base is closed")
+
+    # --------------------------------------------------------------- service
+    def hello(self) -> str:
+        return f"kb_client {VERSION} (embedded)"
+
+    def methods(self) -> list:
+        out = []
+        for name, fn in inspect.getmembers(type(self), inspect.isfunction):
+            if name.startswith("_"):
+                continue
+            params = [p for p in inspect.signature(fn).parameters if p != "self"]
+            out.append("%s(%s)" % (name, ", ".join(params)))
+        return sorted(out)
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._stop.set()
+        self._deliveries.put(None)
+        for th in (self._event_thread, self._expiry_thread):
+            if th is not threading.current_thread():
+                th.join(timeout=2)
+
+    # ------------------------------------------------------ changing knowledge
+    def add(self, stmts, models=None, lifespan=0) -> bool:
+        triples = [parse_statement(s) for s in as_list(stmts)]
+        expiry = self._expiry_time(lifespan)
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                self._change(m, lambda model: model.assert_triples(triples, expiry))
+                self._schedule(m, triples, expiry)
+        return True
+
+    def _matching_asserted(self, model, patterns) -> list:
+        """Asserted triples matching any of the patterns."""
+        found = []
+        for pat in patterns:
+            if all(t[0] != "?" for t in pat):
+                if pat in model.asserted:
+                    found.append(pat)
+                continue
+            q = tuple(None if t[0] == "?" else t for t in pat)
+            for t in model.store.match(*q):
+                if t in model.asserted and unify(pat, t) is not None:
+                    found.append(t)
+        return list(dict.fromkeys(found))
+
+    def remove(self, stmts, models=None) -> bool:
+        patterns = [parse_pattern(s) for s in as_list(stmts)]
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                self._change(m, lambda model: model.retract_triples(self._matching_asserted(model, patterns)))
+        return True
+
+    def _functional(self, model, p: str) -> bool:
+        """True if p is declared (or inferred) functional in the model."""
+        return "owl:FunctionalProperty" in model.store.objects(p, RDF_TYPE)
+
+    def _old_values(self, model, triples) -> list:
+        """Asserted values that an update of functional predicates replaces."""
+        old = []
+        for s, p, o in triples:
+            if self._functional(model, p):
+                old.extend((s, p, x) for x in model.store.objects(s, p)
+                           if x != o and (s, p, x) in model.asserted)
+        return old
+
+    def update(self, stmts, models=None, lifespan=0) -> bool:
+        self.revise(stmts, {"method": "update", "models": models, "lifespan": lifespan})
+        return True
+
+    def revise(self, stmts, policy) -> dict:
+        if not isinstance(policy, dict):
+            raise KbError(f"invalid policy {policy!r}: expected a dict with a 'method' key")
+        method = policy.get("method", "add")
+        methods = ("add", "safe_add", "retract", "update", "safe_update", "revision")
+        if method not in methods:
+            raise KbError(f"invalid policy method {method!r}: expected one of {', '.join(methods)}")
+        if method == "retract":
+            patterns = [parse_pattern(s) for s in as_list(stmts)]
+        else:
+            triples = [parse_statement(s) for s in as_list(stmts)]
+        expiry = self._expiry_time(policy.get("lifespan", 0) or 0)
+        added, removed, rejected = {}, {}, {}
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(policy.get("models")):
+                model = self._models[m]
+                if method == "retract":
+                    def op(model):
+                        gone = model.retract_triples(self._matching_asserted(model, patterns))
+                        removed.update(dict.fromkeys(gone))
+                elif method == "add":
+                    def op(model):
+                        model.assert_triples(triples, expiry)
+                        added.update(dict.fromkeys(triples))
+                elif method == "update":
+                    def op(model):
+                        old = self._old_values(model, triples)
+                        model.retract_triples(old)
+                        model.assert_triples(triples, expiry)
+                        removed.update(dict.fromkeys(old))
+                        added.update(dict.fromkeys(triples))
+                else:
+                    replace = method != "safe_add"
+                    def op(model):
+                        self._safe_add(model, triples, expiry, replace, added, removed, rejected, m)
+                self._change(m, op)
+                self._schedule(m, [t for t in added if t in model.asserted], expiry)
+        return {"added": [statement(t) for t in added],
+                "removed": [statement(t) for t in removed if t not in added],
+                "rejected": [[statement(t), r] for t, r in rejected.items()]}
+
+    def _safe_add(self, model, triples, expiry, replace, added, removed, rejected, model_id) -> None:
+        """Add statements one at a time, undoing those that create a clash."""
+        for t in triples:
+            if t in model.asserted or t in model.store and not replace:
+                model.assert_triples([t], expiry)
+                added[t] = None
+                continue
+            old = self._old_values(model, [t]) if replace else []
+            before = consistency.clash_keys(model) if consistency.is_tbox_check(t) else frozenset()
+            journal = model._journal
+            model._journal = {}
+            try:
+                if old:
+                    model.retract_triples(old)
+                model.assert_triples([t], expiry)
+                new = [x for x, was in model._journal.items() if not was and x in model.store]
+            finally:
+                sub, model._journal = model._journal, journal
+                for x, was in sub.items():
+                    journal.setdefault(x, was)
+            clashes = consistency.delta_clashes(model, new, before)
+            if clashes:
+                model.retract_triples([t])
+                if old:
+                    model.assert_triples(old)
+                reason = clashes[0].explain(model)
+                if len(self._models) > 1 and model_id != ROBOT_MODEL:
+                    reason = f"in model {model_id}: {reason}"
+                rejected[t] = reason
+            else:
+                added[t] = None
+                removed.update(dict.fromkeys(old))
+
+    def addrules(self, rules, models=None) -> bool:
+        parsed = [parse_rule(r) for r in as_list(rules, "rules")]
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                self._change(m, lambda model: model.add_rules(parsed))
+        return True
+
+    # ---------------------------------------------------------------- queries
+    def find(self, patterns, vars=None, models=None, constraints=None) -> list:
+        atoms = [parse_pattern(p) for p in as_list(patterns, "patterns")]
+        if not atoms:
+            raise KbError("find needs at least one pattern")
+        selected, names = _select(atoms, vars)
+        filters = as_list(constraints, "constraints") if constraints else []
+        allvars = _select(atoms, None)[0] + tuple(v for a in atoms for v in a
+                                                   if v.startswith("?__"))
+        allvars = tuple(dict.fromkeys(allvars))
+        with self._lock:
+            self._check_open()
+            rows = set()
+            for m in self._model_ids(models):
+                store = self._models[m].store
+                if filters:
+                    full = list({tuple(sol.get(v) for v in allvars) for sol in solve(store, atoms)})
+                    full = apply_filters(full, list(allvars), filters)
+                    idx = [allvars.index(v) for v in selected]
+                    rows.update(tuple(r[i] for i in idx) for r in full)
+                else:
+                    rows.update(tuple(sol[v] for v in selected) for sol in solve(store, atoms))
+        return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=_row_key)]
+
+    def exist(self, stmts, models=None) -> bool:
+        atoms = [parse_pattern(p) for p in as_list(stmts)]
+        if not atoms:
+            return True
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                store = self._models[m].store
+                if all(t[0] != "?" for a in atoms for t in a):
+                    if not all(a in store for a in atoms):
+                        return False
+                elif next(iter(solve(store, atoms)), None) is None:
+                    return False
+        return True
+
+    def check(self, stmts, models=None) -> bool:
+        triples = [parse_statement(s) for s in as_list(stmts)]
+        with self._lock:
+            self._check_open()
+            ok = True
+            for m in self._model_ids(models):
+                model = self._models[m]
+                fresh = [t for t in triples if t not in model.asserted]
+                before = consistency.clash_keys(model) if any(map(consistency.is_tbox_check, fresh)) \
+                    else frozenset()
+                model.begin()
+                try:
+                    model.assert_triples(fresh)
+                    new = [x for x, was in model._journal.items() if not was and x in model.store]
+                    if consistency.delta_clashes(model, new, before):
+                        ok = False
+                finally:
+                    model.retract_triples(fresh)
+                    model.end()
+            return ok
+
+    def check_consistency(self, models=None) -> dict:
+        with self._lock:
+            self._check_open()
+            ids = self._model_ids(models)
+            parts = []
+            for m in ids:
+                model = self._models[m]
+                for c in consistency.all_clashes(model):
+                    text = c.explain(model)
+                    parts.append(f"in model {m}: {text}" if len(ids) > 1 else text)
+        return {"consistent": not parts, "explanation": "; ".join(parts)}
+
+    def _kind(self, model, t: str) -> str:
+        """instance, class, object_property or datatype_property."""
+        store = model.store
+        ts = store.objects(t, RDF_TYPE)
+        if "owl:ObjectProperty" in ts or "owl:TransitiveProperty" in ts or "owl:SymmetricProperty" in ts \
+                or "owl:InverseFunctionalProperty" in ts:
+            return "object_property"
+        if "owl:DatatypeProperty" in ts or "owl:AnnotationProperty" in ts:
+            return "datatype_property"
+        if taxonomy.is_class(store, t) and not (ts - taxonomy.META_CLASSES):
+            return "class"
+        uses = store.pos.get(t)
+        if uses:
+            return "datatype_property" if all(o[0] == '"' for o in uses) else "object_property"
+        if "rdf:Property" in ts or "owl:FunctionalProperty" in ts:
+            return "object_property"
+        return "instance"
+
+    def lookup(self, text, models=None) -> list:
+        if not isinstance(text, str):
+            raise KbError(f"invalid lookup text {text!r}")
+        key = text.strip().lower()
+        keys = {key}
+        try:
+            term = parse_term(text)
+            if term[0] not in '"?':
+                keys.add(term.lower())
+        except KbError:
+            pass
+        if len(key) > 1 and key[0] == key[-1] and key[0] in "\"'":
+            keys.add(key[1:-1].strip())
+        found = {}
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                model = self._models[m]
+                store = model.store
+                for k in keys:
+                    for t in model.ids.get(k, ()):
+                        if t in store.spo or t in store.pos or t in store.osp:
+                            found.setdefault(t, self._kind(model, t))
+                    for t in model.labels.get(k, ()):
+                        found.setdefault(t, self._kind(model, t))
+        return [[t, k] for t, k in sorted(found.items())]
+
+    def _term(self, term) -> str:
+        """Parse one term argument."""
+        if not isinstance(term, str):
+            raise KbError(f"invalid term {term!r}: expected a string")
+        return parse_term(term)
+
+    def about(self, term, models=None) -> list:
+        t = self._term(term)
+        out = set()
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                store = self._models[m].store
+                out.update(store.match(t, None, None))
+                if t[0] != '"':
+                    out.update(store.match(None, t, None))
+                out.update(store.match(None, None, t))
+        return sorted(statement(x) for x in out)
+
+    def label(self, term, models=None) -> dict:
+        t = self._term(term)
+        result = {}
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                for lit in sorted(self._models[m].store.objects(t, RDFS_LABEL)):
+                    if lit[0] != '"':
+                        continue
+                    lexical, lang, _ = split_literal(lit)
+                    result.setdefault(lang or "default", lexical)
+        if "default" not in result:
+            result["default"] = result.get("en", str(to_value(t)))
+        return result
+
+    def details(self, term, models=None) -> dict:
+        t = self._term(term)
+        with self._lock:
+            self._check_open()
+            ids = self._model_ids(models)
+            model = self._models[ids[0]]
+            store = model.store
+            exists = t in store.spo or t in store.pos or t in store.osp
+            kind = self._kind(model, t) if exists else "undecided"
+
+            def entries(ts):
+                return [{"id": x, "label": self.label(x, ids)} for x in sorted(ts)]
+            res = {"id": t, "label": self.label(t, ids), "type": kind, "attributes": []}
+            if kind == "class":
+                res["attributes"] = [
+                    {"name": "Parents", "id": "superClasses", "values": entries(taxonomy.direct_superclasses(store, t))},
+                    {"name": "Children", "id": "subClasses", "values": entries(taxonomy.direct_subclasses(store, t))},
+                    {"name": "Instances", "id": "instances", "values": entries(taxonomy.direct_instances(store, t))}]
+            elif kind == "instance":
+                res["attributes"] = [
+                    {"name": "Classes", "id": "classes", "values": entries(taxonomy.direct_types(store, t))}]
+            same = sorted(x for x in store.objects(t, "owl:sameAs") if x != t)
+            if same:
+                res["sameAs"] = same
+        return res
+
+    # -------------------------------------------------------------- taxonomy
+    def _union(self, models, fn) -> list:
+        """Sorted union of a per-store set function over models."""
+        out = set()
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                out |= fn(self._models[m].store)
+        return sorted(x for x in out if not x.startswith("_:"))  # anonymous class expressions
+
+    def classesof(self, term, direct=False, models=None) -> list:
+        t = self._term(term)
+        return self._union(models, lambda s: taxonomy.direct_types(s, t) if direct else taxonomy.types(s, t))
+
+    def instancesof(self, cls, direct=False, models=None) -> list:
+        c = self._term(cls)
+        return self._union(models, lambda s: taxonomy.direct_instances(s, c) if direct else taxonomy.instances(s, c))
+
+    def subclassesof(self, cls, direct=False, models=None) -> list:
+        c = self._term(cls)
+        return self._union(models, lambda s: taxonomy.direct_subclasses(s, c) if direct else taxonomy.subclasses(s, c))
+
+    def superclassesof(self, cls, direct=False, models=None) -> list:
+        c = self._term(cls)
+        return self._union(models, lambda s: taxonomy.direct_superclasses(s, c) if direct
+                           else taxonomy.superclasses(s, c))
+
+    def _one_store(self, models):
+        """The store of a single model."""
+        ids = self._model_ids(models)
+        if len(ids) != 1:
+            raise KbError("categorisation works on one model at a time")
+        return self._models[ids[0]].store
+
+    def common_ancestors(self, a, b, models=None) -> list:
+        ta, tb = self._term(a), self._term(b)
+        with self._lock:
+            return sorted(taxonomy.common_ancestors(self._one_store(models), ta, tb))
+
+    def first_different_ancestors(self, a, b, models=None) -> list:
+        ta, tb = self._term(a), self._term(b)
+        with self._lock:
+            return taxonomy.first_different_ancestors(self._one_store(models), ta, tb)
+
+    def discriminate(self, individuals, models=None, exclude=()) -> list:
+        inds = list(dict.fromkeys(self._term(x) for x in as_list(individuals, "individuals")))
+        excl = {self._term(x) for x in as_list(list(exclude) if not isinstance(exclude, str) else exclude,
+                                                "excluded properties")}
+        with self._lock:
+            return taxonomy.discriminate(self._one_store(models), inds, excl)
+
+    def differences(self, a, b, models=None) -> list:
+        ta, tb = self._term(a), self._term(b)
+        with self._lock:
+            return taxonomy.differences(self._one_store(models), ta, tb)
+
+    def similarities(self, a, b, models=None) -> list:
+        ta, tb = self._term(a), self._term(b)
+        with self._lock:
+            return taxonomy.similarities(self._one_store(models), ta, tb)
+
+    # ---------------------------------------------------------------- models
+    def models(self) -> list:
+        with self._lock:
+            return [ROBOT_MODEL] + sorted(m for m in self._models if m != ROBOT_MODEL)
+
+    def create_model(self, model_id) -> bool:
+        with self._lock:
+            self._check_open()
+            self._model_ids([model_id])
+        return True
+
+    def remove_model(self, model_id) -> bool:
+        if not isinstance(model_id, str) or not model_id:
+            raise KbError(f"invalid model id {model_id!r}")
+        with self._lock:
+            if model_id in (ROBOT_MODEL, "default", "all"):
+                raise KbError(f"the model '{model_id}' cannot be removed")
+            if model_id not in self._models:
+                raise KbError(f"unknown model '{model_id}'")
+            del self._models[model_id]
+            for sub in list(self._subs.values()):
+                if model_id in sub.models:
+                    sub.models = tuple(m for m in sub.models if m != model_id)
+                    if not sub.models:
+                        self._subs.pop(sub.id, None)
+        return True
+
+    def reset(self, models=None) -> bool:
+        with self._lock:
+            self._check_open()
+            if models is None:
+                self._base = self._initial
+                self._init_models()
+                ids = list(self._models)
+            else:
+                ids = self._model_ids(models)
+                for m in ids:
+                    self._models[m] = self._base.clone(m)
+            self._expiry = [e for e in self._expiry if e[2] not in ids]
+            heapq.heapify(self._expiry)
+            for sub in list(self._subs.values()):
+                sub.models = tuple(m for m in sub.models if m in self._models)
+                for m in sub.models:
+                    if m in ids:
+                        sub.seen[m] = self._current(sub, self._models[m].store)
+        return True
+
+    def clear(self) -> bool:
+        with self._lock:
+            self._check_open()
+            self._base = Model("__empty__")
+            self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+            self._subs.clear()
+            self._expiry = []
+        return True
+
+    # ---------------------------------------------------------------- events
+    def _current(self, sub, store) -> set:
+        """Current value tuples of a subscription in a store."""
+        return {tuple(sol[v] for v in sub.variables) for sol in solve(store, sub.atoms)}
+
+    def subscribe(self, patterns, callback=None, one_shot=False, models=None) -> str:
+        atoms = tuple(parse_pattern(p) for p in as_list(patterns, "patterns"))
+        if not atoms:
+            raise KbError("subscribe needs at least one pattern")
+        if callback is not None and not callable(callback):
+            raise KbError(f"invalid callback {callback!r}: not callable")
+        variables, names = _select(atoms, None)
+        with self._lock:
+            self._check_open()
+            ids = tuple(self._model_ids(models))
+            sub = Subscription("evt_%d" % next(self._evt_counter), atoms, variables, names, ids,
+                               bool(one_shot), callback)
+            for m in ids:
+                sub.seen[m] = self._current(sub, self._models[m].store)
+            self._subs[sub.id] = sub
+        return sub.id
+
+    def unsubscribe(self, event_id) -> bool:
+        with self._lock:
+            sub = self._subs.pop(event_id, None) if isinstance(event_id, str) else None
+            if sub is not None:
+                sub.active = False
+            return sub is not None
+
+    def _match_subscription(self, sub, model_id, model, added, removed) -> None:
+        """Find bindings made new by an update (and forget those that stopped holding)."""
+        store = model.store
+        seen = sub.seen.setdefault(model_id, set())
+        if removed and seen:
+            if any(unify(a, t) is not None for t in removed for a in sub.atoms):
+                still = set()
+                for row in seen:
+                    b = dict(zip(sub.variables, row))
+                    if next(iter(solve(store, sub.atoms, b)), None) is not None:
+                        still.add(row)
+                seen.intersection_update(still)
+        if not added:
+            return
+        new = []
+        for i, atom in enumerate(sub.atoms):
+            rest = sub.atoms[:i] + sub.atoms[i + 1:]
+            for t in added:
+                b = unify(atom, t)
+                if b is None:
+                    continue
+                for sol in solve(store, rest, b):
+                    row = tuple(sol[v] for v in sub.variables)
+                    if row not in seen:
+                        seen.add(row)
+                        new.append(row)
+        if new:
+            bindings = [dict(zip(sub.names, map(to_value, r))) for r in sorted(new, key=_row_key)]
+            self._deliveries.put((sub, bindings))
+            if sub.one_shot:
+                sub.active = False
+                self._subs.pop(sub.id, None)
+
+    def _event_loop(self) -> None:
+        """Deliver events to callbacks (or the events queue), one at a time."""
+        while True:
+            item = self._deliveries.get()
+            if item is None:
+                return
+            sub, bindings = item
+            try:
+                if sub.callback is not None:
+                    sub.callback(bindings)
+                else:
+                    self.events.put((sub.id, bindings))
+            except Exception:  # a faulty callback must not kill event delivery
+                log.exception("event callback for %s failed", sub.id)
+
+    def _expiry_loop(self) -> None:
+        """Every 50 ms, retract the statements whose lifespan is over."""
+        while not self._stop.wait(0.05):
+            if not self._expiry:
+                continue
+            now = time.time()
+            with self._lock:
+                due: dict = {}
+                while self._expiry and self._expiry[0][0] <= now:
+                    exp, _, m, t = heapq.heappop(self._expiry)
+                    model = self._models.get(m)
+                    if model is not None and model.asserted.get(t) == exp:
+                        due.setdefault(m, []).append(t)
+                for m, triples in due.items():
+                    try:
+                        self._change(m, lambda model: model.retract_triples(triples))
+                    except Exception:
+                        log.exception("expiring statements in model %s failed", m)
+
+    # -------------------------------------------------------------------- I/O
+    def load(self, path, models=None) -> bool:
+        triples = read_rdf(path)
+        with self._lock:
+            self._check_open()
+            for m in self._model_ids(models):
+                self._change(m, lambda model: model.assert_triples(triples))
+        return True
+
+    def save(self, path, model=None) -> bool:
+        from rdflib import Graph
+        if not isinstance(path, str) or not path:
+            raise KbError(f"invalid path {path!r}")
+        fmt = _FORMATS.get(os.path.splitext(path)[1].lower(), "turtle")
+        with self._lock:
+            self._check_open()
+            m = self._model_ids(model)[0]
+            g = Graph()
+            for p, ns in PREFIXES.items():
+                g.bind(p, ns)
+            for t in self._models[m].asserted:
+                g.add(tuple(to_rdflib(x) for x in t))
+        try:
+            g.serialize(destination=path, format=fmt, encoding="utf-8")
+        except OSError as err:
+            raise KbError(f"cannot save to '{path}': {err}") from None
+        return True
+
+    def sparql(self, query, model=None) -> object:
+        from rdflib import Graph
+        if not isinstance(query, str) or not query.strip():
+            raise KbError("invalid SPARQL query: empty")
+        from kb_client.query import SPARQL_PROLOGUE
+        with self._lock:
+            self._check_open()
+            m = self._model_ids(model)[0]
+            mod = self._models[m]
+            cache = getattr(mod, "_rdflib_cache", None)
+            if cache is None or cache[0] != mod.version or cache[1] is not mod.store:
+                g = Graph()
+                for t in mod.store:
+                    g.add(tuple(to_rdflib(x) for x in t))
+                mod._rdflib_cache = (mod.version, mod.store, g)
+            g = mod._rdflib_cache[2]
+            try:
+                text = query if "prefix" in query.lower()[:2000] and query.lstrip().lower().startswith("prefix") \
+                    else SPARQL_PROLOGUE + query
+                res = g.query(text)
+                if res.type == "ASK":
+                    return bool(res.askAnswer)
+                if res.type == "SELECT":
+                    names = [str(v) for v in res.vars]
+                    rows = []
+                    for r in res:
+                        rows.append({n: (to_value(from_rdflib(v)) if v is not None else None)
+                                     for n, v in zip(names, r)})
+                    return rows
+                return sorted(statement(tuple(from_rdflib(x) for x in t)) for t in res)
+            except KbError:
+                raise
+            except Exception as err:
+                raise KbError(f"invalid SPARQL query: {err}") from None

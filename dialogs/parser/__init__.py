@@ -1,0 +1,82 @@
+"""The parser: English text to ``Sentence`` structures (thesis 5.2, figure 5.3).
+
+``parse(text) -> ParseResult`` never raises and is bounded in time. Stages:
+
+1. ``preprocess.py``: Unicode and control characters, sentence splitting,
+   contractions and chat spellings ("dont", "whats", "pls"), numbers in words,
+   repeated punctuation, shouted words; bounded to ``MAX_CHARS`` characters,
+   ``MAX_SENTENCES`` sentences and ``MAX_WORDS`` words per sentence
+   (``ParseResult.truncated`` says when input was cut).
+2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence.
+3. ``analysis.py``: sentence-level rules (social turns, "so"/"well" starts,
+   vocatives, tag questions, sentence type, w-question aim, fragments);
+   ``build.py``: nominal and verbal groups. Word lists live in ``data/*.yaml``.
+
+Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-format.md``):
+
+- The questioned slot of a w-question stays empty: "What is in the box?" has no
+  subject; "which"/"whose" stay as the determiner of their group ("which box").
+  "What colour is X", "What is the colour of X", "What is its colour" all give
+  aim ``color`` with X (or "it") as subject.
+- A reduced relative ("the bottle on the table") is a relative SENTENCE with
+  verb ``be``, the prepositional complement, no subject and no conjunction; a
+  full relative has its relative pronoun as ``conjunction`` and leaves the
+  relative pronoun's slot empty.
+- "there is X on Y": X is the subject, ``on Y`` an indirect complement of ``be``.
+- A fragment is a sentence with an extra ``fragment`` key: ``nominal`` ("the
+  green one": the group is the subject), ``adjectival`` ("blue": a noun-less
+  subject group), ``prepositional`` ("on the table") and ``adverbial``
+  ("here"), the latter two with verb ``be``. Its type is ``statement`` (or a
+  question type when it ends with "?" or starts with a wh-word).
+- "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``);
+  "so"/"well" at the start give a ``start`` sentence; "And where is..." keeps
+  ``and`` as the sentence's ``conjunction``; run-on clauses become sentences.
+- "Patrick and you, give me...": the vocative is the first group; an imperative
+  addressed to several groups lists them all as its subject.
+- "another bottle": det ``another`` plus the adjective ``other``. The particle of
+  a phrasal verb is an adverb ("pick up the cup": verb ``pick``, adverbs
+  ``["up"]``), so that verbs match the action library; "please" is dropped.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+from dialogs.parser.model import (  # noqa: F401  (public API)
+    IndirectComplement, NominalGroup, ParseResult, Sentence, VerbalGroup,
+)
+
+__all__ = ["parse", "parse_many", "ParseResult", "Sentence", "NominalGroup", "VerbalGroup",
+           "IndirectComplement"]
+
+
+def parse(text: object) -> ParseResult:
+    """Parse one input (any number of sentences); never raises."""
+    return parse_many([text])[0]
+
+
+def parse_many(texts: Iterable[object]) -> list[ParseResult]:
+    """Parse several inputs, batching the spaCy calls."""
+    from dialogs.nlp import load_nlp
+    from dialogs.parser.analysis import analyse
+    from dialogs.parser.preprocess import preprocess
+
+    nlp = load_nlp()
+    prepared = [(t, preprocess(t)) for t in texts]
+    pieces = [s for _, p in prepared for s in p.sentences]
+    docs = iter(nlp.pipe(pieces)) if pieces else iter(())
+    results = []
+    for raw, pre in prepared:
+        sentences = []
+        for piece in pre.sentences:
+            doc = next(docs)
+            try:
+                sentences.extend(analyse(doc, reparse=nlp))
+            except Exception:  # noqa: BLE001 - a rule bug must not lose the input
+                sentences.append(Sentence(text=piece, type="unknown"))
+        raw_text = raw if isinstance(raw, str) else ("" if raw is None else str(raw))
+        if not sentences:   # empty input, only punctuation or symbols
+            sentences.append(Sentence(text=pre.text, type="unknown"))
+        results.append(ParseResult(input=raw_text, preprocessed=pre.text, sentences=tuple(sentences),
+                                   truncated=pre.truncated))
+    return results

@@ -147,6 +147,9 @@ class Sentence:
     subject: tuple[NominalGroup, ...] = ()
     verbs: tuple[VerbalGroup, ...] = ()
     conjunction: Optional[str] = None
+    # Extra key (not in spec v1, allowed by it): "nominal", "prepositional", "adjectival"
+    # or "adverbial" for an elliptic input ("the green one", "on the table", "blue", "here").
+    fragment: Optional[str] = None
 
     def to_json(self) -> dict[str, Any]:
         d: dict[str, Any] = {
@@ -159,6 +162,8 @@ class Sentence:
         }
         if self.conjunction is not None:
             d["conjunction"] = self.conjunction
+        if self.fragment is not None:
+            d["fragment"] = self.fragment
         return d
 
     @classmethod
@@ -172,6 +177,7 @@ class Sentence:
             subject=tuple(NominalGroup.from_json(g) for g in d.get("subject", [])),
             verbs=tuple(VerbalGroup.from_json(v) for v in d.get("verbs", [])),
             conjunction=d.get("conjunction"),
+            fragment=d.get("fragment"),
         )
 
 
@@ -182,10 +188,22 @@ class ParseResult:
     input: str
     preprocessed: str
     sentences: tuple[Sentence, ...] = ()
+    # Extra key: True when the input was longer than the parser's bounds and was cut.
+    truncated: bool = False
 
     def to_json(self) -> dict[str, Any]:
         return {
             "input": self.input,
             "preprocessed": self.preprocessed,
             "sentences": [s.to_json() for s in self.sentences],
+            "truncated": self.truncated,
         }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "ParseResult":
+        return cls(
+            input=d.get("input", ""),
+            preprocessed=d.get("preprocessed", ""),
+            sentences=tuple(Sentence.from_json(s) for s in d.get("sentences", [])),
+            truncated=bool(d.get("truncated", False)),
+        )

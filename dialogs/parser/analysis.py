@@ -1,0 +1,468 @@
+"""Sentence-level rules: social turns, sentence starts, vocatives, sentence type, w-question aim, fragments.
+
+``analyse(doc, reparse)`` turns one spaCy doc (one preprocessed sentence) into
+one or more ``Sentence`` objects ("Yes, give me the bottle" gives an agreement
+and an imperative). ``reparse`` re-runs spaCy on a rewritten text when its
+parse of an imperative is wrong ("Point at the box" tagged as a noun).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Callable, Optional
+
+from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder, _word_index
+from dialogs.parser.lexicon import lexicon
+from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
+
+Reparse = Optional[Callable[[str], object]]
+
+
+def _alpha(tokens) -> list:
+    return [t for t in tokens if not t.is_punct and not t.is_space]
+
+
+def _phrase(tokens) -> str:
+    return " ".join(t.lower_ for t in tokens if not t.is_punct and not t.is_space).replace("'", "")
+
+
+def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
+    """Type of a whole social turn ("thanks", "hello Jido"), with a trailing addressee."""
+    lex = lexicon()
+    words = _alpha(tokens)
+    kind = lex.social.get(_phrase(words))
+    if kind:
+        return kind, None
+    # trailing addressee: "thank you Jido", "bye robot"
+    for k in (1, 2):
+        if len(words) > k:
+            tail = words[-k:]
+            if all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail):
+                kind = lex.social.get(_phrase(words[:-k]))
+                if kind:
+                    noun = " ".join(t.text for t in tail)
+                    proper = tail[-1].lower_ not in lex.addressees
+                    return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
+                                              pronoun=tail[-1].lower_ == "you")
+    return None, None
+
+
+def analyse(doc, reparse: Reparse = None) -> list[Sentence]:
+    """All sentences of one doc."""
+    try:
+        return _analyse(doc, reparse)
+    except RecursionError:
+        return [Sentence(text=doc.text, type="unknown")]
+
+
+def _analyse(doc, reparse: Reparse) -> list[Sentence]:
+    lex = lexicon()
+    text = doc.text
+    tokens = [t for t in doc if not t.is_space]
+    if not any(t.is_alpha or t.like_num for t in tokens):
+        return [Sentence(text=text, type="unknown")]
+    kind, voc = social_type(tokens)
+    if kind:
+        return [Sentence(text=text, type=kind, vocative=voc)]
+    if not _looks_english(tokens):
+        return [Sentence(text=text, type="unknown")]
+    if _phrase(tokens) in lex.starts:
+        return [Sentence(text=text, type="start")]
+
+    out: list[Sentence] = []
+    skip: set[int] = set()
+    i = 0
+    n = len(doc)
+    # leading social words or sentence starts: "yes, ...", "ok so ...", "well, ..."
+    while i < n:
+        while i < n and (doc[i].is_punct or doc[i].is_space):
+            skip.add(i)
+            i += 1
+        comma = next((k for k in range(i, min(n, i + 5)) if doc[k].text == ","), None)
+        if comma is not None and comma > i:
+            head = doc[i:comma]
+            k2, v2 = social_type(head)
+            if k2:
+                out.append(Sentence(text=head.text, type=k2, vocative=v2))
+                skip.update(range(i, comma + 1))
+                i = comma + 1
+                continue
+            if _phrase(head) in lex.starts:
+                out.append(Sentence(text=head.text, type="start"))
+                skip.update(range(i, comma + 1))
+                i = comma + 1
+                continue
+        if i < n - 1 and doc[i].lower_ in lex.starts:
+            out.append(Sentence(text=doc[i].text, type="start"))
+            skip.add(i)
+            i += 1
+            continue
+        if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation") \
+                and doc[i].lower_ != "please":
+            out.append(Sentence(text=doc[i].text, type=lex.social[doc[i].lower_]))
+            skip.add(i)
+            i += 1
+            continue
+        break
+    rest = [t for t in doc if t.i not in skip and not t.is_punct and not t.is_space]
+    if not rest:
+        return out or [Sentence(text=text, type="unknown")]
+    if out:     # "Yes, give me the bottle": the clause's own text
+        text = doc[rest[0].i:].text
+    conjunction = None
+    if rest[0].lower_ in lex.initial_conjunctions and len(rest) > 1:
+        conjunction = rest[0].lower_
+        skip.add(rest[0].i)
+        rest = rest[1:]
+    if len(rest) > 2 and rest[0].lower_ == "please" and doc[rest[0].i + 1].text == ",":
+        skip.update((rest[0].i, rest[0].i + 1))      # "Please, Jido, give me..."
+        rest = [t for t in rest if t.i not in skip]
+    tag_question = _tag_question(doc, rest, skip)
+    rest = [t for t in rest if t.i not in skip]
+    vocative, voc_groups = _vocative(doc, rest, skip)
+    rest = [t for t in rest if t.i not in skip]
+    if not rest:
+        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
+    for t in rest:
+        if t.lower_ == "please" and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")):
+            skip.add(t.i)
+    rest = [t for t in rest if t.i not in skip]
+    if not rest:
+        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
+
+    # imperatives that spaCy read as nouns: reparse with "please" in front
+    if reparse is not None and _misread_imperative(rest):
+        start = rest[0].idx
+        rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
+        new = reparse(rewritten)
+        first = next((t for t in new if t.i == 1), None)
+        if first is not None and first.pos_ == "VERB" and first.tag_ == "VB":
+            built = _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text)
+            return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+    built = _clause_sentences(doc, skip, rest, text)
+    if tag_question and built and built[0].type == "statement":
+        built[0] = replace(built[0], type="yes_no_question")
+    return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+
+
+def _tag_question(doc, rest, skip: set[int]) -> bool:
+    """ "The bottle is red, isn't it?", "..., right?": drop the tag, the sentence is a yes/no question."""
+    if len(rest) < 4 or not any(t.text == "?" for t in doc[-2:]):
+        return False
+    commas = [t for t in doc if t.text == "," and t.i > rest[0].i]
+    if not commas:
+        return False
+    tail = [t for t in doc[commas[-1].i + 1:] if not t.is_punct]
+    words = [t.lower_ for t in tail]
+    is_tag = (len(tail) == 1 and words[0] in lexicon().tag_words) or (
+        2 <= len(tail) <= 3 and (tail[0].pos_ == "AUX" or tail[0].tag_ == "MD")
+        and tail[-1].pos_ == "PRON" and all(w in ("not", "n't") for w in words[1:-1]))
+    if is_tag:
+        skip.update(t.i for t in tail)
+        skip.add(commas[-1].i)
+    return is_tag
+
+
+def _looks_english(tokens) -> bool:
+    """Is a 3+ word sentence English (not another language or keyboard mashing)?
+
+    It needs an English function word and half of its words known to the
+    lemmatizer's word lists, or nearly all its words known ("Mug Tableware Computer").
+    """
+    words = [t for t in tokens if t.is_alpha]
+    if words and not any(ch.isascii() for t in words for ch in t.text):
+        return False            # another script only: "给我瓶子"
+    if len(words) < 3:
+        return True
+    known = stops = 0
+    for t in words:
+        low = t.lower_
+        if t.is_stop:
+            stops += 1
+            known += 1
+        elif any(low in _word_index(t.doc, pos) or t.lemma_.lower() in _word_index(t.doc, pos)
+                 for pos in ("noun", "verb", "adj", "adv")):
+            known += 1
+    return (stops > 0 and known * 2 >= len(words)) or known * 10 >= len(words) * 9
+
+
+def _decorate(s: Sentence, vocative, voc_groups, conjunction) -> Sentence:
+    """Put the vocative (and, for "Patrick and you, give...", the addressees as subject) on a sentence."""
+    subject = s.subject
+    if s.type == "imperative" and len(voc_groups) > 1 and not subject:
+        subject = tuple(voc_groups)
+    return replace(s, vocative=vocative if s.vocative is None else s.vocative, subject=subject,
+                   conjunction=s.conjunction or conjunction)
+
+
+def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[NominalGroup]]:
+    """ "Jido, ...", "Patrick and you, ...", "..., Jido": mark the addressee tokens as skipped."""
+    lex = lexicon()
+    # head vocative
+    toks = [t for t in doc if t.i >= rest[0].i]
+    comma = next((t for t in toks[:7] if t.text == ","), None)
+    if comma is not None and comma.i > rest[0].i:
+        prefix = [t for t in doc[rest[0].i:comma.i]]
+        after = [t for t in doc[comma.i + 1:] if not t.is_punct]
+        if after and after[0].lower_ == "please" and len(after) > 1:
+            after = after[1:]
+        ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
+            (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix)
+        if ok_prefix and after and _starts_clause(after[0]):
+            heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
+            head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
+            groups = _Builder(doc, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
+            if not groups:
+                groups = [NominalGroup(noun=" ".join(t.text for t in prefix), proper=True)]
+            if groups[0].noun and groups[0].noun.lower() in lex.addressees:   # "Robot, ...": a common noun
+                groups[0] = replace(groups[0], noun=groups[0].noun.lower(), proper=False,
+                                    pronoun=groups[0].noun.lower() == "you")
+            skip.update(t.i for t in prefix)
+            skip.add(comma.i)
+            return groups[0], groups
+    # "jido give me the bottle": a singular name before a base-form imperative verb
+    if len(rest) > 2 and rest[0].tag_ == "NNP" and rest[0].dep_ == "nsubj" and rest[0].head.i == rest[1].i \
+            and rest[1].tag_ in ("VB", "VBP") and rest[1].lower_ in lex.imperative_verbs:
+        g = NominalGroup(noun=rest[0].text, proper=True)
+        skip.add(rest[0].i)
+        return g, [g]
+    # "jido can you give me...": a name before an inverted auxiliary and "you"
+    if len(rest) > 3 and (rest[0].pos_ == "PROPN" or rest[0].text[:1].isupper() or rest[0].lower_ in lex.addressees
+                          or rest[0].lower_ not in _word_index(doc, "noun")) \
+            and rest[0].pos_ in ("PROPN", "NOUN") and (rest[1].tag_ == "MD" or rest[1].pos_ == "AUX") \
+            and rest[2].lower_ == "you":
+        low = rest[0].lower_
+        g = NominalGroup(noun=low if low in lex.addressees else rest[0].text, proper=low not in lex.addressees)
+        skip.add(rest[0].i)
+        return g, [g]
+    # tail vocative: "give me the bottle, Jido"
+    commas = [t for t in toks if t.text == ","]
+    if commas:
+        last = commas[-1]
+        tail = [t for t in doc[last.i + 1:] if not t.is_punct]
+        if 0 < len(tail) <= 3 and all(t.pos_ == "PROPN" or t.lower_ in lex.addressees for t in tail) \
+                and any(t.pos_ in VERB_POS for t in doc[rest[0].i:last.i]):
+            noun = " ".join(t.text for t in tail)
+            proper = tail[-1].pos_ == "PROPN"
+            g = NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
+                             pronoun=tail[-1].lower_ == "you")
+            skip.update(t.i for t in tail)
+            skip.add(last.i)
+            return g, [g]
+    return None, []
+
+
+def _starts_clause(tok) -> bool:
+    """Can ``tok`` open the clause after a vocative (verb, auxiliary, wh-word, "do")?"""
+    lex = lexicon()
+    return (tok.tag_ in ("VB", "MD") or tok.pos_ == "AUX" or tok.lower_ in lex.wh_words
+            or tok.lower_ in lex.imperative_verbs or tok.lower_ in ("do", "let", "please", "can", "could"))
+
+
+def _misread_imperative(rest) -> bool:
+    """First word is an imperative verb, no subject before it, but spaCy did not make it a base-form verb head."""
+    lex = lexicon()
+    t0 = rest[0]
+    if t0.lower_ not in lex.imperative_verbs:
+        return False
+    if t0.pos_ == "AUX" or t0.dep_ in ("aux", "auxpass", "neg"):
+        return False          # "Do you like tea?", "Do not touch it"
+    if t0.pos_ == "VERB" and t0.dep_ in ("ROOT", "conj", "ccomp", "advcl", "xcomp") and \
+            (t0.tag_ == "VB" or not any(c.dep_ in SUBJECT_DEPS for c in t0.children)):
+        return False
+    if len(rest) == 1:
+        return t0.pos_ not in VERB_POS
+    return True
+
+
+def _content_root(doc, rest):
+    ids = {t.i for t in rest}
+    roots = [t for t in rest if t.head.i == t.i or t.head.i not in ids]
+    spacy_root = next((t for t in roots if t.dep_ == "ROOT"), None)
+    if spacy_root is not None:
+        return spacy_root
+    verbs = [t for t in roots if t.pos_ in VERB_POS]
+    return (verbs or roots or rest)[0]
+
+
+def _aim(doc, rest, skip: set[int]) -> tuple[Optional[str], set[int]]:
+    """W-question aim from the first words; the question words that leave a gap are skipped."""
+    lex = lexicon()
+    t0 = rest[0]
+    if t0.lower_ not in lex.wh_words:
+        return None, set()
+    t1 = rest[1] if len(rest) > 1 else None
+    if t1 is not None:
+        two = f"{t0.lower_} {t1.lower_}"
+        if two in lex.aim_phrases:
+            gone = {t0.i, t1.i}
+            if two in ("what about",):
+                gone = {t0.i, t1.i}
+            if two in ("which one", "which ones"):
+                gone = {t0.i}
+            return lex.aim_phrases[two], gone
+        if t0.lower_ in ("what", "which") and t1.lemma_.lower() in lex.aim_attributes and t1.pos_ == "NOUN" \
+                and (t0.head.i == t1.i or t1.head.i == t0.i or t0.dep_ == "det"):
+            gone = {t0.i, t1.i}
+            nxt = doc[t1.i + 1] if t1.i + 1 < len(doc) else None
+            if nxt is not None and nxt.lower_ == "of":
+                gone.add(nxt.i)
+                obj = next((c for c in nxt.children if c.dep_ == "pobj"), None)
+                if obj is not None:
+                    gone.update(x.i for x in obj.subtree)
+            return lex.aim_attributes[t1.lemma_.lower()], gone
+    aim = lex.aim_words.get(t0.lower_, "thing")
+    if t0.dep_ in ("det", "poss") and t0.head.pos_ in NOMINAL_POS:
+        return aim, set()          # "which box", "whose car": the group stays, with its determiner
+    if t0.lower_ == "how" and t1 is not None and t1.pos_ in ("ADJ", "ADV") and t1.head.i == t0.i:
+        return "manner", {t0.i}
+    return aim, {t0.i}
+
+
+def _clause_sentences(doc, skip: set[int], rest, text: str) -> list[Sentence]:
+    """Type, aim, and structure of the clause made of the ``rest`` tokens (one per spaCy root)."""
+    groups: dict[int, list] = {}
+    for t in rest:
+        groups.setdefault(t.sent.start, []).append(t)
+    if len(groups) > 1:      # "I like tea but I hate coffee": spaCy made two roots
+        out: list[Sentence] = []
+        for k, group in enumerate(groups.values()):
+            conj = None
+            if k and group[0].dep_ == "cc" and len(group) > 1:
+                conj = group[0].lower_
+                group = group[1:]
+            inner = set(skip) | {t.i for t in doc if t.i < group[0].i or t.i > group[-1].i}
+            if conj:
+                inner.add(group[0].i - 1)
+            part = _one_clause(doc, inner, group, doc[group[0].i:group[-1].i + 1].text if k else text)
+            if conj and part:
+                part[0] = replace(part[0], conjunction=conj)
+            out.extend(part)
+        return out
+    return _one_clause(doc, skip, rest, text)
+
+
+def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
+    """Type, aim, and structure of one clause."""
+    lex = lexicon()
+    question_mark = any(t.text == "?" for t in doc[-2:])
+    aim, gone = _aim(doc, rest, skip)
+    skip = set(skip) | gone
+    rest = [t for t in rest if t.i not in skip] or rest
+    root = _content_root(doc, rest)
+    b = _Builder(doc, skip=skip)
+    first = rest[0]
+    lone_noun = len(rest) == 1 and root.lower_ not in lex.imperative_verbs and root.lower_ in _word_index(doc, "noun")
+    if rest[-1].lower_ in ("one", "ones") and len(rest) <= 4 and aim is None:
+        one = _elliptic_one(b, rest)      # "left one": spaCy reads "left" as a verb
+        if one is not None:
+            kind = "yes_no_question" if question_mark else "statement"
+            return [Sentence(text=text, type=kind, subject=(one,), fragment="nominal")]
+    # a head with auxiliaries or a subject is a verb whatever its tag ("Do you like/IN tea?")
+    verb_like = any(c.dep_ in ("aux", "auxpass", "nsubj", "nsubjpass") for c in root.children)
+    if (root.pos_ in VERB_POS or verb_like) and not lone_noun:
+        subj_toks = [c for c in root.children if c.dep_ in SUBJECT_DEPS | {"expl"} and c.i not in skip]
+        first_tok = min([t.i for t in rest])
+        aux_first = doc[first_tok].pos_ == "AUX" or doc[first_tok].tag_ == "MD"
+        if aim is not None:
+            kind = "w_question"
+        elif aux_first and subj_toks and any(s.i > first_tok for s in subj_toks) and doc[first_tok].head.i in (root.i, first_tok):
+            kind = "yes_no_question"
+        elif not subj_toks and (root.tag_ == "VB" or (aux_first and doc[first_tok].lemma_ == "do")
+                                or (root.i == first_tok and root.tag_ in ("VBP", "VBD") and root.lower_ in lex.imperative_verbs)):
+            kind = "imperative"          # also "give me the bottle?"
+        elif question_mark:
+            kind = "yes_no_question"
+        else:
+            kind = "statement"
+        sentences = b.clause(root, imperative=kind == "imperative")
+        main = sentences[0]
+        main = replace(main, text=text, type=kind, aim=aim)
+        if kind == "w_question" and main.verbs and main.verbs[0].verb == "be" and not main.subject \
+                and main.verbs[0].direct_objects:
+            vg = main.verbs[0]
+            main = replace(main, subject=vg.direct_objects, verbs=(replace(vg, direct_objects=()),) + main.verbs[1:])
+        # "What is the colour of the bottle?" -> aim color, subject "the bottle"
+        if kind == "w_question" and aim == "thing" and len(main.subject) == 1 and main.verbs \
+                and main.verbs[0].verb == "be":
+            g = main.subject[0]
+            attribute = lex.aim_attributes.get(g.noun or "")
+            if attribute and g.det == "the" and len(g.complements) == 1 and not g.adjectives:
+                owner = replace(g.complements[0], relatives=g.complements[0].relatives + g.relatives)
+                main = replace(main, aim=attribute, subject=(owner,))
+            elif attribute and g.det in lex.possessive_owners and not g.complements and not g.adjectives:
+                owner = NominalGroup(noun=lex.possessive_owners[g.det], pronoun=True)   # "what is its colour?"
+                main = replace(main, aim=attribute, subject=(owner,))
+        others = [_retype(s) for s in sentences[1:]]
+        return b.before + [main] + others + b.after
+    # fragments
+    b.fragment_start = first.i
+    kind = "w_question" if aim else ("yes_no_question" if question_mark else "statement")
+    if root.pos_ == "ADP" or b.multiword(root):
+        pp = b.prep_phrase(root) or (root.lower_, [])
+        groups = tuple(g for o in pp[1] for g in b.ng_list(o))
+        vg = VerbalGroup(verb="be", indirect=(IndirectComplement(pp[0], groups),))
+        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")]
+    if (root.pos_ == "ADJ" or _bare_adjective(root, rest)) and not any(c.dep_ == "det" for c in root.children):
+        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")]
+    if root.pos_ == "ADV":
+        vg = VerbalGroup(verb="be", adverbs=(root.lower_,))
+        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="adverbial")]
+    if root.pos_ in NOMINAL_POS | {"ADJ", "X", "INTJ", "SYM"} or root.is_alpha:
+        one = _elliptic_one(b, rest)
+        if one is not None:
+            return [Sentence(text=text, type=kind, aim=aim, subject=(one,), fragment="nominal")]
+        groups = b.ng_list(root)
+        # "Which box, the toolbox or the cardboard box?": the alternatives follow the group
+        for a in root.children:
+            if a.dep_ == "appos" and a.i not in b.skip:
+                alternatives = b.ng_list(a)
+                groups.extend(alternatives)
+        if not root.is_alpha and not root.like_num:
+            return [Sentence(text=text, type="unknown")]
+        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")]
+    return [Sentence(text=text, type="unknown")]
+
+
+def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
+    """ "the purple one", "the cardboard one": spaCy often heads these on the adjective; rebuild them."""
+    from dialogs.parser.numbers import ordinal_value
+
+    lex = lexicon()
+    last = rest[-1]
+    if last.lower_ not in ("one", "ones") or len(rest) < 2 or last.head.i == last.i and all(
+            t.head.i == last.i for t in rest[:-1]):
+        return None
+    modifiers = lex.compound_adjectives | lex.direction_words
+    if any((t.pos_ in VERB_POS and t.lower_ not in modifiers) or t.pos_ in ("ADP", "CCONJ") or t.text == ","
+           for t in rest):
+        return None
+    det = None
+    adjectives = []
+    ordinal = None
+    for t in rest[:-1]:
+        if det is None and (t.pos_ == "DET" or t.lower_ in lex.possessive_determiners) and not adjectives:
+            det = t.lower_
+        elif ordinal_value(t.text) is not None:
+            ordinal = ordinal_value(t.text)
+        else:
+            adjectives.append((t.lower_, ()))
+    if det == "another":
+        adjectives.insert(0, ("other", ()))
+    quantifier = lex.determiner_quantifiers.get(det or "", "one")
+    return NominalGroup(det=det, noun=last.lower_, pronoun=True, adjectives=tuple(adjectives),
+                        quantifier=quantifier, ordinal=ordinal)
+
+
+def _bare_adjective(root, rest) -> bool:
+    """A one-word answer that English uses as an adjective ("Blue.", "green")."""
+    from dialogs.parser.build import _word_index
+    return len(rest) == 1 and root.pos_ in ("NOUN", "PROPN") and root.lower_ in _word_index(root.doc, "adj")
+
+
+def _retype(s: Sentence) -> Sentence:
+    """Type of an extra sentence split from a run-on input ("..., put it on the table")."""
+    if s.subject or not s.verbs or s.verbs[0].tense not in ("present simple", "imperative"):
+        return replace(s, type="statement")
+    verbs = tuple(replace(v, tense="imperative") for v in s.verbs)
+    return replace(s, type="imperative", verbs=verbs)

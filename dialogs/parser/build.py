@@ -1,0 +1,699 @@
+"""Rules from one spaCy ``Doc`` (one preprocessed sentence) to ``Sentence`` structures.
+
+spaCy gives tags and dependencies; the rules here read them into the thesis'
+grammatical structure (figure 5.3) and repair the parses that matter to us:
+vocatives read as subjects, sentence-initial imperatives tagged as nouns,
+datives, prepositional attachments of "give me the bottle on the table".
+
+Conventions beyond the spec (also in the module doc of ``dialogs.parser``):
+- the questioned slot of a w-question is left empty ("What is in the box?" has
+  no subject); "which"/"whose" stay as the determiner of their group;
+- a reduced relative ("the bottle on the table") is a relative SENTENCE with
+  verb ``be``, the prepositional complement and no conjunction;
+- "there is X on Y" has X as subject and ``on Y`` as indirect complement;
+- a fragment is a sentence with a ``fragment`` key: nominal ("the green one":
+  the group is the subject), adjectival ("blue": a noun-less subject group),
+  prepositional ("on the table") and adverbial ("here"): verb ``be``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Callable, Iterable, Optional
+
+from dialogs.parser.lexicon import Lexicon, lexicon
+from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
+from dialogs.parser.numbers import ordinal_value, word_value
+
+Reparse = Callable[[str], object]   # text -> spaCy Doc
+
+NOMINAL_POS = {"NOUN", "PROPN", "PRON", "NUM", "DET"}
+VERB_POS = {"VERB", "AUX"}
+SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "csubjpass"}
+
+
+def _words(tokens: Iterable) -> str:
+    return " ".join(t.lower_ for t in tokens if not t.is_punct)
+
+
+class _Builder:
+    """Reads one doc; ``skip`` holds token indices that no group or verb may use."""
+
+    def __init__(self, doc, skip: Optional[set[int]] = None, lex: Optional[Lexicon] = None):
+        self.doc = doc
+        self.lex = lex or lexicon()
+        self.tokens = list(doc)                       # Token objects are costly to create: make them once
+        self.skip: set[int] = set(skip or ())
+        self.skip.update(t.i for t in self.tokens if t.is_punct or t.is_space)
+        self.detached: set[int] = set()               # prepositions moved elsewhere
+        self.moved: dict[int, list] = {}              # head index -> extra prepositions
+        self.fragment_start: Optional[int] = None
+        self.words = [t.lower_ for t in self.tokens]
+        self._multiword: dict[int, Optional[tuple[str, object, list]]] = {}
+        self.before: list[Sentence] = []             # run-on clauses that precede the main one
+        self.after: list[Sentence] = []              # run-on clauses found inside groups
+
+    # ------------------------------------------------------------------ helpers
+    def kids(self, tok, *deps: str) -> list:
+        """Children of ``tok`` (in ``deps`` if given), not skipped, not detached."""
+        out = [c for c in tok.children if c.i not in self.skip and c.i not in self.detached
+               and (not deps or c.dep_ in deps)]
+        out.extend(self.moved.get(tok.i, []) if (not deps or "prep" in deps) else [])
+        return sorted(out, key=lambda t: t.i)
+
+    def multiword(self, tok) -> Optional[tuple[str, object, list]]:
+        """A multi-word preposition starting at ``tok``: (text, last token, span tokens)."""
+        i = tok.i
+        if i in self._multiword:
+            return self._multiword[i]
+        found = None
+        words = self.words
+        for seq in self.lex.multiword_by_first.get(words[i], ()):
+            end = i + len(seq)
+            if tuple(words[i:end]) == seq:
+                span = self.tokens[i:end]
+                found = (" ".join(seq), span[-1], span)
+                break
+        self._multiword[i] = found
+        return found
+
+    def prep_phrase(self, tok) -> Optional[tuple[str, list]]:
+        """(preposition, object tokens) of a prepositional child, multi-word aware."""
+        mw = self.multiword(tok)
+        if mw:
+            text, last, span = mw
+            inside = {t.i for t in span}
+            objs = [c for c in last.children if c.dep_ in ("pobj", "dobj", "pcomp") and c.i not in inside]
+            if not objs:
+                objs = [c for t in span for c in t.children
+                        if c.dep_ in ("pobj", "dobj") and c.i not in inside and c.i > last.i]
+            if not objs:   # spaCy attached the object elsewhere: take the group right after
+                nxt = last.i + 1
+                if nxt < len(self.doc):
+                    head = self.tokens[nxt]
+                    while head.head.i > last.i and head.head.i != head.i and head.head.pos_ not in VERB_POS:
+                        head = head.head
+                    if head.pos_ in NOMINAL_POS:
+                        objs = [head]
+            self.skip.update(inside)
+            return text, objs
+        if tok.dep_ in ("prep", "agent", "dative") or tok.pos_ == "ADP":
+            objs = [c for c in tok.children if c.dep_ in ("pobj",) and c.i not in self.skip]
+            return tok.lower_, objs
+        return None
+
+    def prep_objects(self, tok) -> bool:
+        """Does the preposition starting at ``tok`` have an object (not stranded)?"""
+        mw = self.multiword(tok)
+        last = mw[1] if mw else tok
+        return any(c.dep_ == "pobj" for c in last.children)
+
+    def is_spatial(self, tok) -> bool:
+        mw = self.multiword(tok)
+        text = mw[0] if mw else tok.lower_
+        return text in self.lex.spatial_prepositions and (bool(mw) or tok.dep_ == "prep")
+
+    # ------------------------------------------------------------ nominal groups
+    def ng_list(self, tok) -> list[NominalGroup]:
+        """The group headed by ``tok`` and its coordinated groups, each with its conjunction."""
+        first = self.ng(tok)
+        groups = [first] if first else []
+        # a verb "coordinated" with a noun ("I like tea but hate coffee") is handled with the verbs
+        conjuncts = [c for c in tok.conjuncts if c.i > tok.i and c.i not in self.skip and c.pos_ not in VERB_POS]
+        ccs = [c for c in self.tokens[tok.i: (conjuncts[-1].i if conjuncts else tok.i) + 1] if c.dep_ == "cc"]
+        default = ccs[-1].lower_ if ccs else "and"
+        prev = tok
+        for c in conjuncts:
+            between = [t for t in ccs if prev.i < t.i < c.i]
+            g = self.ng(c)
+            if g:
+                groups.append(replace(g, conjunction=between[-1].lower_ if between else default))
+            prev = c
+        return groups
+
+    def adjective(self, tok) -> tuple[str, tuple[str, ...]]:
+        advs = tuple(c.lower_ for c in tok.children if c.dep_ in ("advmod", "npadvmod") and c.i not in self.skip)
+        return tok.lower_, advs
+
+    def ng(self, n) -> Optional[NominalGroup]:
+        """One nominal group headed by token ``n`` (None if ``n`` is skipped)."""
+        if n.i in self.skip:
+            return None
+        lex = self.lex
+        det: Optional[str] = None
+        predet: Optional[str] = None
+        number = ordinal = None
+        adjectives: list[tuple[str, tuple[str, ...]]] = []
+        complements: list[NominalGroup] = []
+        relatives: list[Sentence] = []
+        compounds = []
+        for c in self.kids(n):
+            dep = c.dep_
+            if dep in ("det", "predet") or (dep == "poss" and (c.tag_ in ("PRP$", "WP$") or c.lower_ in lex.possessive_determiners)):
+                w = c.lower_
+                if dep == "predet" or (det and w in ("all", "both")):
+                    predet = w
+                elif det is None:
+                    det = w
+                if w == "another":
+                    adjectives.insert(0, ("other", ()))
+            elif dep == "poss":
+                complements.extend(self.ng_list(c))
+            elif dep == "nummod" or (dep in ("amod", "compound", "quantmod") and c.like_num and ordinal_value(c.text) is None):
+                v = word_value(c.text) if word_value(c.text) is not None else _to_int(c.text)
+                if v is not None:
+                    number = v
+                    det = det or c.lower_
+            elif dep in ("amod", "compound", "advmod", "npadvmod") and self.multiword(c):
+                rel = self.reduced_relative(c)
+                if rel:
+                    relatives.append(rel)
+            elif dep == "amod" or (dep == "compound" and (c.pos_ == "ADJ" or c.lower_ in lex.compound_adjectives)
+                                   and not compounds) or (dep == "acomp"):
+                o = ordinal_value(c.text)
+                if det is None and c.lower_ in lex.determiner_quantifiers and not list(c.children):
+                    det = c.lower_              # "more information", "many bottles"
+                elif o is not None:
+                    ordinal = o
+                else:
+                    adjectives.append(self.adjective(c))
+                    adjectives.extend(self.adjective(a) for a in c.conjuncts if a.i > c.i and a.i not in self.skip)
+            elif dep == "compound":
+                compounds.append(c)
+            elif dep == "prep":
+                if c.lower_ == "of" and not self.multiword(c):
+                    for o in self.kids(c, "pobj"):
+                        complements.extend(self.ng_list(o))
+                else:
+                    rel = self.reduced_relative(c)
+                    if rel:
+                        relatives.append(rel)
+            elif dep == "relcl":
+                if self._complete_clause(c):    # "give me the cup I am thirsty": a run-on, not a relative
+                    self.after.extend(self.run_on(c))
+                else:
+                    relatives.append(self.relative(c))
+            elif dep == "acl" and c.pos_ in VERB_POS:
+                relatives.append(self.participle(c))
+        # head noun
+        proper = pronoun = False
+        low = n.lower_
+        quantifier = None
+        if n.pos_ == "PRON" or (n.pos_ == "DET" and n.tag_ != "PDT") or low in lex.indefinite_pronouns \
+                or low in lex.possessive_pronouns:
+            noun = "I" if n.text == "I" else low
+            pronoun = True
+            quantifier = lex.indefinite_pronouns.get(low)
+        elif (n.pos_ == "PROPN" and n.text[:1].isupper() and not (n.tag_ != "NNP" and self._common_at_start(n))) \
+                or (n.pos_ == "NOUN" and n.text[:1].isupper() and not compounds
+                    and (not self._sentence_initial(n)
+                         or (n.lower_ not in _noun_index(self.doc) and n.lemma_.lower() not in _noun_index(self.doc)))):
+            proper = True            # "Jido", "Xavier Brossard", "Jido-E", "Toto" (tagged NN mid-sentence)
+            start = compounds[0].i if compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in compounds) else n.i
+            if start != n.i:
+                noun = self.doc[start:n.i + 1].text
+            else:
+                noun = " ".join([c.text for c in compounds] + [n.text])
+            if noun.endswith(".") and n.i == len(self.doc) - 1 and len(noun) > 2:
+                noun = noun[:-1]     # "Give me Jido-E.": the tokenizer kept the final dot
+        elif n.pos_ == "NUM" or (n.like_num and n.pos_ != "NOUN"):
+            v = word_value(n.text) if word_value(n.text) is not None else _to_int(n.text)
+            o = ordinal_value(n.text)
+            noun = None
+            if o is not None and v is None:
+                ordinal = o
+            elif low == "one":
+                noun, pronoun = "one", True
+            else:
+                number = v
+                det = det or low
+        elif n.pos_ in VERB_POS:            # a lone word the tagger took for a verb ("Artifact")
+            noun = low
+        elif n.pos_ == "NOUN" and det is not None and not compounds and low in lex.compound_adjectives \
+                and low not in lex.direction_words and n.tag_ == "NN":
+            noun = None                         # "the red", "the yellow or the green": elliptic groups
+            adjectives.append(self.adjective(n))
+        elif n.pos_ == "ADJ" or (n.pos_ not in NOMINAL_POS and n.pos_ != "X"):
+            o = ordinal_value(n.text)
+            noun = None
+            if o is not None:
+                ordinal = o
+            elif det is not None and low in lex.direction_words:
+                noun = low                      # "on the left"
+            elif low in lex.pronoun_nouns:
+                noun, pronoun = low, True
+            else:
+                adjectives.append(self.adjective(n))
+        elif n.text[:1].isupper() and n.i == self.fragment_start and not compounds and low not in _noun_index(self.doc):
+            proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
+        else:
+            lemma = n.lemma_.lower() if n.pos_ != "PROPN" else low
+            if compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
+                noun = "".join(t.text_with_ws if t.pos_ == "PROPN" else t.text_with_ws.lower()
+                               for t in self.doc[compounds[0].i:n.i]) + lemma
+            else:
+                noun = lemma
+            pronoun = noun in lex.pronoun_nouns
+        plural = n.tag_ in ("NNS", "NNPS")
+        if quantifier is None:
+            if number is not None:
+                quantifier = "digit"
+            elif predet in ("all", "both", "every"):
+                quantifier = "all"
+            elif det in lex.determiner_quantifiers:
+                quantifier = lex.determiner_quantifiers[det]
+            elif plural and not proper and (det is None or det in ("the", "these", "those")
+                                            or det in lex.possessive_determiners):
+                quantifier = "all"      # generic "cats", or definite plural "the bottles", "my keys"
+            else:
+                quantifier = "one"
+        return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
+                            adjectives=tuple(adjectives), quantifier=quantifier, number=number,
+                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives))
+
+    def _sentence_initial(self, n) -> bool:
+        """Is ``n`` the first word of the sentence (or of a clause after a comma)?"""
+        prev = [t for t in self.tokens[:n.i] if not t.is_space]
+        return not prev or prev[-1].is_punct or all(t.i in self.skip for t in prev)
+
+    def _common_at_start(self, n) -> bool:
+        """A capitalised first word of a fragment that is an English noun ("Mug", "Bottle.")."""
+        if self.fragment_start is None or n.i != self.fragment_start:
+            return False
+        index = _noun_index(self.doc)
+        return n.lower_ in index
+
+    def adjective_groups(self, tok) -> list[NominalGroup]:
+        """Noun-less groups for a predicative adjective and its coordinated ones ("blue or yellow")."""
+        groups = [NominalGroup(adjectives=(self.adjective(tok),))]
+        ccs = [c for c in tok.children if c.dep_ == "cc"]
+        for a in tok.conjuncts:
+            if a.i > tok.i and a.i not in self.skip:
+                conj = next((c.lower_ for c in ccs if c.i < a.i), None) or next(
+                    (c.lower_ for c in a.children if c.dep_ == "cc"), "and")
+                groups.append(NominalGroup(adjectives=(self.adjective(a),), conjunction=conj))
+        return groups
+
+    def reduced_relative(self, prep) -> Optional[Sentence]:
+        """ "the bottle on the table" -> relative "(which is) on the table"."""
+        pp = self.prep_phrase(prep)
+        if not pp:
+            return None
+        text, objs = pp
+        groups = tuple(g for o in objs for g in self.ng_list(o))
+        vg = VerbalGroup(verb="be", indirect=(IndirectComplement(text, groups),))
+        return Sentence(text=_span_text(prep), type="statement", verbs=(vg,))
+
+    def _complete_clause(self, v) -> bool:
+        """A "relative" without relative pronoun whose clause lacks no group: "be" with subject and attribute."""
+        if any(t.tag_ in ("WDT", "WP", "WP$", "WRB") or t.lower_ == "that" for t in v.subtree if t.i < v.i):
+            return False
+        kids = {c.dep_ for c in v.children}
+        return v.lemma_ == "be" and "nsubj" in kids and bool(kids & {"acomp", "attr"})
+
+    def relative(self, v) -> Sentence:
+        """A relative clause; its relative pronoun is the ``conjunction``."""
+        rel = next((t for t in v.subtree if t.i < v.i and (t.tag_ in ("WDT", "WP", "WP$", "WRB")
+                    or (t.lower_ == "that" and t.dep_ in SUBJECT_DEPS | {"dobj", "pobj", "attr"}))), None)
+        if rel is not None:
+            self.skip.add(rel.i)
+        s = self.clause(v, sub=True)[0]
+        return replace(s, conjunction=rel.lower_ if rel is not None else None)
+
+    def participle(self, v) -> Sentence:
+        """ "the bottle lying on the table", "the book given to me"."""
+        s = self.clause(v, sub=True)[0]
+        if s.verbs and v.tag_ == "VBN":
+            s = replace(s, verbs=(replace(s.verbs[0], passive=True, tense="present simple"),) + s.verbs[1:])
+        elif s.verbs and v.tag_ == "VBG":
+            s = replace(s, verbs=(replace(s.verbs[0], tense="present progressive"),) + s.verbs[1:])
+        return s
+
+    # -------------------------------------------------------------- verbal groups
+    def fix_attachments(self, v) -> None:
+        """Move spatial complements between a verb and its object where spaCy chose badly."""
+        lex = self.lex
+        lemma = v.lemma_.lower()
+        objs = [c for c in v.children if c.dep_ in ("dobj", "attr") and c.i not in self.skip]
+        verb_preps = [c for c in v.children if c.i not in self.skip and c.dep_ in ("prep", "advmod") and self.is_spatial(c)]
+        existential = any(c.dep_ == "expl" for c in v.children)
+        if not objs:
+            return
+        obj = objs[-1]
+        obj_preps = [c for c in obj.children if c.i not in self.skip and c.dep_ in ("prep", "advmod", "amod") and self.is_spatial(c)]
+        if (lemma in lex.location_verbs or existential) and not verb_preps and obj_preps:
+            p = obj_preps[0]
+            self.detached.add(p.i)
+            self.moved.setdefault(v.i, []).append(p)
+        elif lemma not in lex.location_verbs and not existential and verb_preps:
+            p = verb_preps[0]
+            if p.i == obj.right_edge.i + 1:
+                self.detached.add(p.i)
+                self.moved.setdefault(obj.i, []).append(p)
+
+    def tense_of(self, v, auxes: list) -> str:
+        lex = self.lex
+        words = [a.lower_ for a in auxes]
+        lemmas = [a.lemma_.lower() for a in auxes]
+        tag = v.tag_
+        if any(w in lex.future_auxiliaries or w == "'ll" for w in words):
+            return "future progressive" if tag == "VBG" else "future simple"
+        if "would" in words:
+            return "conditional"
+        passive_be = [a for a in auxes if a.dep_ == "auxpass"]
+        have = [a for a in auxes if a.lemma_.lower() == "have" and a.dep_ == "aux"]
+        be = [a for a in auxes if a.lemma_.lower() == "be" and a.dep_ == "aux"]
+        if have and (tag == "VBN" or passive_be or be):
+            return "past perfect" if have[0].tag_ == "VBD" else "present perfect"
+        if be and tag == "VBG":
+            return "past progressive" if be[0].tag_ == "VBD" else "present progressive"
+        if passive_be:
+            return "past simple" if passive_be[0].tag_ == "VBD" else "present simple"
+        if "do" in lemmas:
+            do = auxes[lemmas.index("do")]
+            return "past simple" if do.tag_ == "VBD" else "present simple"
+        if any(w in lex.modals for w in words):
+            return "present simple"
+        if tag == "VBD" or (tag == "VBN" and not auxes):
+            return "past simple"
+        if tag == "TO" or any(a.tag_ == "TO" for a in auxes):
+            return "infinitive"
+        return "present simple"
+
+    def vg(self, v, imperative: bool = False, infinitive: bool = False) -> tuple[VerbalGroup, list[Sentence]]:
+        """The verbal group of verb ``v`` (coordinated verbs are handled by ``clause``)."""
+        lex = self.lex
+        self.fix_attachments(v)
+        children = self.kids(v)
+        auxes = [c for c in children if c.dep_ in ("aux", "auxpass") and c.i < v.i]
+        lemma = v.lemma_.lower() if v.lemma_ else v.lower_
+        if v.lower_ in ("'s", "'re", "'m"):
+            lemma = "be"
+        negative = any(c.dep_ == "neg" for c in children) or any(
+            c.dep_ == "neg" for a in auxes for c in a.children)
+        # "I am going to take it" -> take, future
+        going = [c for c in children if c.dep_ == "xcomp" and c.pos_ in VERB_POS and c.tag_ == "VB"]
+        if lemma == "go" and v.tag_ == "VBG" and going and any(a.lemma_ == "be" for a in auxes) \
+                and not self.kids(v, "dobj", "prep"):
+            inner, extra = self.vg(going[0])
+            return replace(inner, tense="future simple", negative=inner.negative or negative), extra
+        modal = next((a.lower_ for a in auxes if a.lower_ in lex.modals and a.lower_ != "would"), None)
+        if modal is None and any(a.lower_ == "would" for a in auxes):
+            modal = "would"
+        passive = any(c.dep_ == "auxpass" for c in children) or any(c.dep_ == "nsubjpass" for c in v.children)
+        if imperative:
+            tense = "imperative"
+        elif infinitive:
+            tense = "infinitive"
+        else:
+            tense = self.tense_of(v, auxes)
+        particles, particle_objects = self.phrasal(v, lemma, children)
+        children = [c for c in children if c.i not in self.skip] + particle_objects
+        vg, extra = self.complements(v, lemma, children, particle_objects)
+        return replace(vg, tense=tense, negative=negative, modal=modal, passive=passive,
+                       adverbs=tuple(particles) + vg.adverbs), extra
+
+    def phrasal(self, v, lemma: str, children: list) -> tuple[list[str], list]:
+        """Particles of a phrasal verb ("pick *up*", kept as adverbs so that the verb stays its lemma)
+        and the objects of a particle that spaCy read as a preposition ("switch on the light")."""
+        prt = [c for c in children if c.dep_ == "prt"]
+        particle_objects = []
+        for c in children:
+            if c.dep_ == "prep" and c.i == v.i + 1 and f"{lemma} {c.lower_}" in self.lex.phrasal_verbs:
+                prt.append(c)
+                particle_objects = [o for o in c.children if o.dep_ == "pobj"]
+        self.skip.update(p.i for p in prt)
+        return [p.lower_ for p in sorted(prt, key=lambda t: t.i)], particle_objects
+
+    def complements(self, v, lemma: str, children: list, particle_objects: list) -> tuple[VerbalGroup, list[Sentence]]:
+        """Objects, indirect complements, secondary verbs, adverbs and subordinates of verb ``v``."""
+        lex = self.lex
+        linking = lemma in lex.linking_verbs
+        direct: list[NominalGroup] = []
+        indirect: list[IndirectComplement] = []
+        secondary: list[VerbalGroup] = []
+        adverbs: list[str] = []
+        subordinates: list[Sentence] = []
+        extra: list[Sentence] = []
+        dobjs = [c for c in children if c.dep_ == "dobj"]
+        # "pass me the salt", "tell me where...": an object pronoun first is a bare dative
+        has_content = len(dobjs) > 1 or any(c.dep_ in ("ccomp", "xcomp") for c in children)
+        if dobjs and dobjs[0].lower_ in lex.dative_pronouns and lemma in lex.dative_verbs and (
+                has_content or dobjs[0].lower_ in ("me", "us")) and not any(c.dep_ == "dative" for c in children):
+            indirect.append(IndirectComplement(None, tuple(self.ng_list(dobjs[0]))))
+            dobjs = dobjs[1:]
+        for c in children:
+            dep = c.dep_
+            if c in dobjs or c in particle_objects:
+                direct.extend(self.ng_list(c))
+            elif c.lower_ in lex.possessive_pronouns and dep in ("acomp", "attr", "oprd"):
+                direct.extend(self.ng_list(c))
+            elif dep == "dative":
+                if c.pos_ == "ADP":
+                    pp = self.prep_phrase(c)
+                    if pp:
+                        indirect.append(IndirectComplement(pp[0], tuple(g for o in pp[1] for g in self.ng_list(o))))
+                else:
+                    indirect.append(IndirectComplement(None, tuple(self.ng_list(c))))
+            elif dep in ("prep", "agent") or (dep in ("advmod", "npadvmod", "amod", "conj", "acomp", "attr") and self.multiword(c)):
+                pps = [c] + [x for x in c.conjuncts if x.i > c.i and (x.pos_ == "ADP" or self.multiword(x))]
+                for x in pps[1:]:
+                    self.skip.add(x.i)
+                for pc in pps:
+                    pp = self.prep_phrase(pc)
+                    if not pp:
+                        continue
+                    prep, objs = pp
+                    groups = tuple(g for o in objs for g in self.ng_list(o))
+                    pcomp = [x for x in pc.children if x.dep_ == "pcomp" and x.pos_ in VERB_POS]
+                    if pcomp and not groups:
+                        sub = self.clause(pcomp[0], sub=True)[0]
+                        subordinates.append(replace(sub, conjunction=prep))
+                    else:
+                        indirect.append(IndirectComplement(prep, groups))
+            elif dep in ("attr", "oprd") or (dep == "acomp" and c.pos_ != "ADJ"):
+                if c.pos_ == "ADJ":
+                    direct.extend(self.adjective_groups(c))
+                else:
+                    direct.extend(self.ng_list(c))
+            elif dep in ("acomp", "xcomp", "advmod", "npadvmod") and c.pos_ == "ADJ" and not self.multiword(c):
+                if c.lower_ in lex.direction_words and (not linking or lemma == "turn"):
+                    adverbs.append(c.lower_)
+                else:
+                    direct.extend(self.adjective_groups(c))
+            elif dep in ("xcomp", "ccomp") and c.pos_ in VERB_POS and c.tag_ == "VB" and self._is_secondary(c, lemma):
+                subj = [s for s in c.children if s.dep_ in SUBJECT_DEPS and s.i not in self.skip]
+                for s in subj:
+                    direct.extend(self.ng_list(s))
+                    self.skip.add(s.i)
+                sec, sec_extra = self.vg(c, infinitive=True)
+                secondary.append(sec)
+                secondary.extend(self._conj_vgs(c, infinitive=True))
+                extra.extend(sec_extra)
+            elif dep in ("ccomp", "advcl", "csubj") and c.pos_ in VERB_POS:
+                if self._separate(v, c):
+                    (self.before if c.i < v.i else extra).extend(self.run_on(c))
+                else:
+                    subordinates.append(self.subordinate(c))
+            elif dep in ("parataxis", "dep") and c.pos_ in VERB_POS:
+                extra.extend(self.run_on(c))
+            elif dep in ("advmod", "npadvmod", "prt") and c.lower_ not in ("please", "not", "n't"):
+                if c.tag_ in ("WRB",) and c.i in self.skip:
+                    continue
+                clauses = [x for x in c.children if x.dep_ in ("advcl", "ccomp") and x.pos_ in VERB_POS]
+                if clauses:     # "as soon as you see Tom": the adverb is part of the conjunction
+                    sub = self.subordinate(clauses[0])
+                    head = " ".join(self.words[c.left_edge.i:c.i + 1])
+                    subordinates.append(replace(sub, conjunction=f"{head} {sub.conjunction or ''}".strip()))
+                    continue
+                adverbs.append(c.lower_)
+            elif dep == "advcl" and c.pos_ == "ADJ":
+                direct.extend(self.adjective_groups(c))
+            elif dep in ("punct", "dep") and c.pos_ in ("NOUN", "PROPN") and c.i > v.i and not direct:
+                direct.extend(self.ng_list(c))     # "I like tea/punct but...": a mislabelled object
+        vg = VerbalGroup(verb=lemma, direct_objects=tuple(direct), indirect=tuple(indirect),
+                         secondary=tuple(secondary), adverbs=tuple(adverbs), subordinates=tuple(subordinates))
+        return vg, extra
+
+    def _is_secondary(self, c, main_lemma: str) -> bool:
+        """Base-form complement verb without "that"/"if": "want you to give", "let the man go"."""
+        if any(m.dep_ == "mark" for m in c.children):
+            return False
+        if any(t.tag_ in ("WDT", "WP", "WRB") and t.i < c.i and t.i not in self.skip for t in c.children):
+            return False
+        has_to = any(a.tag_ == "TO" for a in c.children)
+        has_subj = any(s.dep_ in SUBJECT_DEPS for s in c.children)
+        return has_to or not has_subj or main_lemma in self.lex.bare_infinitive_verbs or c.dep_ == "xcomp"
+
+    def _separate(self, v, c) -> bool:
+        """A run-on clause beside a comma is its own sentence ("give me the banana, I like it")."""
+        if c.dep_ not in ("ccomp", "advcl") or any(m.dep_ == "mark" for m in c.children):
+            return False
+        if any(t.lower_ in self.lex.wh_words for t in c.children if t.i < c.i):
+            return False
+        if c.i < v.i:   # "give me the banana, I like it": spaCy made "give" a complement of "like"
+            right = c.right_edge.i
+            return right + 1 < len(self.tokens) and self.words[right + 1] in (",", ";")
+        if c.dep_ == "advcl":
+            return False
+        if v.lemma_ == "be" and c.i > v.i:    # "the bottle is on the table it is red"
+            return True
+        left = c.left_edge.i
+        return left > 0 and self.words[left - 1] in (",", ";") and any(s.dep_ in SUBJECT_DEPS for s in c.children)
+
+    def _conj_vgs(self, v, imperative: bool = False, infinitive: bool = False) -> list[VerbalGroup]:
+        out = []
+        for c, conj in self._verb_conjuncts(v):
+            if not any(s.dep_ in SUBJECT_DEPS for s in c.children):
+                g, _ = self.vg(c, imperative=imperative, infinitive=infinitive)
+                out.append(replace(g, conjunction=conj))
+        return out
+
+    def _verb_conjuncts(self, v) -> list[tuple[object, str]]:
+        """Coordinated verbs of ``v`` with their conjunction word."""
+        out = []
+        prev = v
+        objects = [o for o in v.children if o.dep_ in ("dobj", "attr", "pobj")]
+        candidates = list(v.conjuncts) + [c for o in objects for c in o.conjuncts if c.pos_ in VERB_POS]
+        for c in sorted(set(candidates), key=lambda t: t.i):
+            if c.i <= v.i or c.i in self.skip or c.pos_ not in VERB_POS:
+                continue
+            cc = [t for t in self.tokens[prev.i:c.i] if t.dep_ == "cc"]
+            out.append((c, cc[-1].lower_ if cc else "and"))
+            prev = c
+        return out
+
+    def run_on(self, c) -> list[Sentence]:
+        """A clause glued to another without punctuation or with a comma: its own sentence(s)."""
+        sentences = self.clause(c)
+        first = sentences[0]
+        starts = c.left_edge.i == c.i or all(t.i in self.skip or t.dep_ in ("advmod", "cc") for t in self.tokens[c.left_edge.i:c.i])
+        if not first.subject and first.verbs and (c.tag_ == "VB" or (starts and c.lower_ in self.lex.imperative_verbs)):
+            first = replace(first, type="imperative",
+                            verbs=tuple(replace(v, tense="imperative") for v in first.verbs))
+        return [first] + sentences[1:]
+
+    def subordinate(self, c) -> Sentence:
+        """A subordinate clause with its conjunction: that, if, when, where, because..."""
+        marks = [m for m in c.children if m.dep_ == "mark" and m.i < c.i]
+        conj = " ".join(m.lower_ for m in marks) or None
+        if conj is None:
+            wh = next((t for t in c.subtree if t.i < c.i and t.lower_ in self.lex.wh_words
+                       and t.i not in self.skip), None)
+            if wh is not None:
+                conj = wh.lower_
+                if not (wh.dep_ in ("det", "poss") and wh.head.pos_ in NOMINAL_POS):
+                    self.skip.add(wh.i)
+        for m in marks:
+            self.skip.add(m.i)
+        s = self.clause(c, sub=True)[0]
+        return replace(s, conjunction=conj)
+
+    # -------------------------------------------------------------------- clauses
+    def subjects(self, v) -> tuple[list[NominalGroup], bool]:
+        """Subject groups of ``v`` and whether it is an existential "there is"."""
+        subj: list[NominalGroup] = []
+        existential = False
+        for c in self.kids(v):
+            if c.dep_ in ("nsubj", "nsubjpass") and c.lower_ != "there":
+                subj.extend(self.ng_list(c))
+            elif c.dep_ == "expl" or (c.dep_ == "nsubj" and c.lower_ == "there"):
+                existential = True
+        if subj:       # "Tom, Jerry and Jido are here": spaCy leaves "Tom" aside
+            first = min(c.i for c in v.children if c.dep_ in ("nsubj", "nsubjpass"))
+            heads = [c for c in v.children if c.dep_ == "npadvmod" and c.i < first and c.pos_ in ("PROPN", "NOUN")
+                     and c.i + 1 < len(self.tokens) and self.words[c.i + 1] == "," and c.i not in self.skip]
+            if heads:
+                subj[0] = replace(subj[0], conjunction=subj[-1].conjunction or "and")
+            subj = [g for c in heads for g in self.ng_list(c)] + subj
+            for c in heads:
+                self.skip.add(c.i)
+        if not subj:   # "Why is the box open?": spaCy hangs the subject on the adjective
+            for c in self.kids(v, "acomp", "attr"):
+                for s in c.children:
+                    if s.dep_ == "nsubj" and s.i not in self.skip:
+                        subj.extend(self.ng_list(s))
+                        self.skip.add(s.i)
+        return subj, existential
+
+    def fix_predicate_of_be(self, v) -> None:
+        """ "Is the cup on the table?": spaCy hangs the predicate on the subject; it belongs to "be"."""
+        if v.lemma_ != "be" or any(c.dep_ in ("attr", "acomp", "prep", "advmod", "oprd", "dobj")
+                                   and c.i not in self.skip for c in v.children):
+            return
+        subj = [c for c in v.children if c.dep_ == "nsubj" and c.i not in self.skip]
+        # "What is the name of the cluster on the table?": the question word is the predicate
+        gap = any(c.i in self.skip and c.lower_ in self.lex.wh_words for c in v.children)
+        if subj:
+            preps = [p for p in subj[-1].children if p.dep_ in ("prep", "advmod", "amod") and p.i not in self.skip
+                     and p.i not in self.detached and self.is_spatial(p) and p.i > subj[-1].i
+                     and not (gap and self.prep_objects(p))]
+            if preps:
+                self.detached.add(preps[0].i)
+                self.moved.setdefault(v.i, []).append(preps[0])
+
+    def clause(self, v, sub: bool = False, imperative: bool = False) -> list[Sentence]:
+        """The sentence headed by verb ``v``; more sentences for coordinated clauses with their own subject."""
+        self.fix_predicate_of_be(v)
+        subj, existential = self.subjects(v)
+        if existential:   # "there is a bottle on the table": the bottle is the subject
+            attrs = [c for c in self.kids(v) if c.dep_ in ("attr", "dobj", "nsubj") and c.lower_ != "there"]
+            self.fix_attachments_existential(v, attrs)
+            subj = [g for a in attrs for g in self.ng_list(a)]
+            self.skip.update(a.i for a in attrs)
+        first, extra = self.vg(v, imperative=imperative)
+        verbs = [first]
+        sentences: list[Sentence] = []
+        subj_text = {_words(c.subtree) for c in v.children if c.dep_ in SUBJECT_DEPS}
+        for c, conj in self._verb_conjuncts(v):
+            own = [s for s in c.children if s.dep_ in SUBJECT_DEPS]
+            if own and {_words(s.subtree) for s in own} != subj_text:
+                for s in self.clause(c):
+                    sentences.append(replace(s, conjunction=s.conjunction or conj))
+            else:
+                for s in own:
+                    self.skip.add(s.i)
+                g, more = self.vg(c, imperative=imperative)
+                verbs.append(replace(g, conjunction=conj))
+                extra.extend(more)
+        text = _span_text(v)
+        s = Sentence(text=text, type="statement", subject=tuple(subj), verbs=tuple(verbs))
+        return [s] + sentences + extra
+
+    def fix_attachments_existential(self, v, attrs) -> None:
+        for a in attrs:
+            for p in a.children:
+                if p.dep_ in ("prep", "advmod") and p.i not in self.skip and self.is_spatial(p):
+                    self.detached.add(p.i)
+                    self.moved.setdefault(v.i, []).append(p)
+
+
+def _span_text(tok) -> str:
+    toks = [t for t in tok.subtree]
+    return tok.doc[toks[0].i: toks[-1].i + 1].text if toks else tok.text
+
+
+def _to_int(text: str) -> Optional[int]:
+    t = text.replace(",", "")
+    return int(t) if t.isdigit() else None
+
+
+_WORD_INDEX: dict[str, frozenset[str]] = {}
+
+
+def _word_index(doc, pos: str) -> frozenset[str]:
+    """English words of a part of speech ("noun", "adj") known to the model's lemmatizer (WordNet lists)."""
+    if pos not in _WORD_INDEX:
+        words: frozenset[str] = frozenset()
+        try:
+            from dialogs.nlp import load_nlp
+            lem = load_nlp().get_pipe("lemmatizer")
+            words = frozenset(lem.lookups.get_table("lemma_index").get(pos, []))
+        except Exception:  # pragma: no cover - a model without tables
+            pass
+        _WORD_INDEX[pos] = words
+    return _WORD_INDEX[pos]
+
+
+def _noun_index(doc) -> frozenset[str]:
+    return _word_index(doc, "noun")

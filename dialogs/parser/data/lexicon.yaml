@@ -1,0 +1,213 @@
+# Linguistic knowledge used by the rules of dialogs/parser/build.py.
+
+# Whole-utterance social turns (lower case, no punctuation). Matched after
+# removing a trailing addressee ("thanks Jido", "hello robot").
+social:
+  greeting: [hello, hi, hey, hey there, hi there, hello there, good morning, good afternoon, good evening,
+             howdy, greetings, yo, hiya, how are you, how are you doing, how do you do, nice to meet you,
+             servus, whats up, what is up, good day]
+  farewell: [bye, goodbye, good bye, bye bye, see you, see you later, see you soon, good night, farewell,
+             cheers, later, ciao, take care, have a nice day]
+  gratitude: [thanks, thank you, thank you very much, thanks a lot, many thanks, thank you so much,
+              thanks so much, ty, cheers mate, great thanks, ok thanks, ok thank you, thank you robot]
+  agreement: [yes, yeah, yep, yup, yea, ya, ok, okay, k, kk, sure, of course, right, alright, all right,
+              fine, correct, exactly, indeed, absolutely, certainly, definitely, agreed, i agree, yes please,
+              sure thing, good, great, perfect, that is right, that is correct, it is, i do, yes it is,
+              yes i do, sounds good, why not, ok then]
+  disagreement: [no, nope, nah, no way, not really, not at all, never, wrong, incorrect, no thanks,
+                 no thank you, i do not agree, i disagree, that is wrong, not that one, no it is not,
+                 it is not, certainly not, of course not, no no]
+  apology: [sorry, i am sorry, so sorry, my bad, oops, excuse me, pardon, pardon me, i apologize,
+            i apologise, sorry about that, my apologies, oops sorry, sorry sorry]
+  exclamation: [wow, oh, ah, oh no, great job, well done, cool, awesome, nice, damn, ouch, hooray, yay,
+                oh my god, hmm, hm, huh, uh, um, er, eh, bravo]
+
+# Sentence-start words: emitted as a separate `start` sentence.
+starts: [so, well, anyway, actually, now then, alright then, hmm, um, uh, er]
+# Sentence-initial coordinators: kept as the sentence's `conjunction`.
+initial_conjunctions: [and, but, or, then]
+
+# Words that may address someone at the head of a sentence ("Jido, ...", "you, ...").
+addressees: [you, robot, robots, guys, everybody, everyone, all, buddy, friend, dude, sir, madam, man]
+
+# W-question aims. Two-word phrases are matched first ("how many"), then
+# "what/which" + noun ("what colour"), then the wh-word alone.
+aims:
+  phrases:
+    how many: quantity
+    how much: quantity
+    how long: duration
+    how far: distance
+    how often: frequency
+    how old: age
+    how big: size
+    how large: size
+    how small: size
+    how tall: size
+    how heavy: weight
+    how come: reason
+    what about: opinion
+    which one: choice
+    which ones: choice
+  # what/which + noun -> aim (the noun is the asked attribute and is dropped)
+  attributes:
+    colour: color
+    color: color
+    size: size
+    shape: shape
+    kind: kind
+    type: kind
+    sort: kind
+    sorts: kind
+    kinds: kind
+    types: kind
+    time: time
+    place: place
+    age: age
+    weight: weight
+    name: name
+  words:
+    what: thing
+    which: choice
+    who: person
+    whom: person
+    whose: owner
+    where: place
+    when: time
+    why: reason
+    how: manner
+    whence: place
+    whither: place
+
+wh_words: [what, which, who, whom, whose, where, when, why, how, whatever, whichever]
+
+modals: [can, could, must, should, may, might, shall, would, ought]
+future_auxiliaries: [will]
+
+# Multi-word prepositions, longest first.
+multiword_prepositions:
+  - [on, the, left, of]
+  - [on, the, right, of]
+  - [to, the, left, of]
+  - [to, the, right, of]
+  - [at, the, left, of]
+  - [at, the, right, of]
+  - [on, the, other, side, of]
+  - [in, the, middle, of]
+  - [at, the, back, of]
+  - [in, the, back, of]
+  - [at, the, bottom, of]
+  - [at, the, top, of]
+  - [at, the, front, of]
+  - [in, front, of]
+  - [on, top, of]
+  - [in, back, of]
+  - [on, the, side, of]
+  - [next, to]
+  - [close, to]
+  - [near, to]
+  - [far, from]
+  - [away, from]
+  - [out, of]
+  - [inside, of]
+  - [because, of]
+  - [instead, of]
+  - [in, between]
+  - [on, to]
+
+# Spatial prepositions: after the direct object of a verb that does not take a
+# location, they describe the object ("give me the bottle on the table").
+spatial_prepositions: [on, in, under, behind, near, inside, beside, above, below, next to, in front of,
+                       on top of, on the left of, on the right of, to the left of, to the right of,
+                       close to, far from, at the back of, in the middle of, between, at, by, underneath,
+                       over, beneath, among, outside, against]
+
+# Verbs that take a location or goal: a spatial complement after their object
+# belongs to the verb ("put the bottle on the table").
+location_verbs: [put, place, move, set, lay, drop, throw, hide, push, pull, carry, bring, take, leave,
+                 store, stack, pour, go, come, look, point, turn, stand, sit, keep, slide, roll, toss,
+                 hang, insert, be, remain, stay, live, see, find, wait, meet, walk, run, drive, fly]
+
+# Imperative verbs: at the head of a sentence without subject they are verbs,
+# whatever the tagger says ("Point at the box", "Clean the table").
+imperative_verbs: [give, put, take, get, bring, show, look, move, place, hide, pick, drop, grab, go, come,
+                   stop, wait, tell, say, remember, learn, forget, open, close, turn, push, pull, follow,
+                   point, find, help, let, make, clean, throw, hand, pass, fetch, carry, lift, check,
+                   watch, listen, see, sit, stand, hold, release, raise, lower, fill, empty, pour, start,
+                   come, leave, wash, set, lay, stack, switch, answer, ask, repeat, explain, describe,
+                   count, read, write, draw, play, dance, sing, speak, talk, walk, run, jump, keep,
+                   search, try, stay, call, clear, tidy, arrange, sort, store, slide, rotate, wave,
+                   greet, touch, catch, kick, load, unload, shut, do, think, imagine, guess, consider,
+                   return, deliver, serve, prepare, cook, cut, mix, bring, point]
+
+# Verbs after which a base-form verb with its own "subject" is a secondary verb
+# ("let the man go", "make him laugh", "help me carry it").
+bare_infinitive_verbs: [let, make, help, have, see, watch, hear, bid]
+
+# Linking verbs: an adjective after them is an attribute, not an adverb.
+linking_verbs: [be, seem, look, become, get, stay, remain, feel, appear, sound, smell, taste, turn, keep, grow]
+
+# Adverb-like words that follow verbs of motion ("turn left", "go back").
+direction_words: [left, right, up, down, back, forward, forwards, backward, backwards, around, away, home, here, there, inside, outside, upstairs, downstairs, straight]
+
+# Indefinite pronouns and their quantifier.
+indefinite_pronouns:
+  everything: all
+  everybody: all
+  everyone: all
+  all: all
+  something: some
+  somebody: some
+  someone: some
+  anything: some
+  anybody: some
+  anyone: some
+  nothing: none
+  nobody: none
+  none: none
+  "no one": none
+
+# Determiners and their quantifier (anything else definite: "one").
+determiner_quantifiers:
+  a: some
+  an: some
+  some: some
+  any: some
+  several: some
+  few: some
+  many: some
+  more: some
+  much: some
+  most: all
+  all: all
+  every: all
+  each: all
+  both: all
+  no: none
+  another: some
+
+possessive_determiners: [my, your, his, her, its, our, their, whose]
+# Pronoun-like nouns.
+pronoun_nouns: [one, ones, this, that, these, those]
+
+possessive_pronouns: [mine, yours, his, hers, ours, theirs]
+
+# Verb + particle pairs: "switch on the light" (spaCy may read "on" as a preposition).
+phrasal_verbs: [switch on, switch off, turn on, turn off, pick up, put down, take off, put away,
+                throw away, clean up, give back, bring back, look up]
+
+# Possessive determiner -> its owner pronoun ("what is its colour?" asks the colour of "it").
+possessive_owners: {my: I, your: you, his: he, her: she, its: it, our: we, their: they}
+
+# Words that are adjectives when the tagger makes them noun compounds ("the red/NN cups").
+compound_adjectives: [red, green, blue, yellow, black, white, orange, purple, pink, brown, grey, gray,
+                      violet, golden, silver, dark, light, big, small, large, little, tall, short, long,
+                      empty, full, old, new, clean, dirty, left, right, other, cold, hot, heavy]
+
+# Verbs whose first object pronoun is a bare dative ("pass me the salt", "tell me where...").
+dative_verbs: [give, show, tell, hand, pass, bring, send, teach, offer, lend, sell, buy, fetch, get, pour,
+               read, ask, throw, grab, find, make]
+dative_pronouns: [me, us, him, her, them, you]
+
+# One-word question tags: "..., right?"
+tag_words: [right, ok, okay, yes, no, correct, "true", eh, huh]

@@ -1,0 +1,196 @@
+"""Text clean-up before spaCy: sentence splitting, contractions, chat typos, numbers in words.
+
+The output is plain English that the statistical parser handles well. It is
+bounded: at most ``MAX_CHARS`` characters, ``MAX_SENTENCES`` sentences and
+``MAX_WORDS`` words per sentence are kept, and ``truncated`` says when input
+was dropped.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+from functools import lru_cache
+
+from dialogs.parser.lexicon import load_yaml
+from dialogs.parser.numbers import convert_number_words, ordinal_value, word_value
+
+MAX_CHARS = 5000
+MAX_SENTENCES = 20
+MAX_WORDS = 60
+
+
+@dataclass(frozen=True)
+class Preprocessed:
+    """The cleaned text, split in sentences."""
+
+    text: str
+    sentences: tuple[str, ...]
+    truncated: bool = False
+
+
+@dataclass(frozen=True)
+class _Tables:
+    contractions: dict[str, str]
+    suffixes: tuple[tuple[str, str], ...]
+    s_is_after: frozenset[str]
+    s_has_after_next: frozenset[str]
+    d_had_before: frozenset[str]
+    typos: dict[str, str]
+    abbreviations: frozenset[str]
+
+
+@lru_cache(maxsize=1)
+def _tables() -> _Tables:
+    d = load_yaml("preprocess.yaml")
+    return _Tables(
+        contractions={k.lower(): v for k, v in d["contractions"].items()},
+        suffixes=tuple(sorted(d["suffixes"].items(), key=lambda kv: -len(kv[0]))),
+        s_is_after=frozenset(d["s_is_after"]),
+        s_has_after_next=frozenset(d["s_has_after_next"]),
+        d_had_before=frozenset(d["d_had_before"]),
+        typos={str(k).lower(): v for k, v in d["typos"].items()},
+        abbreviations=frozenset(d["abbreviations"]),
+    )
+
+
+_QUOTES = {"\u2019": "'", "\u2018": "'", "`": "'", "\u00b4": "'", "\u201c": " ", "\u201d": " ", '"': " "}
+_DROP = re.compile(r"[*#~^|<>\[\]{}()\\]+")
+_WORD = re.compile(r"[\w']+(?:-[\w']+)*|[^\w\s]", re.UNICODE)
+_SENT_END = re.compile(r"([.!?;]+)(?=\s|$)")
+
+
+def _clean_chars(text: str) -> str:
+    """Normalise Unicode, drop control characters, emoji and markup symbols."""
+    text = unicodedata.normalize("NFKC", text)
+    out = []
+    for ch in text:
+        if ch in _QUOTES:
+            out.append(_QUOTES[ch])
+            continue
+        cat = unicodedata.category(ch)
+        if ch in "\n\t":
+            out.append("\n" if ch == "\n" else " ")
+        elif cat[0] == "C" or cat in ("So", "Sk", "Sm"):
+            out.append(" ")
+        else:
+            out.append(ch)
+    return _DROP.sub(" ", "".join(out))
+
+
+def split_sentences(text: str) -> list[str]:
+    """Split on line breaks and on . ! ? ; followed by a space (not after an abbreviation)."""
+    abbrevs = _tables().abbreviations
+    sentences: list[str] = []
+    for line in text.split("\n"):
+        start = 0
+        for m in _SENT_END.finditer(line):
+            before = line[start:m.start()].split()
+            if m.group(1) == "." and before and before[-1].lower().rstrip(".") in abbrevs:
+                continue
+            sentences.append(line[start:m.end()])
+            start = m.end()
+        sentences.append(line[start:])
+    return [s.strip() for s in sentences if s.strip()]
+
+
+def _case(word: str, template: str) -> str:
+    """Give ``word`` the capital first letter of ``template``."""
+    if template[:1].isupper() and word[:1].islower():
+        return word[:1].upper() + word[1:]
+    return word
+
+
+def _expand_word(word: str, next_word: str) -> str:
+    """Expand one word: contractions, typos; returns possibly several words."""
+    t = _tables()
+    low = word.lower()
+    if low in t.contractions:
+        return _case(t.contractions[low], word)
+    if low in t.typos:
+        return _case(t.typos[low], word) if t.typos[low] != "I" else "I"
+    if "'" not in word:
+        return word
+    if low.endswith("'s") and len(low) > 2:
+        stem = word[:-2]
+        if stem.lower() in t.s_is_after:
+            verb = "has" if next_word.lower() in t.s_has_after_next else "is"
+            return f"{stem} {verb}"
+        return word
+    if low.endswith("'d") and len(low) > 2:
+        verb = "had" if next_word.lower() in t.d_had_before else "would"
+        return f"{_expand_word(word[:-2], '')} {verb}"
+    for suffix, expansion in t.suffixes:
+        if low.endswith(suffix) and len(low) > len(suffix):
+            stem = word[: -len(suffix)]
+            return f"{_expand_word(stem, '')}{expansion}"
+    return word
+
+
+def _normalise_case(words: list[str]) -> list[str]:
+    """Lower-case shouted words ("WHITE CLUSTER", "GIVE ME"), keep "I" and words with digits."""
+    return [w.lower() if len(w) > 1 and w.isalpha() and w.isupper() else w for w in words]
+
+
+def _clean_sentence(sentence: str) -> str:
+    """Words of one sentence, normalised, joined with spaces (punctuation tidied)."""
+    words = _WORD.findall(sentence)
+    words = _normalise_case(words)
+    expanded: list[str] = []
+    for i, w in enumerate(words):
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        expanded.extend(_expand_word(w, nxt).split())
+    # hyphenated numbers: "twenty-two" -> "twenty two"; other hyphenated words stay ("coffee-cup")
+    merged: list[str] = []
+    for w in expanded:
+        parts = w.split("-")
+        if len(parts) > 1 and all(word_value(p) is not None or ordinal_value(p) is not None for p in parts):
+            merged.extend(parts)
+        else:
+            merged.append(w)
+    words = convert_number_words(merged)
+    # stray and repeated punctuation
+    out: list[str] = []
+    for w in words:
+        if not w[0].isalnum() and w[0] not in "'_":
+            if w in "-'":
+                continue
+            if not out:           # leading punctuation
+                continue
+            if not out[-1][0].isalnum() and out[-1][0] not in "'_":
+                if w in ".!?" and out[-1] == ",":
+                    out[-1] = w    # "bottle ,." -> "bottle."
+                continue           # repeated punctuation: keep the first
+        out.append(w)
+    while out and out[-1] in (",", ":", "-"):
+        out.pop()
+    # a trailing "please" confuses the tagger ("the left please" read as a noun group): drop it
+    end = len(out) - 1 if out and out[-1] in (".", "!", "?") else len(out)
+    if end > 1 and out[end - 1].lower() == "please":
+        del out[end - 1]
+        if end - 2 >= 0 and out[end - 2] == ",":
+            del out[end - 2]
+    if len(out) > MAX_WORDS:
+        out = out[:MAX_WORDS]
+    text = " ".join(out)
+    return re.sub(r" ([,.!?;:])", r"\1", text).replace(" 's", "'s").replace(" '", "'")
+
+
+def preprocess(text: object) -> Preprocessed:
+    """Clean ``text`` and split it into at most ``MAX_SENTENCES`` sentences."""
+    raw = text if isinstance(text, str) else ("" if text is None else str(text))
+    truncated = len(raw) > MAX_CHARS
+    raw = raw[:MAX_CHARS]
+    pieces = split_sentences(_clean_chars(raw))
+    sentences = []
+    for piece in pieces:
+        cleaned = _clean_sentence(piece)
+        if any(ch.isalnum() for ch in cleaned):
+            if len(cleaned.split()) >= MAX_WORDS:
+                truncated = True
+            sentences.append(cleaned)
+    if len(sentences) > MAX_SENTENCES:
+        sentences = sentences[:MAX_SENTENCES]
+        truncated = True
+    return Preprocessed(" ".join(sentences), tuple(sentences), truncated)

@@ -1,0 +1,98 @@
+# More everyday robot-directed sentences.
+- {text: "how are you", s: [{type: greeting}]}
+- {text: "what about the bottle?", s: [{type: w_question, aim: opinion, subject: ["the bottle"]}]}
+- {text: "I don't know", s: [{type: statement, subject: ["I"], verbs: [{verb: know, negative: true}]}]}
+- {text: "Can you please give me the bottle?", s: [{type: yes_no_question, subject: ["you"], verbs: [{verb: give, modal: can, adverbs: [], direct_objects: ["the bottle"], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "Jido, please give me the bottle", s: [{type: imperative, vocative: {noun: Jido}, verbs: [{verb: give, adverbs: [], direct_objects: ["the bottle"]}]}]}
+- {text: "give it to me", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["it"], indirect: [{prep: to, groups: ["me"]}]}]}]}
+- {text: "put the bottle back on the table", s: [{type: imperative, verbs: [{verb: put, adverbs: [back], direct_objects: ["the bottle"], indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "take the bottle from the table", s: [{type: imperative, verbs: [{verb: take, direct_objects: ["the bottle"], indirect: [{prep: from, groups: ["the table"]}]}]}]}
+- {text: "the bottle is red, isn't it?", s: [{type: yes_no_question, subject: ["the bottle"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
+- {text: "The cup on the table is mine, right?", s: [{type: yes_no_question, subject: [{noun: cup, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}], verbs: [{verb: be, direct_objects: [{noun: mine, pronoun: true}]}]}]}
+- {text: "give me 2 bottles", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: bottle, number: 2, quantifier: digit}]}]}]}
+- {text: "What is the color of the bottle?", s: [{type: w_question, aim: color, subject: ["the bottle"], verbs: [{verb: be}]}]}
+- {text: "What is the size of the red box?", s: [{type: w_question, aim: size, subject: ["the red box"]}]}
+- {text: "Who are you?", s: [{type: w_question, aim: person, subject: ["you"], verbs: [{verb: be}]}]}
+- {text: "What is your name?", s: [{type: w_question, aim: name, subject: [{noun: you, pronoun: true}]}]}
+- {text: "what is its colour?", s: [{type: w_question, aim: color, subject: [{noun: it, pronoun: true}]}]}
+- {text: "Give me the bottle quickly", s: [{type: imperative, verbs: [{verb: give, adverbs: [quickly]}]}]}
+- {text: "Where can I find the keys?", s: [{type: w_question, aim: place, subject: ["I"], verbs: [{verb: find, modal: can, direct_objects: [{noun: key}]}]}]}
+- {text: "what is this", s: [{type: w_question, aim: thing, subject: [{noun: this, pronoun: true}]}]}
+- {text: "who is Tom", s: [{type: w_question, aim: person, subject: [{noun: Tom, proper: true}]}]}
+- {text: "is this a bottle?", s: [{type: yes_no_question, subject: ["this"], verbs: [{verb: be, direct_objects: ["a bottle"]}]}]}
+- {text: "Are there any cups?", s: [{type: yes_no_question, subject: [{det: any, noun: cup, quantifier: some}], verbs: [{verb: be}]}]}
+- {text: "I am Tom", s: [{type: statement, subject: ["I"], verbs: [{verb: be, direct_objects: [{noun: Tom, proper: true}]}]}]}
+- {text: "my name is Tom", s: [{type: statement, subject: ["my name"], verbs: [{verb: be, direct_objects: ["Tom"]}]}]}
+- {text: "Jido is a robot", s: [{type: statement, subject: [{noun: Jido, proper: true}], verbs: [{verb: be, direct_objects: ["a robot"]}]}]}
+- {text: "The robot can see the bottle.", s: [{type: statement, subject: ["the robot"], verbs: [{verb: see, modal: can}]}]}
+- {text: "Put all the bottles on the table", s: [{type: imperative, verbs: [{verb: put, direct_objects: [{det: the, noun: bottle, quantifier: all}], indirect: [{prep: on}]}]}]}
+- {text: "give me both cups", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: cup, quantifier: all}]}]}]}
+- {text: "What do you want me to do?", s: [{type: w_question, aim: thing, subject: ["you"], verbs: [{verb: want, direct_objects: ["me"], secondary: [{verb: do, direct_objects: []}], subordinates: []}]}]}
+- {text: "Can you tell me where the bottle is?", s: [{type: yes_no_question, verbs: [{verb: tell, modal: can, indirect: [{prep: null, groups: ["me"]}], subordinates: [{conjunction: where, subject: ["the bottle"]}]}]}]}
+- {text: "The bottle is here.", s: [{type: statement, verbs: [{verb: be, adverbs: [here]}]}]}
+- {text: "I put the bottle on the table yesterday.", s: [{type: statement, subject: ["I"], verbs: [{verb: put, adverbs: [yesterday], indirect: [{prep: on}]}]}]}
+- {text: "Tom gave me a book.", s: [{type: statement, subject: ["Tom"], verbs: [{verb: give, tense: past simple, direct_objects: ["a book"], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "Look at me.", s: [{type: imperative, verbs: [{verb: look, indirect: [{prep: at, groups: ["me"]}]}]}]}
+- {text: "Come here!", s: [{type: imperative, verbs: [{verb: come, adverbs: [here]}]}]}
+- {text: "Go to the kitchen and bring me a glass of water.", s: [{type: imperative, verbs: [{verb: go, indirect: [{prep: to, groups: ["the kitchen"]}]}, {verb: bring, conjunction: and, direct_objects: [{det: a, noun: glass, complements: [{noun: water}]}], indirect: [{prep: null}]}]}]}
+- {text: "Is the cup on the table or in the box?", s: [{type: yes_no_question, subject: [{noun: cup, relatives: []}], verbs: [{verb: be, indirect: [{prep: on, groups: ["the table"]}, {prep: in, groups: ["the box"]}]}]}]}
+- {text: "What is next to the box?", s: [{type: w_question, aim: thing, subject: [], verbs: [{verb: be, indirect: [{prep: next to, groups: ["the box"]}]}]}]}
+- {text: "What is the bottle next to?", s: [{type: w_question, aim: thing, subject: [{noun: bottle, relatives: []}], verbs: [{verb: be, indirect: [{prep: next to, groups: []}]}]}]}
+- {text: "Which bottle do you mean?", s: [{type: w_question, aim: choice, subject: ["you"], verbs: [{verb: mean, direct_objects: [{det: which, noun: bottle}]}]}]}
+- {text: "Show me the bottle you see.", s: [{type: imperative, verbs: [{verb: show, direct_objects: [{noun: bottle, relatives: [{subject: ["you"], verbs: [{verb: see}]}]}]}]}]}
+- {text: "I need a cup of coffee.", s: [{type: statement, verbs: [{verb: need, direct_objects: [{noun: cup, complements: [{noun: coffee}]}]}]}]}
+- {text: "The bottle is between the cup and the plate.", s: [{type: statement, verbs: [{verb: be, indirect: [{prep: between, groups: ["the cup", {noun: plate, conjunction: and}]}]}]}]}
+- {text: "Throw the paper in the trashbin.", s: [{type: imperative, verbs: [{verb: throw, direct_objects: ["the paper"], indirect: [{prep: in, groups: ["the trashbin"]}]}]}]}
+- {text: "I am looking at the phone.", s: [{type: statement, verbs: [{verb: look, tense: present progressive, indirect: [{prep: at, groups: ["the phone"]}]}]}]}
+- {text: "The phone is red.", s: [{type: statement, subject: ["the phone"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
+- {text: "Xavier Brossard is an actor.", s: [{type: statement, subject: [{noun: Xavier Brossard, proper: true}], verbs: [{verb: be, direct_objects: ["an actor"]}]}]}
+- {text: "Can you switch on the light?", s: [{type: yes_no_question, verbs: [{verb: switch, adverbs: ["on"], direct_objects: ["the light"]}]}]}
+- {text: "Turn off the TV.", s: [{type: imperative, verbs: [{verb: turn, adverbs: ["off"], direct_objects: [{noun: tv}]}]}]}
+- {text: "Is the door open or closed?", s: [{type: yes_no_question, subject: ["the door"], verbs: [{verb: be, direct_objects: ["open", {conjunction: or}]}]}]}
+- {text: "Learn that cats are animals.", s: [{type: imperative, verbs: [{verb: learn, subordinates: [{conjunction: that, subject: [{noun: cat, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: animal}]}]}]}]}]}
+- {text: "Remember that the keys are in the drawer.", s: [{type: imperative, verbs: [{verb: remember, subordinates: [{conjunction: that, subject: [{noun: key}], verbs: [{verb: be, indirect: [{prep: in}]}]}]}]}]}
+- {text: "Forget it.", s: [{type: imperative, verbs: [{verb: forget, direct_objects: ["it"]}]}]}
+- {text: "Never mind.", s: [{type: imperative, verbs: [{verb: mind, negative: true}]}]}
+- {text: "You are very kind.", s: [{type: statement, verbs: [{verb: be, direct_objects: [{adjectives: [[kind, [very]]]}]}]}]}
+- {text: "Where are my glasses?", s: [{type: w_question, aim: place, subject: [{det: my, noun: glass}]}]}
+- {text: "Who gave you the bottle?", s: [{type: w_question, aim: person, subject: [], verbs: [{verb: give, tense: past simple, direct_objects: ["the bottle"], indirect: [{prep: null, groups: ["you"]}]}]}]}
+- {text: "What did Tom put on the table?", s: [{type: w_question, aim: thing, subject: ["Tom"], verbs: [{verb: put, tense: past simple, direct_objects: [], indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "Why did you take the cup?", s: [{type: w_question, aim: reason, subject: ["you"], verbs: [{verb: take}]}]}
+- {text: "When will you clean the table?", s: [{type: w_question, aim: time, verbs: [{verb: clean, tense: future simple}]}]}
+- {text: "How can I help you?", s: [{type: w_question, aim: manner, verbs: [{verb: help, modal: can}]}]}
+- {text: "the purple one", why: "spaCy heads it on 'purple'", s: [{type: statement, fragment: nominal, subject: [{det: the, noun: one, pronoun: true, adjectives: [[purple, []]]}]}]}
+- {text: "the cardboard one", why: "spaCy makes 'one' an apposition", s: [{type: statement, fragment: nominal, subject: [{det: the, noun: one, adjectives: [[cardboard, []]]}]}]}
+- {text: "another one", s: [{type: statement, fragment: nominal, subject: [{det: another, noun: one, adjectives: [[other, []]], quantifier: some}]}]}
+- {text: "Give me Jido-E.", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: Jido-E, proper: true}]}]}]}
+- {text: "Where is Jido-E?", s: [{type: w_question, aim: place, subject: [{noun: Jido-E, proper: true}]}]}
+- {text: "jido can you give me the video tape", s: [{type: yes_no_question, vocative: {noun: jido}, subject: ["you"], verbs: [{verb: give, modal: can}]}]}
+- {text: "Go to Toto", s: [{type: imperative, verbs: [{verb: go, indirect: [{prep: to, groups: [{noun: Toto, proper: true}]}]}]}]}
+- {text: "Toto is a robot.", s: [{type: statement, subject: [{noun: Toto, proper: true}], verbs: [{verb: be, direct_objects: ["a robot"]}]}]}
+- {text: "The Jido robot is here", s: [{type: statement, subject: [{noun: Jido robot}]}]}
+- {text: "give me all the red cups", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{det: the, noun: cup, quantifier: all, adjectives: [[red, []]]}]}]}]}
+- {text: "give me thing_7", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: thing_7}]}]}]}
+- {text: "how many tapes do you see?", s: [{type: w_question, aim: quantity, subject: ["you"], verbs: [{verb: see, direct_objects: [{noun: tape}]}]}]}
+- {text: "who sees the bottle?", s: [{type: w_question, aim: person, subject: [], verbs: [{verb: see, direct_objects: ["the bottle"]}]}]}
+- {text: "can you reach this tape?", s: [{type: yes_no_question, verbs: [{verb: reach, modal: can, direct_objects: ["this tape"]}]}]}
+- {text: "Hello. The banana is on the table. Give it to me please.", s: [{type: greeting}, {type: statement, subject: ["the banana"]}, {type: imperative, verbs: [{verb: give, indirect: [{prep: to, groups: ["me"]}]}]}]}
+- {text: "the bottle lying on the table is mine", s: [{type: statement, subject: [{noun: bottle, relatives: [{verbs: [{verb: lie, tense: present progressive, indirect: [{prep: on}]}]}]}], verbs: [{verb: be, direct_objects: [{noun: mine}]}]}]}
+- {text: "Give me the book given to you by Tom.", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: book, relatives: [{verbs: [{verb: give, passive: true, indirect: [{prep: to, groups: ["you"]}, {prep: by, groups: ["Tom"]}]}]}]}]}]}]}
+- {text: "Wait until I come back.", s: [{type: imperative, verbs: [{verb: wait, subordinates: [{conjunction: until, subject: ["I"], verbs: [{verb: come, adverbs: [back]}]}]}]}]}
+- {text: "Call me as soon as you see Tom.", s: [{type: imperative, verbs: [{verb: call, direct_objects: ["me"], adverbs: [], subordinates: [{conjunction: as soon as, subject: ["you"], verbs: [{verb: see, direct_objects: ["Tom"]}]}]}]}]}
+- {text: "Close the door before you leave.", s: [{type: imperative, verbs: [{verb: close, subordinates: [{conjunction: before, verbs: [{verb: leave}]}]}]}]}
+- {text: "I think it's red.", s: [{type: statement, verbs: [{verb: think, subordinates: [{subject: ["it"], verbs: [{verb: be, direct_objects: ["red"]}]}]}]}]}
+- {text: "Please, Jido, give me the bottle.", s: [{type: imperative, vocative: {noun: Jido}, subject: [], verbs: [{verb: give}]}]}
+- {text: "The cup which you gave me is broken.", s: [{type: statement, subject: [{noun: cup, relatives: [{conjunction: which, subject: ["you"], verbs: [{verb: give, tense: past simple, direct_objects: [], indirect: [{prep: null, groups: ["me"]}]}]}]}]}]}
+- {text: "Tell Tom that the cup is broken.", s: [{type: imperative, verbs: [{verb: tell, subordinates: [{conjunction: that, subject: ["the cup"]}]}]}]}
+- {text: "I know where the keys are.", s: [{type: statement, verbs: [{verb: know, subordinates: [{conjunction: where, subject: [{noun: key}], verbs: [{verb: be}]}]}]}]}
+- {text: "I saw the man who took the cup.", s: [{type: statement, verbs: [{verb: see, tense: past simple, direct_objects: [{noun: man, relatives: [{conjunction: who, subject: [], verbs: [{verb: take, direct_objects: ["the cup"]}]}]}]}]}]}
+- {text: "Look at the bottle that is on the left of the box.", s: [{type: imperative, verbs: [{verb: look, indirect: [{prep: at, groups: [{noun: bottle, relatives: [{conjunction: that, verbs: [{verb: be, indirect: [{prep: on the left of, groups: ["the box"]}]}]}]}]}]}]}]}
+- {text: "What is the thing that is on the table?", s: [{type: w_question, aim: thing, subject: [{noun: thing, relatives: [{conjunction: that}]}]}]}
+- {text: "Give me something to drink.", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: something, pronoun: true}]}]}]}
+- {text: "I want the bottle to be on the table.", s: [{type: statement, verbs: [{verb: want, direct_objects: ["the bottle"], secondary: [{verb: be, indirect: [{prep: on}]}]}]}]}
+- {text: "Make the robot stop.", s: [{type: imperative, verbs: [{verb: make, direct_objects: ["the robot"], secondary: [{verb: stop}]}]}]}
+- {text: "Do it now!", s: [{type: imperative, verbs: [{verb: do, direct_objects: ["it"], adverbs: [now]}]}]}
+- {text: "Don't do that.", s: [{type: imperative, verbs: [{verb: do, negative: true, direct_objects: [{noun: that, pronoun: true}]}]}]}
+- {text: "Do you see what I mean?", s: [{type: yes_no_question, verbs: [{verb: see, subordinates: [{conjunction: what, subject: ["I"], verbs: [{verb: mean}]}]}]}]}
+- {text: "Jido and PR2, come here.", s: [{type: imperative, vocative: {noun: Jido}, subject: ["Jido", {noun: PR2, conjunction: and}], verbs: [{verb: come, adverbs: [here]}]}]}
+- {text: "you, give me the bottle", s: [{type: imperative, vocative: {noun: you, pronoun: true}, subject: [], verbs: [{verb: give}]}]}

@@ -1,0 +1,80 @@
+# How people really type: lower case, no punctuation, typos, missing articles and apostrophes,
+# run-on commands, chat abbreviations. The expected structure is what the person means.
+
+- {text: "give me that thing on the left pls", pre: "give me that thing on the left", s: [{type: imperative, verbs: [{verb: give, indirect: [{prep: null, groups: ["me"]}], direct_objects: [{det: that, noun: thing, relatives: [{verbs: [{verb: be, indirect: [{prep: on, groups: [{det: the, noun: left}]}]}]}]}]}]}]}
+- {text: "give me the bottle and put the cup on the table", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"], indirect: [{prep: null}]}, {verb: put, conjunction: and, tense: imperative, direct_objects: ["the cup"], indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "give me the bottle then put the cup on the table", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}, {type: imperative, verbs: [{verb: put, indirect: [{prep: on}]}]}]}
+- {text: "whats in the box", pre: "what is in the box", s: [{type: w_question, aim: thing, verbs: [{verb: be, indirect: [{prep: in, groups: ["the box"]}]}]}]}
+- {text: "wheres the bottle", pre: "where is the bottle", s: [{type: w_question, aim: place, subject: ["the bottle"]}]}
+- {text: "dont give me the cup", pre: "do not give me the cup", s: [{type: imperative, verbs: [{verb: give, negative: true, direct_objects: ["the cup"]}]}]}
+- {text: "im hungry", pre: "I am hungry", s: [{type: statement, subject: ["I"], verbs: [{verb: be, direct_objects: ["hungry"]}]}]}
+- {text: "i cant see the box", pre: "I can not see the box", s: [{type: statement, verbs: [{verb: see, modal: can, negative: true, direct_objects: ["the box"]}]}]}
+- {text: "thats my cup", pre: "that is my cup", s: [{type: statement, subject: ["that"], verbs: [{verb: be, direct_objects: ["my cup"]}]}]}
+- {text: "youre a robot", pre: "you are a robot", s: [{type: statement, subject: ["you"], verbs: [{verb: be, direct_objects: ["a robot"]}]}]}
+- {text: "it isnt red", pre: "it is not red", s: [{type: statement, verbs: [{verb: be, negative: true}]}]}
+- {text: "GIVE ME THE BOTTLE", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
+- {text: "Give Me The Bottle", s: [{type: imperative, verbs: [{verb: give, indirect: [{prep: null}]}]}]}
+- {text: "give bottle", why: "missing article", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: bottle}]}]}]}
+- {text: "give me bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: bottle}], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "put cup on table", s: [{type: imperative, verbs: [{verb: put, direct_objects: [{noun: cup}], indirect: [{prep: on, groups: [{noun: table}]}]}]}]}
+- {text: "where is bottle", s: [{type: w_question, aim: place, subject: [{noun: bottle}]}]}
+- {text: "what color is the cup", s: [{type: w_question, aim: color, subject: ["the cup"]}]}
+- {text: "is the cup red", s: [{type: yes_no_question, subject: ["the cup"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
+- {text: "can u give me the cup", pre: "can you give me the cup", s: [{type: yes_no_question, subject: ["you"], verbs: [{verb: give, modal: can}]}]}
+- {text: "plz give me the cup", pre: "please give me the cup", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
+- {text: "give me the cup plz!!!", pre: "give me the cup!", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
+- {text: "jido give me the bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
+- {text: "jido, give me the bottle", s: [{type: imperative, vocative: {noun: jido}, verbs: [{verb: give}]}]}
+- {text: "the green one pls", pre: "the green one", s: [{type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[green, []]]}]}]}
+- {text: "green one", s: [{type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[green, []]]}]}]}
+- {text: "the left one", s: [{type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[left, []]]}]}]}
+- {text: "on the table.", s: [{type: statement, fragment: prepositional, verbs: [{indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "yep", s: [{type: agreement}]}
+- {text: "yeah", s: [{type: agreement}]}
+- {text: "okay", s: [{type: agreement}]}
+- {text: "nah", s: [{type: disagreement}]}
+- {text: "thx", pre: "thanks", s: [{type: gratitude}]}
+- {text: "ty", s: [{type: gratitude}]}
+- {text: "hi there", s: [{type: greeting}]}
+- {text: "hey robot", s: [{type: greeting, vocative: {noun: robot}}]}
+- {text: "ok thanks", s: [{type: gratitude}]}
+- {text: "oops sorry", s: [{type: apology}]}
+- {text: "yes it is", s: [{type: agreement}]}
+- {text: "no it is not", s: [{type: disagreement}]}
+- {text: "what's next", pre: "what is next", s: [{type: w_question, aim: thing}]}
+- {text: "where's the other tape", pre: "where is the other tape", s: [{type: w_question, aim: place, subject: [{noun: tape, adjectives: [[other, []]]}]}]}
+- {text: "i wanna go", pre: "I want to go", s: [{type: statement, verbs: [{verb: want, secondary: [{verb: go}]}]}]}
+- {text: "i'm gonna take the cup", pre: "I am going to take the cup", s: [{type: statement, verbs: [{verb: take, tense: future simple, direct_objects: ["the cup"]}]}]}
+- {text: "lemme see", pre: "let me see", s: [{type: imperative, verbs: [{verb: let, direct_objects: ["me"], secondary: [{verb: see}]}]}]}
+- {text: "gimme the cup", pre: "give me the cup", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
+- {text: "i gotta go", pre: "I got to go", s: [{type: statement, subject: ["I"]}]}
+- {text: "give me teh bottle", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
+- {text: "giv me the botle", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
+- {text: "give me the bottle,, now", pre: "give me the bottle, now", s: [{type: imperative, verbs: [{verb: give, adverbs: [now]}]}]}
+- {text: "  give   me the   bottle  ", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give}]}]}
+- {text: "...give me the bottle", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give}]}]}
+- {text: "give me the bottle?!", s: [{type: imperative, verbs: [{verb: give}]}]}
+- {text: "give me the bottle. put it on the table", s: [{type: imperative, verbs: [{verb: give}]}, {type: imperative, verbs: [{verb: put, indirect: [{prep: on}]}]}]}
+- {text: "give me the bottle\nthanks", s: [{type: imperative}, {type: gratitude}]}
+- {text: "the bottle is on the table it is red", s: [{type: statement, subject: ["the bottle"], verbs: [{verb: be, indirect: [{prep: on}]}]}, {type: statement, subject: ["it"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
+- {text: "give me the cup i am thirsty", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: cup, relatives: []}]}]}, {type: statement, subject: ["I"], verbs: [{verb: be, direct_objects: ["thirsty"]}]}]}
+- {text: "two bottles", s: [{type: statement, fragment: nominal, subject: [{noun: bottle, number: 2, quantifier: digit}]}]}
+- {text: "the 3rd cup", s: [{type: statement, fragment: nominal, subject: [{noun: cup, ordinal: 3}]}]}
+- {text: "twenty-two cups", pre: "22 cups", s: [{type: statement, fragment: nominal, subject: [{noun: cup, number: 22}]}]}
+- {text: "the second one on the left", s: [{type: statement, fragment: nominal, subject: [{noun: one, ordinal: 2, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}]}]}
+- {text: "put it next the box", why: "missing 'to'", s: [{type: imperative, verbs: [{verb: put, direct_objects: ["it"]}]}]}
+- {text: "look at the phone!!", pre: "look at the phone!", s: [{type: imperative, verbs: [{verb: look, indirect: [{prep: at, groups: ["the phone"]}]}]}]}
+- {text: "can you see it", s: [{type: yes_no_question, verbs: [{verb: see, modal: can}]}]}
+- {text: "u see the box?", pre: "you see the box?", s: [{type: yes_no_question, subject: ["you"], verbs: [{verb: see, direct_objects: ["the box"]}]}]}
+- {text: "I like it 😀", pre: "I like it", s: [{type: statement, verbs: [{verb: like}]}]}
+- {text: "left one", why: "spaCy reads 'left' as a verb", s: [{type: statement, fragment: nominal, subject: [{det: null, noun: one, pronoun: true, adjectives: [[left, []]]}]}]}
+- {text: "the red", s: [{type: statement, fragment: nominal, subject: [{det: the, noun: null, adjectives: [[red, []]]}]}]}
+- {text: "the yellow or the green?", s: [{type: yes_no_question, fragment: nominal, subject: [{det: the, adjectives: [[yellow, []]]}, {det: the, adjectives: [[green, []]], conjunction: or}]}]}
+- {text: "the one next to the box", s: [{type: statement, fragment: nominal, subject: [{noun: one, relatives: [{verbs: [{verb: be, indirect: [{prep: next to, groups: ["the box"]}]}]}]}]}]}
+- {text: "yes, give me the bottle", s: [{type: agreement, text: "yes"}, {type: imperative, text: "give me the bottle"}]}
+- {text: "hmm the blue one", s: [{type: start}, {type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[blue, []]]}]}]}
+- {text: "no the other one", s: [{type: disagreement}, {type: statement, fragment: nominal, subject: [{det: the, noun: one, adjectives: [[other, []]]}]}]}
+- {text: "ok give me the cup", s: [{type: agreement}, {type: imperative, verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
+- {text: "what colour the bottle is", s: [{type: w_question, aim: color, subject: ["the bottle"]}]}
+- {text: "where the bottle", why: "missing verb", s: [{type: w_question, aim: place, subject: ["the bottle"]}]}
+- {text: "bottle on table", s: [{type: statement, fragment: nominal, subject: [{noun: bottle, relatives: [{verbs: [{verb: be, indirect: [{prep: on, groups: [{noun: table}]}]}]}]}]}]}

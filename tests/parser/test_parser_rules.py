@@ -1,0 +1,108 @@
+"""The places where spaCy's parse is wrong in a way that matters, and the rule that fixes each.
+
+Each test names spaCy's reading of the raw sentence (what the rule is for) and
+asserts our structure.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from dialogs.parser.analysis import _misread_imperative
+
+
+def _raw(nlp, text):
+    return {t.text: (t.tag_, t.dep_) for t in nlp(text)}
+
+
+def test_vocative_is_not_the_subject(nlp, parse):
+    # spaCy: Jido/NNP/nsubj of "give"
+    assert _raw(nlp, "Jido, give me the bottle.")["Jido"][1] == "nsubj"
+    s = parse("Jido, give me the bottle.").sentences[0]
+    assert s.type == "imperative" and s.subject == () and s.vocative.noun == "Jido"
+
+
+def test_vocative_without_comma(parse):
+    s = parse("jido give me the bottle").sentences[0]
+    assert s.type == "imperative" and s.subject == () and s.vocative.noun == "jido"
+
+
+def test_subject_name_is_not_a_vocative(parse):
+    s = parse("Tom gives me the bottle.").sentences[0]
+    assert s.type == "statement" and s.vocative is None and s.subject[0].noun == "Tom"
+
+
+@pytest.mark.parametrize("text,verb", [("Point at the box.", "point"), ("Turn left.", "turn"),
+                                       ("Clean the table.", "clean"), ("Jido, point at the box", "point")])
+def test_imperatives_tagged_as_nouns_are_reparsed(nlp, parse, text, verb):
+    doc = nlp(text)
+    start = 2 if text.startswith("Jido") else 0
+    assert _misread_imperative([t for t in doc[start:] if not t.is_punct])
+    s = parse(text).sentences[0]
+    assert s.type == "imperative" and s.verbs[0].verb == verb and s.verbs[0].tense == "imperative"
+
+
+def test_well_parsed_imperatives_are_not_reparsed(nlp):
+    for text in ("Give me the bottle", "look at this phone", "Stop", "Do you like tea?"):
+        assert not _misread_imperative([t for t in nlp(text) if not t.is_punct]), text
+
+
+def test_dative_pronoun_read_as_direct_object(nlp, parse):
+    # spaCy: "me" is a second dobj of "pass"
+    assert _raw(nlp, "Pass me the salt")["me"][1] == "dobj"
+    v = parse("Pass me the salt").sentences[0].verbs[0]
+    assert [g.noun for g in v.direct_objects] == ["salt"]
+    assert v.indirect[0].prep is None and v.indirect[0].groups[0].noun == "me"
+
+
+def test_location_of_the_object_of_give(parse):
+    # "give me the bottle on the table": the place describes the bottle
+    v = parse("give me the bottle on the table").sentences[0].verbs[0]
+    assert [i.prep for i in v.indirect] == [None]
+    rel = v.direct_objects[0].relatives[0]
+    assert rel.verbs[0].verb == "be" and rel.verbs[0].indirect[0].prep == "on"
+
+
+def test_location_of_put_belongs_to_the_verb(nlp, parse):
+    # spaCy: "on" attached to "bottle" in "Place the bottle on the table"
+    doc = nlp("Place the bottle on the table")
+    assert doc[3].head.text == "bottle"
+    v = parse("Place the bottle on the table").sentences[0].verbs[0]
+    assert v.indirect[0].prep == "on" and v.direct_objects[0].relatives == ()
+
+
+def test_there_is_location_belongs_to_the_verb(parse):
+    s = parse("There is a bottle on the table").sentences[0]
+    assert s.subject[0].noun == "bottle" and s.subject[0].relatives == ()
+    assert s.verbs[0].indirect[0].prep == "on"
+
+
+def test_do_you_like_with_like_tagged_as_preposition(nlp, parse):
+    assert _raw(nlp, "Do you like tea?")["like"][0] == "IN"
+    s = parse("Do you like tea?").sentences[0]
+    assert s.type == "yes_no_question" and s.verbs[0].verb == "like"
+
+
+def test_run_on_sentences_are_split(parse):
+    types = [s.type for s in parse("give me the banana, I like it").sentences]
+    assert types == ["imperative", "statement"]
+    types = [s.type for s in parse("give me the bottle then put the cup on the table").sentences]
+    assert types == ["imperative", "imperative"]
+
+
+def test_capitalised_one_word_answers_are_common_nouns(parse):
+    for word in ("Mug", "Bottle.", "Tableware", "Computer"):
+        g = parse(word).sentences[0].subject[0]
+        assert g.proper is False and g.noun == word.rstrip(".").lower()
+    assert parse("Jido").sentences[0].subject[0].proper is True
+
+
+def test_render_tree_figure_5_3(parse):
+    from dialogs.parser.render import render
+
+    text = render(parse("remember that I want you to give me my nice blue bottle."))
+    expected_order = [">> IMPERATIVE", "VP: remember", "SUBSENTENCE (aim: that)", "NP: I", "VP: want",
+                      "direct objects:", "NP: you", "secondary VP: give", "NP: my nice blue bottle",
+                      "indirect objects:", "NP: me"]
+    pos = [text.index(e) for e in expected_order]
+    assert pos == sorted(pos)

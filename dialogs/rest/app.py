@@ -1,0 +1,168 @@
+"""The FastAPI application of ``dialogs serve``: thin routes over a store of Sessions and the scene's KB.
+
+Every route only checks its input, finds the session and calls the domain
+layer (``Session.handle``, the KB's ``add/remove/update/find``); bad client
+input becomes a 4xx with the reason, never a 500.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+from fastapi import FastAPI, HTTPException, Request, Response
+from fastapi.responses import FileResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+
+from dialogs.rest import models as m
+from dialogs.rest.backend import speaker_problem
+from dialogs.rest.guards import MAX_BODY, BearerAuth, BodyLimit
+from dialogs.rest.store import Entry, SessionStore, StoreFull
+
+log = logging.getLogger(__name__)
+
+STATIC = Path(__file__).parent / "static"
+TURN_WAIT = 120.0   # seconds a message waits for the session's previous turn before 409
+
+
+def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 1800.0,
+               max_sessions: int = 1000, max_body: int = MAX_BODY,
+               session_factory: Optional[Callable[[str], Any]] = None) -> FastAPI:
+    """Build the ASGI app serving ``scene`` (a :class:`dialogs.rest.backend.Scene`).
+
+    ``token``: required as ``Authorization: Bearer`` on every route but /healthz.
+    ``session_ttl``: seconds of idleness after which a session is dropped (0: never).
+    """
+    kb = scene.kb
+    store = SessionStore(session_factory or scene.new_session, ttl=session_ttl, max_sessions=max_sessions)
+    api = FastAPI(
+        title="Dialogs",
+        version="1",
+        summary="Situated dialogue with a robot: sessions of grounded natural-language turns over a shared KB.",
+        description="Create a session, post messages, read the replies. A clarification question is answered "
+                    "by the next message of the same session. `/v1/kb/*` lets a perception module change the scene.",
+    )
+    api.state.store = store
+
+    def no_session(session_id: str) -> HTTPException:
+        shown = session_id if len(session_id) <= 40 else session_id[:40] + "…"
+        return HTTPException(404, f"no session {shown!r} (unknown, deleted or expired)")
+
+    def entry_or_404(session_id: str) -> Entry:
+        entry = store.get(session_id)
+        if entry is None:
+            raise no_session(session_id)
+        return entry
+
+    @api.exception_handler(Exception)
+    async def internal_error(request: Request, exc: Exception) -> JSONResponse:
+        # A bug of ours, not of the client: logged with its traceback, answered as JSON.
+        log.exception("internal error on %s %s", request.method, request.url.path)
+        return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
+
+    # ------------------------------------------------------------ sessions
+    @api.post("/v1/sessions", status_code=201, response_model=m.SessionCreated, tags=["sessions"],
+              responses={422: {"model": m.Error}, 503: {"model": m.Error}})
+    def create_session(body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
+        """Open a dialogue session for a speaker."""
+        speaker = (body.speaker if body else None) or scene.speaker
+        problem = speaker_problem(speaker, scene.robot)
+        if problem:
+            raise HTTPException(422, f"speaker: {problem}")
+        try:
+            entry = store.create(speaker)
+        except StoreFull as exc:
+            raise HTTPException(503, str(exc)) from None
+        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker)
+
+    @api.post("/v1/sessions/{session_id}/messages", response_model=m.ReplyOut, tags=["sessions"],
+              responses={404: {"model": m.Error}, 409: {"model": m.Error}})
+    def post_message(session_id: str, body: m.MessageIn) -> Response:
+        """Say something to the robot (or answer its pending question); one turn at a time per session."""
+        entry = entry_or_404(session_id)
+        if not entry.lock.acquire(timeout=TURN_WAIT):
+            raise HTTPException(409, "the session is still busy with an earlier message")
+        try:
+            started = time.perf_counter()
+            reply = entry.session.handle(body.text)
+            spent = (time.perf_counter() - started) * 1000
+        finally:
+            store.touch(entry)
+            entry.lock.release()
+        # Validated once against the model, serialised by pydantic's (fast) JSON encoder. Server-Timing
+        # tells clients (and bench/rest.py) how much of the round trip was the turn itself.
+        return Response(m.ReplyOut(**reply.to_json()).model_dump_json(), media_type="application/json",
+                        headers={"Server-Timing": f"handle;dur={spent:.3f}"})
+
+    @api.get("/v1/sessions/{session_id}", response_model=m.SessionInfo, tags=["sessions"],
+             responses={404: {"model": m.Error}})
+    def get_session(session_id: str) -> m.SessionInfo:
+        """The session's speaker, its open question and its history (utterances and replies)."""
+        entry = entry_or_404(session_id)
+        # No turn lock: reading never waits for a long turn (copying a list is atomic in CPython).
+        history = [m.Exchange(utterance=u, reply=r) for u, r in list(entry.session.history)]
+        pending = entry.session.pending
+        return m.SessionInfo(session_id=entry.id, speaker=entry.speaker, history=history,
+                             pending=pending.to_json() if pending is not None else None)
+
+    @api.delete("/v1/sessions/{session_id}", status_code=204, tags=["sessions"],
+                responses={404: {"model": m.Error}})
+    def delete_session(session_id: str) -> Response:
+        """End a session (what it taught the robot stays in the KB)."""
+        if not store.delete(session_id):
+            raise no_session(session_id)
+        return Response(status_code=204)
+
+    # ------------------------------------------------------------ knowledge base
+    @api.post("/v1/kb/statements", response_model=m.StatementsOut, tags=["kb"],
+              responses={400: {"model": m.Error}})
+    def change_statements(body: m.StatementsIn) -> m.StatementsOut:
+        """Remove, then add, then update statements in the given models (as perception would)."""
+        import kb_client
+
+        steps = [(name, stmts) for name, stmts in
+                 (("remove", body.remove), ("add", body.add), ("update", body.update)) if stmts]
+        if not steps:
+            raise HTTPException(422, "give at least one non-empty list among 'add', 'remove', 'update'")
+        done = {"removed": 0, "added": 0, "updated": 0}
+        for name, stmts in steps:
+            try:
+                getattr(kb, name)(list(stmts), models=body.models)
+            except kb_client.KbError as exc:
+                applied = [k for k, v in done.items() if v]
+                raise HTTPException(400, f"{name} refused by the KB: {exc}"
+                                    + (f" (already applied: {', '.join(applied)})" if applied else "")) from None
+            done[{"remove": "removed", "add": "added", "update": "updated"}[name]] = len(stmts)
+        return m.StatementsOut(**done)
+
+    @api.post("/v1/kb/find", response_model=m.FindOut, tags=["kb"], responses={400: {"model": m.Error}})
+    def find(body: m.FindIn) -> m.FindOut:
+        """Solve a conjunction of patterns in the given models (default: the robot's own)."""
+        import kb_client
+
+        try:
+            results = kb.find(list(body.patterns), vars=body.vars, models=body.models,
+                              constraints=list(body.constraints) if body.constraints else None)
+        except kb_client.KbError as exc:
+            raise HTTPException(400, f"find refused by the KB: {exc}") from None
+        return m.FindOut(results=results)
+
+    # ------------------------------------------------------------ health and page
+    @api.get("/healthz", response_model=m.Health, tags=["service"])
+    def healthz() -> m.Health:
+        """Liveness: always open, even with a token."""
+        return m.Health(sessions=len(store))
+
+    @api.get("/", include_in_schema=False)
+    def chat_page() -> FileResponse:
+        """The web chat (static HTML/JS over this API)."""
+        return FileResponse(STATIC / "index.html", media_type="text/html")
+
+    api.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    # The last added runs first: authentication, then the size limit, then the routes.
+    api.add_middleware(BodyLimit, limit=max_body)
+    api.add_middleware(BearerAuth, token=token)
+    return api

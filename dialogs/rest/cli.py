@@ -1,0 +1,69 @@
+"""``dialogs serve``: serve dialogue sessions over HTTP (REST API, OpenAPI at /docs, chat page at /).
+
+Heavy imports (FastAPI, spaCy, the KB) happen in ``run``, so ``--help`` is instant.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Declare the options of ``dialogs serve``."""
+    parser.add_argument("--host", default="127.0.0.1",
+                        help="address to listen on (default 127.0.0.1; any other needs a token)")
+    parser.add_argument("--port", type=int, default=8000, help="TCP port (default 8000)")
+    parser.add_argument("--kb", default="embedded", metavar="embedded|HOST:PORT",
+                        help="the embedded KB (default) or a KB-API server (reset to the scenario)")
+    parser.add_argument("--scenario", metavar="FILE",
+                        help="scenario YAML (ontology, robot, speaker, kb); default: the built-in living room")
+    parser.add_argument("--token", default=None,
+                        help="require 'Authorization: Bearer TOKEN' on every route but /healthz "
+                             "(default: $DIALOGS_TOKEN)")
+    parser.add_argument("--session-ttl", type=float, default=1800.0, metavar="SECONDS",
+                        help="drop sessions idle for this long (default 1800; 0 = never)")
+    parser.add_argument("--max-sessions", type=int, default=1000,
+                        help="refuse new sessions (503) beyond this many live ones (default 1000)")
+    parser.add_argument("--log-level", default="info", choices=["debug", "info", "warning", "error"])
+    parser.add_argument("--access-log", action="store_true", help="log every request")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check the security options, build the scene, and serve until interrupted."""
+    from dialogs.rest.backend import is_loopback
+
+    token = args.token or os.environ.get("DIALOGS_TOKEN") or None
+    if not token and not is_loopback(args.host):
+        print(f"dialogs serve: refusing to listen on {args.host!r} without a token: anyone who can reach it "
+              "could talk to the robot and change its knowledge. Give --token TOKEN (or set DIALOGS_TOKEN), "
+              "or listen on 127.0.0.1.", file=sys.stderr)
+        return 2
+    if not 0 < args.port < 65536:
+        print(f"dialogs serve: invalid port {args.port}", file=sys.stderr)
+        return 2
+    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+
+    import uvicorn
+
+    from dialogs.rest.app import create_app
+    from dialogs.rest.backend import open_scene, warm_up
+    from dialogs.scenario import ScenarioError
+
+    try:
+        scene = open_scene(args.scenario, args.kb)
+    except ScenarioError as exc:
+        print(f"dialogs serve: {exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:
+        print(f"dialogs serve: cannot set up the scene: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 2
+    warm_up()
+    app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions)
+    config = uvicorn.Config(app, host=args.host, port=args.port, log_level=args.log_level,
+                            access_log=args.access_log, server_header=False)
+    server = uvicorn.Server(config)
+    server.run()
+    return 0 if server.started else 1

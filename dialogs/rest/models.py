@@ -1,0 +1,138 @@
+"""Typed request and response bodies of the REST API (they are also its OpenAPI documentation).
+
+Requests forbid unknown fields, so a typo ("txt") gets a 422 naming the field
+instead of being silently ignored.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal, Optional, Union
+
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+
+from dialogs.rest.backend import ID_PATTERN
+
+MAX_STATEMENTS = 1000        # per request
+MAX_STATEMENT_LENGTH = 2000  # characters
+
+ModelId = Annotated[str, StringConstraints(pattern=ID_PATTERN, max_length=64)]
+StatementText = Annotated[str, StringConstraints(min_length=1, max_length=MAX_STATEMENT_LENGTH)]
+
+
+class Request(BaseModel):
+    """Base of every request body: unknown fields are an error."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+# ---------------------------------------------------------------- sessions
+
+class SessionCreate(Request):
+    """Open a dialogue; ``speaker`` is the id of the person talking (default: the scenario's speaker)."""
+
+    speaker: Optional[str] = Field(default=None, pattern=ID_PATTERN, max_length=64,
+                                   examples=["ACHILLE"])
+
+
+class SessionCreated(BaseModel):
+    """The new session's id (use it in the other session routes) and its speaker."""
+
+    session_id: str
+    speaker: str
+
+
+class MessageIn(Request):
+    """One utterance, or the answer to the pending clarification question."""
+
+    text: str = Field(examples=["What is in the box?"])
+
+
+class Candidate(BaseModel):
+    """One referent the robot hesitates about."""
+
+    id: str
+    text: str = Field(description="a valid answer to the question, e.g. 'the green one'")
+
+
+class Clarification(BaseModel):
+    """A question back to the speaker; the next message of the session answers it."""
+
+    question: str
+    candidates: list[Candidate]
+
+
+class ReplyOut(BaseModel):
+    """The robot's reply to one message, with what the turn changed in the KB (model → statements)."""
+
+    text: str
+    kind: Literal["ack", "answer", "clarification", "failure", "social"]
+    added: dict[str, list[str]]
+    removed: dict[str, list[str]]
+    answer: Union[list[str], str, None] = Field(
+        description="KB ids for a w-question, yes/no/unknown for a polar one, else null")
+    clarification: Optional[Clarification]
+
+
+class Exchange(BaseModel):
+    """One turn of the history: what was said, what the robot replied."""
+
+    utterance: str
+    reply: str
+
+
+class SessionInfo(BaseModel):
+    """A session's speaker, open question and history."""
+
+    session_id: str
+    speaker: str
+    pending: Optional[Clarification] = Field(description="the open clarification question, if any")
+    history: list[Exchange]
+
+
+# ---------------------------------------------------------------- knowledge base
+
+class StatementsIn(Request):
+    """Change the scene as perception would: statements removed, then added, then updated."""
+
+    add: Optional[list[StatementText]] = Field(default=None, max_length=MAX_STATEMENTS,
+                                     examples=[["jerry pointsAt cardBoardBox"]])
+    remove: Optional[list[StatementText]] = Field(default=None, max_length=MAX_STATEMENTS)
+    update: Optional[list[StatementText]] = Field(default=None, max_length=MAX_STATEMENTS)
+    models: Optional[list[ModelId]] = Field(default=None, max_length=100,
+                                        description="model ids; null is the robot's own model, ['all'] every model")
+
+
+class StatementsOut(BaseModel):
+    """How many statements each step applied."""
+
+    removed: int
+    added: int
+    updated: int
+
+
+class FindIn(Request):
+    """A conjunctive query: ``patterns`` like ``?obj isIn cardBoardBox``."""
+
+    patterns: list[StatementText] = Field(min_length=1, max_length=100, examples=[["?obj isIn cardBoardBox"]])
+    vars: Optional[list[Annotated[str, StringConstraints(pattern=r"^\??[A-Za-z_][A-Za-z0-9_]{0,63}$")]]] = \
+        Field(default=None, max_length=100)
+    models: Optional[list[ModelId]] = Field(default=None, max_length=100)
+    constraints: Optional[list[StatementText]] = Field(
+        default=None, max_length=100, description="SPARQL FILTER expressions, e.g. '?x != :toolbox'")
+
+
+class FindOut(BaseModel):
+    results: list[dict[str, Any]] = Field(description="one {variable: value} mapping per solution")
+
+
+class Health(BaseModel):
+    """The server is up; how many sessions are live."""
+
+    status: Literal["ok"] = "ok"
+    sessions: int
+
+
+class Error(BaseModel):
+    """Every 4xx/5xx body: the reason in words (or, for 422, the list of invalid fields)."""
+
+    detail: Any

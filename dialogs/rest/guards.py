@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import secrets
+from urllib.parse import unquote_to_bytes
 from typing import Any, Awaitable, Callable, Iterable, Optional
 
 MAX_BODY = 64 * 1024   # bytes
@@ -28,19 +29,54 @@ async def send_json(send: Send, status: int, body: dict[str, Any], headers: Iter
 
 
 class BearerAuth:
-    """With a token: every request but the ``public`` paths needs ``Authorization: Bearer TOKEN`` (else 401)."""
+    """With a token: every request but the ``public`` paths needs the token (else 401).
+
+    API clients send ``Authorization: Bearer TOKEN``. A browser cannot add that
+    header when it opens the chat page, so read-only GET/HEAD requests may also
+    carry it as ``?token=TOKEN`` (the page's address) or in the ``dialogs_token``
+    cookie that such a request sets; state-changing requests need the header.
+    """
+
+    COOKIE = b"dialogs_token"
 
     def __init__(self, app: ASGIApp, token: Optional[str], public: Iterable[str] = ("/healthz",)):
         self.app = app
-        self.expected = f"Bearer {token}".encode() if token else None
+        self.token = token.encode() if token else None
         self.public = frozenset(public)
 
+    def _browser_token(self, scope: Scope, headers: dict[bytes, bytes]) -> tuple[bytes, bool]:
+        """The token a GET request carries in its query or cookie, and whether it came from the query."""
+        if scope.get("method") not in ("GET", "HEAD"):
+            return b"", False
+        for part in (scope.get("query_string") or b"").split(b"&"):
+            key, _, value = part.partition(b"=")
+            if key == b"token":
+                return unquote_to_bytes(value), True
+        for crumb in headers.get(b"cookie", b"").split(b";"):
+            key, _, value = crumb.strip().partition(b"=")
+            if key == self.COOKIE:
+                return value, False
+        return b"", False
+
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if self.expected is None or scope["type"] != "http" or scope.get("path") in self.public:
+        if self.token is None or scope["type"] != "http" or scope.get("path") in self.public:
             return await self.app(scope, receive, send)
-        given = dict(scope.get("headers") or []).get(b"authorization", b"")
-        if secrets.compare_digest(given, self.expected):
+        headers = dict(scope.get("headers") or [])
+        given = headers.get(b"authorization", b"")
+        if secrets.compare_digest(given, b"Bearer " + self.token):
             return await self.app(scope, receive, send)
+        browser, from_query = self._browser_token(scope, headers)
+        if browser and secrets.compare_digest(browser, self.token):
+            if not from_query:
+                return await self.app(scope, receive, send)
+            cookie = self.COOKIE + b"=" + self.token + b"; Path=/; HttpOnly; SameSite=Strict"
+
+            async def send_with_cookie(message: dict[str, Any]) -> None:
+                if message["type"] == "http.response.start":
+                    message = {**message, "headers": [*message.get("headers", []), (b"set-cookie", cookie)]}
+                await send(message)
+
+            return await self.app(scope, receive, send_with_cookie)
         reason = "missing Authorization header" if not given else "wrong token"
         await send_json(send, 401, {"detail": f"{reason}: send 'Authorization: Bearer TOKEN'"},
                         [(b"www-authenticate", b"Bearer")])

@@ -5,20 +5,11 @@ Every test uses ``kb`` (a fresh KB on the tiny fixture ontology) or the
 KB implementations (e.g. RemoteKB over a socket) by overriding these fixtures.
 """
 
-import os
-import queue
-import time
-
 import pytest
 
 import kb_client
 
-DATA = os.path.join(os.path.dirname(__file__), "data")
-MINI = os.path.join(DATA, "mini.ttl")
-ORO_OWL = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared",
-                                        "ontologies", "oro.owl"))
-if not os.path.exists(ORO_OWL):
-    ORO_OWL = "/work/shared/ontologies/oro.owl"
+from kb_helpers import MINI  # shared helpers live in a uniquely named module
 
 
 @pytest.fixture(params=["embedded", "remote"])
@@ -52,30 +43,3 @@ def make_kb(request):
 def kb(make_kb):
     """A fresh KB holding the fixture ontology (tests/kb/data/mini.ttl)."""
     return make_kb()
-
-
-def wait_for(predicate, timeout=3.0, step=0.02):
-    """Poll ``predicate`` until it is true or ``timeout`` seconds pass; return its last value."""
-    deadline = time.time() + timeout
-    while True:
-        value = predicate()
-        if value or time.time() > deadline:
-            return value
-        time.sleep(step)
-
-
-class Collector:
-    """Event callback that stores every delivery in a queue."""
-
-    def __init__(self):
-        self.q = queue.Queue()
-
-    def __call__(self, bindings):
-        self.q.put(bindings)
-
-    def get(self, timeout=2.0):
-        return self.q.get(timeout=timeout)
-
-    def empty_after(self, delay=0.3):
-        time.sleep(delay)
-        return self.q.empty()

@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from conftest import Collector, wait_for
+from kb_helpers import Collector, wait_for
 from kb_client import KbError, MEMORY_PROFILES
 from kb_client.api import lifespan_seconds
 

@@ -6,7 +6,7 @@ import threading
 import pytest
 
 import kb_client
-from conftest import ORO_OWL
+from kb_helpers import ORO_OWL
 from kb_client.embedded import COMMONSENSE
 
 needs_commonsense = pytest.mark.skipif(not os.path.exists(COMMONSENSE),

@@ -249,7 +249,7 @@ def test_bad_rules_raise(kb, bad):
 
 
 def test_swrl_rdf_rules_from_ontology(make_kb):
-    from conftest import DATA, MINI
+    from kb_helpers import DATA, MINI
     import os
     kb = make_kb(ontologies=(MINI, os.path.join(DATA, "focus_rule.ttl")))
     kb.add(["bob looksAt cup", "bob pointsAt cup", "bob looksAt ball"])
@@ -257,7 +257,7 @@ def test_swrl_rdf_rules_from_ontology(make_kb):
 
 
 def test_swrl_rdf_rules_loaded_at_run_time(kb):
-    from conftest import DATA
+    from kb_helpers import DATA
     import os
     kb.add(["bob looksAt cup", "bob pointsAt cup"])
     kb.load(os.path.join(DATA, "focus_rule.ttl"))

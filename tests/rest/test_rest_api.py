@@ -265,6 +265,18 @@ def test_token_is_required_everywhere_but_healthz(token_server):
         assert say(authorised, sid, "What is on the table?")["kind"] == "answer"
 
 
+def test_browser_opens_the_page_with_the_token_in_its_address(token_server):
+    """A browser cannot send a header when it opens a page: ?token= works for GETs and sets a cookie."""
+    with httpx.Client(base_url=token_server.url, timeout=60) as browser:
+        assert browser.get("/", params={"token": "wrong"}).status_code == 401
+        page = browser.get("/", params={"token": TOKEN})
+        assert page.status_code == 200 and "dialogs_token" in page.headers.get("set-cookie", "")
+        assert browser.get("/static/chat.js").status_code == 200      # the cookie carries the token
+        # The cookie never authorises a change: writes still need the header.
+        assert browser.post("/v1/sessions", json={}).status_code == 401
+        assert browser.post("/v1/sessions", params={"token": TOKEN}, json={}).status_code == 401
+
+
 def test_open_server_needs_no_token(client):
     sid = open_session(client)
     assert say(client, sid, "Hello!")["kind"] in ("social", "ack")

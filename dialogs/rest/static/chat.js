@@ -1,11 +1,11 @@
 // The chat page of `dialogs serve`: one session, a message list, clarification choices,
 // and the statements the last turn changed. Plain JS over the REST API, no build step.
-// Options in the URL: ?speaker=ID picks who you are; #token=TOKEN is sent as a Bearer token.
+// Options in the URL: ?speaker=ID picks who you are; ?token=TOKEN (or #token=TOKEN) is sent as a Bearer token.
 "use strict";
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const token = new URLSearchParams(location.hash.slice(1)).get("token");
+const token = params.get("token") || new URLSearchParams(location.hash.slice(1)).get("token");
 let sessionId = null;
 let busy = false;
 

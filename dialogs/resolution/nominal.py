@@ -1,0 +1,561 @@
+"""Nominal group resolution: from "the other tape" to ``videoTape1`` (algorithms 5.2.1-5.2.3).
+
+A group becomes a description (partial statements about ``?obj``), which is
+looked up in the speaker's model. Several matches are narrowed down without
+asking (what the speaker sees, focuses on, just mentioned); what remains
+ambiguous raises :class:`Ambiguous`, which the session turns into a
+clarification question.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from dataclasses import dataclass, field, replace
+from typing import Optional
+
+from dialogs.parser.model import NominalGroup, Sentence
+from dialogs.resolution.context import RECENT_SENTENCES, DialogueContext
+from dialogs.resolution.knowledge import Knowledge, is_safe_term
+from dialogs.resolution.vocabulary import Vocabulary, vocabulary
+
+log = logging.getLogger(__name__)
+
+# ---------------------------------------------------------------- results and failures
+@dataclass(frozen=True)
+class Referent:
+    """A nominal group grounded in the KB: the ids it denotes and how it was understood."""
+
+    ids: tuple[str, ...]
+    group: NominalGroup
+    cls: Optional[str] = None
+    plural: bool = False
+    facts: tuple[str, ...] = ()     # statements describing newly created individuals ("learn that")
+    piece: bool = False             # only a fragment of a name grounded by another group
+
+    @property
+    def id(self) -> str:
+        """The (first) id of the referent."""
+        return self.ids[0]
+
+
+class ResolutionError(Exception):
+    """A group could not be grounded; the message is said to the speaker."""
+
+
+class UnknownConcept(ResolutionError):
+    """The noun names no class the robot knows ("I don't know what a X is.")."""
+
+    def __init__(self, noun: str):
+        self.noun = noun
+        super().__init__(f"I don't know what {_indefinite(noun)} is.")
+
+
+class Ambiguous(Exception):
+    """Several referents remain: a clarification question is needed."""
+
+    def __init__(self, group: NominalGroup, candidates: list[str], cls: Optional[str], exclude: tuple[str, ...]):
+        self.group, self.candidates, self.cls, self.exclude = group, candidates, cls, exclude
+        super().__init__(f"ambiguous {group.noun!r}: {candidates}")
+
+
+def _indefinite(noun: str) -> str:
+    """"a banana", "an apple"."""
+    return ("an " if noun[:1].lower() in "aeiou" else "a ") + noun
+
+
+@dataclass(frozen=True)
+class Choice:
+    """What a clarification settled for a group: the remaining ids and the group as the answer completed it."""
+
+    ids: tuple[str, ...]
+    group: Optional[NominalGroup] = None
+
+
+# ---------------------------------------------------------------- descriptions
+@dataclass
+class Description:
+    """Partial statements about a variable (algorithm 5.2.2) and SPARQL filters."""
+
+    var: str
+    patterns: list[str] = field(default_factory=list)
+    constraints: list[str] = field(default_factory=list)
+    cls: Optional[str] = None
+    other: bool = False
+    demonstrative: bool = False
+    possessor: Optional[str] = None
+    features: list[str] = field(default_factory=list)    # the adjective patterns among ``patterns``
+
+
+MAX_NAME_WORDS = 6       # longest multi-word name looked up in the typed words
+
+
+class Resolver:
+    """Grounds nominal groups from the speaker's perspective."""
+
+    def __init__(self, knowledge: Knowledge, context: DialogueContext, *,
+                 choices: Optional[dict] = None, exclude: tuple[str, ...] = (), learn: bool = False,
+                 vocab: Optional[Vocabulary] = None, current: Optional[list] = None):
+        self.k = knowledge
+        self.context = context
+        self.current = current if current is not None else []   # ids resolved so far in this sentence
+        self.words: tuple[str, ...] = ()     # the sentence's words as typed (names the parser may have cut)
+        self.pieces: dict[str, str] = {}     # fragments of such a word ("e" of "jido-e") -> the id it named
+        self.choices = choices if choices is not None else {}   # group -> ids chosen by clarification
+        self.exclude = exclude                                   # features the question asks about
+        self.learn = learn
+        self.vocab = vocab or vocabulary()
+        self._adjective_cache: dict[str, tuple[str, str]] = {}
+
+    # ---------------------------------------------------------- entry point
+    def resolve(self, group: NominalGroup, extra: tuple = ()) -> Referent:
+        """The referent(s) of a nominal group; raises ResolutionError or Ambiguous.
+
+        ``extra``: patterns on ``?obj`` to try first (the context of the verb, "from the box")."""
+        ref = self._resolve(group, tuple(extra))
+        self.current.extend(i for i in ref.ids if i not in self.current)
+        if len(ref.ids) > 1:
+            self.context.last_plural = ref.ids
+        return ref
+
+    def _resolve(self, group: NominalGroup, extra: tuple = ()) -> Referent:
+        """Resolution proper: choices, pronouns and names, then description and find."""
+        piece = (group.noun or "").lower()
+        if piece in self.pieces and not group.adjectives and (not group.det or group.det in self.pieces):
+            # the rest of a name already grounded ("e" of "jido-e", "the Robots" of "Lord of the Robots")
+            return Referent(ids=(self.pieces[piece],), group=group, piece=True)
+        if group in self.choices:
+            choice = self.choices[group]
+            if len(choice.ids) == 1 or group.quantifier == "all":
+                return Referent(ids=choice.ids, group=choice.group or group,
+                                cls=self._noun_class(group, required=False))
+        group = self.as_common_noun(self._name_from_adjective(group))
+        direct = self._direct(group)
+        if direct is not None:
+            return direct
+        original, group = group, self._split_compound(group)
+        if group is not original and original in self.choices:
+            self.choices.setdefault(group, self.choices[original])
+        named = self._instances_named_by_noun(group)
+        if named:
+            return self._select(group, Description("?obj"), named)
+        desc = self.describe(group, "?obj")
+        if self.learn and desc.cls is None and group.noun and not self.vocab.pronoun_class(group.noun):
+            return self._create(group, desc)      # "learn that the zorglub ...": a new kind of thing
+        candidates = self._find(desc)
+        if extra and len(candidates) > 1:
+            located = self._find(Description(desc.var, desc.patterns + list(extra), list(desc.constraints)))
+            candidates = located or candidates
+        if desc.demonstrative and not desc.cls:
+            # "that thing": what the speaker focuses on
+            candidates = [c for c in self._focus(None) if c in candidates] or candidates
+        if not candidates and not group.adjectives and not group.relatives and not group.complements:
+            # "the table" where `table` is an individual the speaker's model does not type (table 6.3)
+            candidates = self._restrict_to_choices(group, self._named(group.noun or ""))
+        candidates = self._restrict_to_choices(group, candidates)
+        if not candidates and desc.possessor:
+            # open world: the speaker may own it without the robot knowing; drop the possessive
+            desc.patterns = [p for p in desc.patterns if "belongsTo" not in p]
+            candidates = self._restrict_to_choices(group, self._find(desc))
+        if desc.other:
+            candidates = self._other(desc, candidates, group)
+        if not candidates:
+            if self.learn:
+                return self._create(group, desc)
+            raise ResolutionError(self._not_found(group, desc))
+        return self._select(group, desc, candidates)
+
+    # ---------------------------------------------------------- pronouns and names
+    def _direct(self, group: NominalGroup) -> Optional[Referent]:
+        """Pronouns and proper nouns: grounded without a description query."""
+        noun = (group.noun or "").strip()
+        kind = self.vocab.pronoun_class(noun) if (group.pronoun or not group.proper) else None
+        if kind == "speaker":
+            return Referent(ids=(self.k.speaker,), group=group)
+        if kind == "robot":
+            return Referent(ids=(self.k.robot,), group=group)
+        if kind == "anaphoric":
+            return self._anaphora(group)
+        if kind == "demonstrative" and (group.pronoun or not group.adjectives):
+            focus = self._focus(None)
+            if len(focus) == 1:
+                return Referent(ids=(focus[0],), group=group, cls=self._class_of(focus[0]))
+            if len(focus) > 1:
+                return self._select(group, Description("?obj", demonstrative=True), focus)
+            return self._anaphora(group)
+        if group.proper and noun:
+            named = self._named(noun)
+            if len(named) == 1:
+                return Referent(ids=(named[0],), group=group, cls=self._class_of(named[0]))
+            if len(named) > 1:
+                return self._select(group, Description("?obj"), named)
+            if self.learn:
+                new = noun.replace(" ", "_") if is_safe_term(noun.replace(" ", "_")) else self.k.new_id("thing")
+                return Referent(ids=(new,), group=group, facts=(f'{new} rdfs:label "{_escape(noun)}"',))
+            raise ResolutionError(f"I don't know who or what {noun} is.")
+        return None
+
+    def _split_compound(self, group: NominalGroup) -> NominalGroup:
+        """"red cup" read as one compound noun: the longest known class at the end is the noun, the rest adjectives."""
+        noun = (group.noun or "").strip()
+        words = noun.split()
+        if len(words) < 2 or group.proper or self.k.find_class(noun) or self.k.find_instances_named(noun):
+            return group
+        for i in range(1, len(words)):
+            if self.k.find_class(" ".join(words[i:])):
+                adjs = tuple((w, ()) for w in words[:i])
+                return replace(group, noun=" ".join(words[i:]), adjectives=group.adjectives + adjs)
+        return group
+
+    def _instances_named_by_noun(self, group: NominalGroup) -> list[str]:
+        """A common noun that is no class but the id or label of individuals ("go to toto")."""
+        noun = (group.noun or "").strip()
+        if not noun or group.pronoun or self.vocab.pronoun_class(noun) or self.k.find_class(noun):
+            return []
+        return self._restrict_to_choices(group, self._named(noun))
+
+    def _name_from_adjective(self, group: NominalGroup) -> NominalGroup:
+        """"what kind of object is OBJ002?" with OBJ002 read as an adjective or a determiner: a lone word
+        naming an individual is its name."""
+        if group.noun:
+            return group
+        if len(group.adjectives) == 1 and not group.det:
+            word = group.adjectives[0][0]
+            if self.adjective(word)[0] != self.vocab.default_adjective_predicate:
+                return group
+        elif not group.adjectives and group.det:
+            word = group.det
+        else:
+            return group
+        if not self._named(word):
+            return group
+        return replace(group, noun=word, proper=True, adjectives=(), det=None)
+
+    def as_common_noun(self, group: NominalGroup) -> NominalGroup:
+        """A capitalised word that names no individual but a class ("Bananas are fruits") is a common noun."""
+        noun = (group.noun or "").strip()
+        if not group.proper or not noun or self._named(noun) or not self.k.find_class(noun):
+            return group
+        plural = noun.lower() != noun.lower().rstrip("s") and not group.det
+        return replace(group, proper=False, noun=noun.lower(), quantifier="all" if plural else group.quantifier)
+
+    def _named(self, noun: str) -> list[str]:
+        """Individuals whose id or label is the proper noun (also with underscores)."""
+        bare = noun.strip().rstrip(".!?,;")
+        # a typed word that extends the noun ("jido-e" read as "jido") names the thing more precisely
+        longer = [w for w in self.words if w.lower().startswith(bare.lower()) and len(w) > len(bare)
+                  and not w[len(bare)].isalpha()]
+        for text in longer:
+            ids = self.k.find_instances_named(text)
+            if ids:
+                for piece in re.split(r"[^\w]+", text.lower())[1:]:
+                    self.pieces[piece] = ids[0]
+                return ids
+        # a name of several typed words the parser split ("Lord of the Robots" → "Lord" + "of the Robots")
+        lowered = [w.lower() for w in self.words]
+        if bare.lower() in lowered and " " not in bare:
+            start = lowered.index(bare.lower())
+            for end in range(min(len(self.words), start + MAX_NAME_WORDS), start + 1, -1):
+                ids = self.k.find_instances_named(" ".join(self.words[start:end]))
+                if ids:
+                    for piece in lowered[start + 1:end]:
+                        self.pieces[piece] = ids[0]
+                    return ids
+        for text in dict.fromkeys([noun, bare, bare.replace(" ", "_"), bare.replace(" ", "-"), bare.replace(" ", "")]):
+            ids = self.k.find_instances_named(text)
+            if ids:
+                return ids
+        return []
+
+    def _anaphora(self, group: NominalGroup) -> Referent:
+        """"it", "them", "that": the last concept spoken about (not the speaker or the robot)."""
+        agents = (self.k.speaker, self.k.robot)
+        if (group.noun or "").lower() in self.vocab.plural_pronouns and self.context.last_plural:
+            ids = self.context.last_plural
+            return Referent(ids=ids, group=group, cls=self._class_of(ids[0]), plural=True)
+        # "take the tape and throw it": the topic of this sentence first, then the dialogue history
+        last = next((i for i in self.current if i not in agents), None) or \
+            self.context.last_mentioned(exclude=agents)
+        if last is None:
+            raise ResolutionError(f"I'm not sure what \"{group.noun or group.det}\" refers to.")
+        return Referent(ids=(last,), group=group, cls=self._class_of(last))
+
+    # ---------------------------------------------------------- description (algorithm 5.2.2)
+    def describe(self, group: NominalGroup, var: str) -> Description:
+        """Partial statements describing what the group refers to."""
+        desc = Description(var)
+        cls = self._noun_class(group, required=True)
+        adjectives = list(group.adjectives)
+        if group.noun and adjectives:
+            # "the cardboard one" for "the box": adjective + noun may name a class (CardBoardBox)
+            noun = self.context.last_noun if self.vocab.pronoun_class(group.noun) == "substitute" else group.noun
+            for adj, advs in reversed(adjectives):
+                compound = self.k.find_class(f"{adj} {noun}") if noun else None
+                if compound:
+                    cls = compound
+                    adjectives.remove((adj, advs))
+                    break
+        desc.cls = cls
+        if cls:
+            desc.patterns.append(f"{var} rdf:type {cls}")
+        det = (group.det or "").lower()
+        owner = self.vocab.possessive_determiners.get(det)
+        if owner:
+            who = self._owner(owner)
+            if who:
+                desc.patterns.append(f"{var} belongsTo {who}")
+                desc.possessor = who
+        desc.demonstrative = det in self.vocab.demonstrative_determiners
+        for adj, _adverbs in adjectives:
+            if self.vocab.is_other(adj):
+                desc.other = True
+                continue
+            if adj.lower() in self.vocab.special_adjectives.get("ordinal", ()):
+                continue
+            pred, value = self.adjective(adj)
+            desc.patterns.append(f"{var} {pred} {value}")
+            desc.features.append(f"{var} {pred} {value}")
+        for cmplt in group.complements:
+            desc.patterns.append(f"{var} belongsTo {self._term(cmplt, desc)}")
+        for rel in group.relatives:
+            self._relative(rel, var, desc)
+        if not desc.patterns:
+            desc.patterns.append(f"{var} rdf:type ?{var.lstrip('?')}_class")
+        return desc
+
+    def _noun_class(self, group: NominalGroup, required: bool) -> Optional[str]:
+        """The class the head noun names; "one" stands for the noun of the group spoken about last."""
+        noun = (group.noun or "").strip()
+        kind = self.vocab.pronoun_class(noun)
+        if not noun or kind in ("indefinite", "interrogative", "demonstrative"):
+            return None
+        if kind == "substitute":
+            return self.context.last_class
+        cls = self.k.find_class(noun)
+        if cls is None and required:
+            if self.learn and is_safe_term(noun.replace(" ", "_")):
+                return None
+            if self.k.find_instances_named(noun):
+                return None
+            raise UnknownConcept(noun)
+        return cls
+
+    def adjective(self, adj: str) -> tuple[str, str]:
+        """An adjective as (predicate, value): colours → hasColor, sizes → hasSize, ... else hasFeature."""
+        key = adj.lower()
+        if key in self.vocab.adjective_statements:
+            return self.vocab.adjective_statements[key]          # "visible" → isVisible true
+        if key not in self._adjective_cache:
+            pred, value = self.vocab.default_adjective_predicate, None
+            for ident, kind in self.k.lookup_any(key):
+                if kind != "instance":
+                    continue
+                classes = set(self.k.classes_of(ident)) | set(self.k.classes_of(ident, models=[self.k.robot]))
+                for category, predicate in self.vocab.adjective_categories.items():
+                    if category in classes:
+                        pred, value = predicate, ident
+                        break
+                if value:
+                    break
+            if value is None:
+                value = key if is_safe_term(key) else f'"{_escape(adj)}"'
+            self._adjective_cache[key] = (pred, value)
+        return self._adjective_cache[key]
+
+    def _owner(self, who: str) -> Optional[str]:
+        """Who a possessive determiner points to: the speaker, the robot or the last thing spoken about."""
+        if who == "speaker":
+            return self.k.speaker
+        if who == "robot":
+            return self.k.robot
+        return self.context.last_mentioned(exclude=(self.k.speaker, self.k.robot))
+
+    def _term(self, group: NominalGroup, desc: Description) -> str:
+        """A nested group as a term: its id, resolved recursively."""
+        return self.resolve(group).id
+
+    def _relative(self, rel: Sentence, var: str, desc: Description) -> None:
+        """Relative clauses: "the tape that is on the table", "the bottle I see", "the one on the left"."""
+        for vg in rel.verbs:
+            verb = (vg.verb or "").lower()
+            subject_is_antecedent = not rel.subject or all(
+                self.vocab.pronoun_class(s.noun) == "interrogative"
+                or (s.noun or "").lower() in self.vocab.relative_pronouns
+                for s in rel.subject)
+            for ic in vg.indirect:
+                pred = self.vocab.preposition_predicate(ic.prep)
+                if pred and verb in ("be", ""):
+                    for g in ic.groups:
+                        if (g.noun or "").lower() in self.vocab.directions:
+                            continue          # "the one on the left": no reference frame to ground it
+                        desc.patterns.append(f"{var} {pred} {self._term(g, desc)}")
+                elif pred and verb in self.vocab.relation_verbs:
+                    # "the bottle I look at"
+                    rel_pred = self.vocab.relation_verbs[verb]
+                    for s in rel.subject:
+                        if not subject_is_antecedent:
+                            desc.patterns.append(f"{self._term(s, desc)} {rel_pred} {var}")
+            if verb == "be":
+                for obj in vg.direct_objects:
+                    if obj.noun is None:
+                        for adj, _ in obj.adjectives:
+                            pred, value = self.adjective(adj)
+                            desc.patterns.append(f"{var} {pred} {value}")
+                    elif self.k.find_class(obj.noun):
+                        desc.patterns.append(f"{var} rdf:type {self.k.find_class(obj.noun)}")
+            elif verb in self.vocab.relation_verbs:
+                pred = self.vocab.relation_verbs[verb]
+                if subject_is_antecedent:
+                    for obj in vg.direct_objects:
+                        desc.patterns.append(f"{var} {pred} {self._term(obj, desc)}")
+                else:
+                    for s in rel.subject:
+                        desc.patterns.append(f"{self._term(s, desc)} {pred} {var}")
+
+    # ---------------------------------------------------------- finding and narrowing
+    def _find(self, desc: Description) -> list[str]:
+        """Candidates of a description in the speaker's model, sorted (deterministic)."""
+        return sorted(self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None), key=str)
+
+    def _restrict_to_choices(self, group: NominalGroup, candidates: list[str]) -> list[str]:
+        """Keep the candidates a clarification already settled for this group."""
+        chosen = self.choices.get(group)
+        if chosen is None:
+            return candidates
+        return [c for c in candidates if c in chosen.ids]
+
+    def _other(self, desc: Description, candidates: list[str], group: NominalGroup) -> list[str]:
+        """Algorithm 5.2.3: "the other tape" is a tape different from the one just mentioned."""
+        mentioned = self.context.last_mentioned(among=candidates)
+        if mentioned is None:
+            return candidates
+        desc.constraints.append(f"?obj != :{mentioned}" if is_safe_term(mentioned) else "")
+        desc.constraints = [c for c in desc.constraints if c]
+        others = [c for c in self._find(desc) if c in candidates] if desc.constraints else \
+            [c for c in candidates if c != mentioned]
+        if not others:
+            raise ResolutionError(f"I don't know any other {group.noun or 'one'}.")
+        return others
+
+    def _focus(self, candidates: Optional[list[str]]) -> list[str]:
+        """What the speaker focuses on / points at / looks at, among the candidates."""
+        for pred in self.vocab.focus_predicates:
+            found = self.k.find([f"{self.k.speaker} {pred} ?x"], "?x")
+            if candidates is not None:
+                found = [f for f in found if f in candidates]
+            if found:
+                return sorted(found)
+        return []
+
+    def _select(self, group: NominalGroup, desc: Description, candidates: list[str]) -> Referent:
+        """Several matches: plural groups take them all; singular ones are narrowed down or asked about."""
+        cls = desc.cls
+        q = group.quantifier
+        if q == "all" or (q == "none" and len(candidates) > 1):
+            return Referent(ids=tuple(candidates), group=group, cls=cls, plural=True)
+        if q == "digit" and group.number and group.number > 1:
+            narrowed = self._narrow(group, desc, candidates, keep=group.number)
+            if len(narrowed) < group.number:
+                from dialogs.verbalisation.phrases import number_word, plural
+                n = len(candidates)
+                raise ResolutionError(f"I only know {number_word(n)} {group.noun if n == 1 else plural(group.noun)}.")
+            return Referent(ids=tuple(narrowed[:group.number]), group=group, cls=cls, plural=True)
+        if len(candidates) == 1:
+            return Referent(ids=(candidates[0],), group=group, cls=cls)
+        if group.ordinal and group.ordinal <= len(candidates):
+            return Referent(ids=(candidates[group.ordinal - 1],), group=group, cls=cls)
+        if desc.demonstrative:
+            focus = self._focus(candidates)
+            mentioned = self.context.last_mentioned(among=candidates, limit=RECENT_SENTENCES)
+            if len(focus) == 1 or (not focus and mentioned):
+                return Referent(ids=(focus[0] if focus else mentioned,), group=group, cls=cls)
+            candidates = focus or candidates
+        narrowed = self._narrow(group, desc, candidates)
+        if len(narrowed) == 1:
+            return Referent(ids=(narrowed[0],), group=group, cls=cls)
+        if q == "some" or (group.det or "").lower() in self.vocab.indefinite_determiners:
+            return Referent(ids=(narrowed[0],), group=group, cls=cls)
+        raise Ambiguous(group, narrowed, cls, self.exclude)
+
+    def _narrow(self, group: NominalGroup, desc: Description, candidates: list[str], keep: int = 1) -> list[str]:
+        """Reduce ambiguity without asking: visible to the speaker, focused on, just mentioned (5.3.3)."""
+        cands = list(candidates)
+        speaker = self.k.speaker
+        def holds(c, patterns):
+            """Does one of the patterns hold for this candidate in the speaker's model?"""
+            return any(self.k.exist([p.format(x=c, speaker=speaker)]) for p in patterns)
+        hidden = [c for c in cands if holds(c, self.vocab.hidden_patterns)]
+        if hidden and len(hidden) < len(cands):
+            cands = [c for c in cands if c not in hidden]
+        if len(cands) <= keep:
+            return cands
+        visible = [c for c in cands if holds(c, self.vocab.visible_patterns)]
+        if visible and len(visible) < len(cands) and len(visible) >= keep:
+            cands = visible
+        if len(cands) <= keep:
+            return cands
+        focus = self._focus(cands)
+        if focus and len(focus) >= keep:
+            cands = focus
+        if len(cands) <= keep or desc.demonstrative and focus:
+            return cands
+        if keep == 1:
+            mentioned = self.context.last_mentioned(among=cands, limit=RECENT_SENTENCES)
+            if mentioned and not desc.other:
+                return [mentioned]
+        return cands
+
+    # ---------------------------------------------------------- failures and learning
+    def _not_found(self, group: NominalGroup, desc: Description) -> str:
+        """The reply when nothing matches ("I don't know any red bottle.")."""
+        noun = group.noun or "thing"
+        if self.vocab.pronoun_class(noun) == "substitute":
+            noun = self.context.last_noun or "one"
+        described = " ".join([a for a, _ in group.adjectives if not self.vocab.is_other(a)] + [noun])
+        return f"I don't know any {described}." if not desc.other else f"I don't know any other {noun}."
+
+    def _create(self, group: NominalGroup, desc: Description) -> Referent:
+        """"Learn that ...": an unknown group becomes a new individual with its description."""
+        noun = (group.noun or "thing").lower()
+        cls = desc.cls
+        facts = []
+        if cls is None and noun and self.vocab.pronoun_class(noun) is None and is_safe_term(noun.replace(" ", "_")):
+            from dialogs.resolution.knowledge import camel_case
+            cls = camel_case(noun)
+            facts.append(f"{cls} rdf:type owl:Class")
+        new = self.k.new_id(noun.replace(" ", "_"))
+        for p in desc.patterns:
+            if p.endswith("rdf:type owl:Thing"):
+                continue
+            facts.append(p.replace(desc.var, new))
+        if cls and f"{new} rdf:type {cls}" not in facts:
+            facts.insert(0, f"{new} rdf:type {cls}")
+        return Referent(ids=(new,), group=group, cls=cls, facts=tuple(facts))
+
+    def _class_of(self, ident: str) -> Optional[str]:
+        """The most specific class of an individual (for "one")."""
+        classes = self.k.classes_of(ident, direct=True)
+        return sorted(classes)[0] if classes else None
+
+
+def _escape(text: str) -> str:
+    """Escape a string for a KB literal."""
+    return text.replace("\\", "\\\\").replace('"', '\\"')
+
+
+def merge_answer(original: NominalGroup, answer: NominalGroup, vocab: Optional[Vocabulary] = None) -> NominalGroup:
+    """Merge a clarification answer into the group it clarifies ("the banana" + "the green one")."""
+    vocab = vocab or vocabulary()
+    noun = original.noun
+    kind = vocab.pronoun_class(answer.noun)
+    proper = original.proper
+    if answer.noun and kind not in ("substitute", "demonstrative", "anaphoric") and not answer.pronoun:
+        noun, proper = answer.noun, answer.proper
+    adjectives = tuple(dict.fromkeys(original.adjectives + answer.adjectives))
+    det = answer.det if (answer.det or "").lower() in vocab.demonstrative_determiners else original.det
+    if answer.pronoun and kind == "demonstrative":
+        det = answer.noun.lower()
+    return replace(original, noun=noun, proper=proper, det=det, adjectives=adjectives,
+                   complements=original.complements + answer.complements,
+                   relatives=original.relatives + answer.relatives,
+                   ordinal=answer.ordinal or original.ordinal)

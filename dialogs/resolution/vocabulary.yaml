@@ -1,0 +1,180 @@
+# Linguistic knowledge used by the resolution and interpretation stages.
+# Data, not code: extend these lists rather than adding `if`s.
+
+pronouns:
+  speaker: [i, me, myself]                  # -> the current speaker
+  robot: [you, yourself]                    # -> the robot (`myself`)
+  anaphoric: [it, itself, they, them, he, him, she, her, theirs]   # -> last concept spoken about
+  demonstrative: [this, that, these, those] # -> what the speaker focuses on / points at, else anaphoric
+  substitute: [one, ones]                   # "the green one" -> noun of the group it stands for
+  place: [here, there]
+  interrogative: [what, which, who, whom, whose, where, when, how, why]
+  indefinite: [something, anything, everything, nothing, someone, somebody, anyone, anybody, everyone, everybody, thing, things, object, objects]
+
+# pronouns standing for several things at once ("give me all the red cups. put them on the table")
+plural_pronouns: [they, them, these, those, theirs]
+
+# determiners -> who owns the thing (belongsTo)
+possessive_determiners:
+  my: speaker
+  our: speaker
+  your: robot
+  its: anaphoric
+  their: anaphoric
+  his: anaphoric
+
+# possessive pronouns as attributes ("the tape is mine") -> belongsTo the owner
+possessive_pronouns:
+  mine: speaker
+  ours: speaker
+  yours: robot
+
+demonstrative_determiners: [this, that, these, those]
+indefinite_determiners: [a, an, some, any, another]
+relative_pronouns: [that, which, who, whom, where]
+
+# What the speaker attends to, strongest cue first (thesis 5.1.1: "this bowl")
+focus_predicates: [focusesOn, pointsAt, looksAt]
+# Perspective filter: what the speaker can see / cannot see ({x}: a candidate, {speaker}: the speaker)
+visible_patterns: ["{x} isVisible true", "{speaker} sees {x}"]
+hidden_patterns: ["{x} isVisible false"]
+
+# Adjectives: the KB class of the adjective's individual -> predicate.
+# Anything else -> hasFeature (thesis 5.3.1).
+adjective_categories:
+  Color: hasColor
+  Colour: hasColor
+  Size: hasSize
+  Shape: hasShape
+default_adjective_predicate: hasFeature
+# Adjectives that stand for a whole statement about the thing (SPARK's perspective facts)
+adjective_statements:
+  visible: isVisible true
+  invisible: isVisible false
+  hidden: isVisible false
+  reachable: isReachable true
+  unreachable: isReachable false
+
+# The aim of a w-question about a feature -> the feature predicate ("what colour is the bottle?")
+feature_aims:
+  color: hasColor
+  colour: hasColor
+  size: hasSize
+  shape: hasShape
+
+# Adjectives with a grammatical meaning, never turned into features.
+special_adjectives:
+  other: [other, another, different, else]
+  ordinal: [first, second, third, fourth, fifth, last]
+
+# Spatial prepositions -> location predicates (SPARK, thesis table 4.1-4.4)
+prepositions:
+  "on": isOn
+  onto: isOn
+  "on top of": isOn
+  upon: isOn
+  in: isIn
+  inside: isIn
+  into: isIn
+  within: isIn
+  "next to": isNextTo
+  beside: isNextTo
+  near: isNextTo
+  "close to": isNextTo
+  by: isNextTo
+  under: isBelow
+  below: isBelow
+  beneath: isBelow
+  underneath: isBelow
+  above: isAbove
+  over: isAbove
+  behind: behind
+  "in front of": inFrontOf
+  "on the left of": leftOf
+  "to the left of": leftOf
+  "left of": leftOf
+  "on the right of": rightOf
+  "to the right of": rightOf
+  "right of": rightOf
+  at: isAt
+
+# Vague directions ("the one on the left") the robot cannot ground without a reference:
+# a relative clause using them adds no constraint.
+directions: [left, right, front, back, top, bottom, middle, side, corner]
+
+# "where is X?" is answered with the most specific of these (isAt is their super-property)
+location_predicates: [isOn, isIn, isNextTo, isAbove, isBelow, behind, inFrontOf, leftOf, rightOf, isAt]
+location_root: isAt
+
+# Verbs whose "can you ...?" is a question about the robot, not a request.
+capability_verbs: [see, reach, hear, know, understand, remember, speak, read, fly, swim]
+
+# Verbs expressing a state or relation, used in statements and questions
+# ("I see the bottle", "what do you see?", "can you reach this tape?").
+relation_verbs:
+  see: sees
+  look: looksAt
+  watch: looksAt
+  point: pointsAt
+  reach: reaches
+  want: desires
+  have: hasInHand
+  own: owns
+  hold: hasInHand
+  like: likes
+  know: knows
+
+# Verbs expressing a desire of the subject: their secondary verb (or object) is what is desired.
+# The value says in which tense the verb is a desire ("I'd like" but not "I like").
+goal_verbs:
+  want: any
+  need: any
+  wish: any
+  desire: any
+  like: conditional
+  love: conditional
+  prefer: conditional
+# "I want the juice": a goal verb with an object and no secondary verb is a desire for this action
+goal_object_action: give
+
+# Sentence openers meaning "do this": "can you give me...", "could you", "would you".
+request_modals: [can, could, would, will]
+
+# "Can I have the wine?", "may I get a cup?": the speaker asks to receive something -> this action
+speaker_request_modals: [can, could, may]
+speaker_request_verbs:
+  have: give
+  get: give
+  take: give
+
+# Words that make a verbless fragment an order ("juice please" = give me the juice)
+polite_words: [please, pls, plz]
+
+# Verbs that introduce new knowledge to learn ("learn that this is a banana").
+learning_verbs: [learn, remember, know, note, memorise, memorize]
+
+# Answers to a yes/no clarification ("Do you mean the green bottle?")
+yes_words: ["yes", yeah, yep, sure, right, correct, exactly, indeed, ok, okay, "of course", absolutely, affirmative, true]
+no_words: ["no", nope, nah, wrong, "not really", negative, false, neither]
+
+# Short social turns the parser may read as statements ("thanks jido"): first word -> sentence type
+social_openers:
+  thanks: gratitude
+  thank: gratitude
+  thx: gratitude
+  hello: greeting
+  hi: greeting
+  hey: greeting
+  bye: farewell
+  goodbye: farewell
+  sorry: apology
+
+# Social turns (by parser sentence type) -> the robot's reply
+social_replies:
+  greeting: "Hello! What can I do for you?"
+  farewell: "Goodbye!"
+  gratitude: "You're welcome."
+  apology: "No problem."
+  agreement: "Alright."
+  disagreement: "Okay, never mind."
+  exclamation: "Alright."

@@ -1,0 +1,58 @@
+# How the robot talks about KB relations (verbalisation data).
+
+# location predicate -> preposition ("The tape is on the table and next to the toolbox.")
+locations:
+  isOn: "on"
+  isIn: in
+  isNextTo: next to
+  isAbove: above
+  isBelow: under
+  behind: behind
+  inFrontOf: in front of
+  leftOf: on the left of
+  rightOf: on the right of
+  isAt: at
+
+# relation predicate -> verb (third person singular, base form)
+relations:
+  sees: [sees, see]
+  looksAt: [looks at, look at]
+  pointsAt: [points at, point at]
+  focusesOn: [focuses on, focus on]
+  reaches: [reaches, reach]
+  hasInHand: [has, have]
+  owns: [owns, own]
+  likes: [likes, like]
+  knows: [knows, know]
+  desires: [wants, want]
+  belongsTo: [belongs to, belong to]
+
+# feature predicate -> what it is called in a question ("Which colour?")
+features:
+  hasColor: colour
+  hasSize: size
+  hasShape: shape
+  hasFeature: feature
+
+# nouns with irregular plurals
+plurals:
+  box: boxes
+  glass: glasses
+  knife: knives
+  person: people
+  child: children
+  man: men
+  woman: women
+  mouse: mice
+  tomato: tomatoes
+  potato: potatoes
+
+numbers: [zero, one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve]
+
+# Repeating the speaker's words from the robot's side ("my bottle" -> "your bottle")
+perspective_swap: {my: your, your: my, mine: yours, yours: mine, i: you, me: you, you: me, our: your,
+                   myself: yourself, yourself: myself}
+# Determiners replaced by "the" when the robot repeats a group ("this bowl" -> "the bowl")
+neutral_determiners: [this, that, a, an, some, any, these, those, which, what]
+# Classes never used to name or tell things apart
+unspeakable_classes: [ActiveConcept]

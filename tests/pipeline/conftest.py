@@ -1,0 +1,28 @@
+"""Shared fixtures: one real embedded KB per test module (reset before each test) and the real parser."""
+
+import pytest
+
+import kb_client
+
+
+@pytest.fixture(scope="module")
+def module_kb():
+    kb = kb_client.connect("embedded")
+    yield kb
+    kb.close()
+
+
+@pytest.fixture
+def kb(module_kb):
+    module_kb.reset()
+    return module_kb
+
+
+@pytest.fixture
+def session_for(kb):
+    """``session_for("human")`` → a Session on the fresh KB."""
+    from dialogs.session import Session
+
+    def make(speaker="human", robot="myself"):
+        return Session(kb, speaker, robot=robot)
+    return make

@@ -9,6 +9,8 @@ from __future__ import annotations
 from typing import Iterator, Optional
 
 
+_EMPTY: frozenset = frozenset()  # the answer for a missing key: a set, like the real ones
+
 class TripleStore:
     """A set of (s, p, o) triples of interned strings, indexed three ways."""
 
@@ -128,15 +130,15 @@ class TripleStore:
         """Set of o such that (s, p, o) holds (do not mutate)."""
         d = self.spo.get(s)
         if d is None:
-            return ()
-        return d.get(p, ())
+            return _EMPTY
+        return d.get(p, _EMPTY)
 
     def subjects(self, p: str, o: str):
         """Set of s such that (s, p, o) holds (do not mutate)."""
         d = self.pos.get(p)
         if d is None:
-            return ()
-        return d.get(o, ())
+            return _EMPTY
+        return d.get(o, _EMPTY)
 
     def match(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> Iterator[tuple]:
         """Every triple matching the pattern (None = any); a list, safe against mutation."""

@@ -18,7 +18,6 @@ from kb_client.api import KbError
 log = logging.getLogger(__name__)
 
 _CAMEL = re.compile(r"[^0-9A-Za-z]+")
-_LOOKUP_CRASH_SEEN: list = []       # warn once about the KB lookup bug below
 
 
 def camel_case(words: str) -> str:
@@ -111,12 +110,6 @@ class Knowledge:
             return [(i, k) for i, k in self.kb.lookup(text, models=self.kb_models(models))]
         except KbError:
             log.debug("lookup failed for %r", text, exc_info=True)
-            return []
-        except TypeError as err:
-            # workaround: EmbeddedKB.lookup crashes when the model holds a class that is used but not
-            # declared (reported to the KB owner); the class is then found by its id (_class_by_id)
-            (log.debug if _LOOKUP_CRASH_SEEN else log.warning)("KB lookup crashed for %r: %s", text, err)
-            _LOOKUP_CRASH_SEEN.append(text)
             return []
 
     def lookup_any(self, text: str) -> list[tuple[str, str]]:

@@ -169,6 +169,13 @@ def test_atomic_bad_input(kb):
         kb.lookup(None)
 
 
+def test_lookup_finds_a_class_used_but_never_declared(kb):
+    """A class known only from an rdf:type statement is still looked up (regression: it raised TypeError)."""
+    kb.add(["sink_1 rdf:type Sink"])
+    assert kb.lookup("Sink") == [["Sink", "class"]]
+    assert kb.lookup("sink_1") == [["sink_1", "instance"]]
+
+
 def test_lookup_label_about_details(kb):
     kb.add(["cup1 rdf:type Bottle", 'cup1 rdfs:label "blue cup"', 'cup1 rdfs:label "tasse bleue"@fr',
             "cup1 isOn table1"])

@@ -26,6 +26,7 @@ bench: venv
 	$(BIN)/python bench/kb.py
 	$(BIN)/python bench/parse.py
 	$(BIN)/python bench/dialogue.py
+	$(BIN)/python bench/rest.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache build *.egg-info

@@ -7,7 +7,9 @@
    repeated punctuation, shouted words; bounded to ``MAX_CHARS`` characters,
    ``MAX_SENTENCES`` sentences and ``MAX_WORDS`` words per sentence
    (``ParseResult.truncated`` says when input was cut).
-2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence.
+2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence; ``repair.py`` fixes
+   its known misparses (copula questions, "like" read as a preposition) and keeps
+   ids and names ("bottle_2", "jido-e", "Lord of the Robots") one proper noun.
 3. ``analysis.py``: sentence-level rules (social turns, "so"/"well" starts,
    vocatives, tag questions, sentence type, w-question aim, fragments);
    ``build.py``: nominal and verbal groups. Word lists live in ``data/*.yaml``.
@@ -33,6 +35,14 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   ``and`` as the sentence's ``conjunction``; run-on clauses become sentences.
 - "Patrick and you, give me...": the vocative is the first group; an imperative
   addressed to several groups lists them all as its subject.
+- A negated fragment ("not the bottle", "no, not that one", "not red") has the
+  extra NG key ``negative: true`` (absent otherwise); "not on the table" is a
+  negative ``be``.
+- Sloppy verbless statements get the copula: "toolbox red" = "the toolbox is
+  red", "teacups tableware" = "teacups are tableware".
+- Ids and names stay one proper noun as written ("bottle_2", "OBJ002", "jido-e",
+  "Lord of the Robots"); a lower-case name after a social phrase is its vocative
+  ("thanks jido").
 - "another bottle": det ``another`` plus the adjective ``other``. The particle of
   a phrasal verb is an adverb ("pick up the cup": verb ``pick``, adverbs
   ``["up"]``), so that verbs match the action library; "please" is dropped.
@@ -60,6 +70,7 @@ def parse_many(texts: Iterable[object]) -> list[ParseResult]:
     from dialogs.nlp import load_nlp
     from dialogs.parser.analysis import analyse
     from dialogs.parser.preprocess import preprocess
+    from dialogs.parser.repair import repair
 
     nlp = load_nlp()
     prepared = [(t, preprocess(t)) for t in texts]
@@ -71,7 +82,7 @@ def parse_many(texts: Iterable[object]) -> list[ParseResult]:
         for piece in pre.sentences:
             doc = next(docs)
             try:
-                sentences.extend(analyse(doc, reparse=nlp))
+                sentences.extend(analyse(repair(doc, nlp), reparse=lambda t: repair(nlp(t), nlp)))
             except Exception:  # noqa: BLE001 - a rule bug must not lose the input
                 sentences.append(Sentence(text=piece, type="unknown"))
         raw_text = raw if isinstance(raw, str) else ("" if raw is None else str(raw))

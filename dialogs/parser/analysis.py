@@ -14,6 +14,7 @@ from typing import Callable, Optional
 from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder, _word_index
 from dialogs.parser.lexicon import lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
+from dialogs.parser.repair import kept_whole
 
 Reparse = Optional[Callable[[str], object]]
 
@@ -37,7 +38,8 @@ def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
     for k in (1, 2):
         if len(words) > k:
             tail = words[-k:]
-            if all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail):
+            if all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail) \
+                    or _lowercase_addressee(tail, lex.social.get(_phrase(words[:-k]))):
                 kind = lex.social.get(_phrase(words[:-k]))
                 if kind:
                     noun = " ".join(t.text for t in tail)
@@ -45,6 +47,21 @@ def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
                     return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
                                               pronoun=tail[-1].lower_ == "you")
     return None, None
+
+
+def _lowercase_addressee(tail, kind: Optional[str]) -> bool:
+    """ "thanks jido", "bye tom", "ok jido": a lower-case name after a social phrase.
+
+    After the kinds that take no object (``addressable_social``: "hello", "thanks") any
+    noun-like word is an addressee; after others ("ok", "no") only a word English does not know.
+    """
+    if kind is None or not all(t.is_alpha and not t.is_stop for t in tail):
+        return False
+    lex = lexicon()
+    known = lambda t, pos: t.lower_ in _word_index(t.doc, pos)  # noqa: E731
+    if kind in lex.addressable_social:
+        return not any(known(t, "adj") or known(t, "adv") for t in tail)
+    return not any(known(t, pos) for t in tail for pos in ("noun", "adj", "adv", "verb"))
 
 
 def analyse(doc, reparse: Reparse = None) -> list[Sentence]:
@@ -59,7 +76,7 @@ def _analyse(doc, reparse: Reparse) -> list[Sentence]:
     lex = lexicon()
     text = doc.text
     tokens = [t for t in doc if not t.is_space]
-    if not any(t.is_alpha or t.like_num for t in tokens):
+    if not any(t.is_alpha or t.like_num or kept_whole(t) for t in tokens):
         return [Sentence(text=text, type="unknown")]
     kind, voc = social_type(tokens)
     if kind:
@@ -358,6 +375,10 @@ def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
         if one is not None:
             kind = "yes_no_question" if question_mark else "statement"
             return [Sentence(text=text, type=kind, subject=(one,), fragment="nominal")]
+    copula = _verbless_copula(b, root, rest, text, "yes_no_question" if question_mark else "statement") \
+        if aim is None else None
+    if copula is not None:
+        return [copula]
     # a head with auxiliaries or a subject is a verb whatever its tag ("Do you like/IN tea?")
     verb_like = any(c.dep_ in ("aux", "auxpass", "nsubj", "nsubjpass") for c in root.children)
     if (root.pos_ in VERB_POS or verb_like) and not lone_noun:
@@ -401,7 +422,8 @@ def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
     if root.pos_ == "ADP" or b.multiword(root):
         pp = b.prep_phrase(root) or (root.lower_, [])
         groups = tuple(g for o in pp[1] for g in b.ng_list(o))
-        vg = VerbalGroup(verb="be", indirect=(IndirectComplement(pp[0], groups),))
+        negative = any(c.dep_ == "neg" for c in root.children)       # "not on the table"
+        vg = VerbalGroup(verb="be", negative=negative, indirect=(IndirectComplement(pp[0], groups),))
         return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")]
     if (root.pos_ == "ADJ" or _bare_adjective(root, rest)) and not any(c.dep_ == "det" for c in root.children):
         return [Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")]
@@ -418,10 +440,66 @@ def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
             if a.dep_ == "appos" and a.i not in b.skip:
                 alternatives = b.ng_list(a)
                 groups.extend(alternatives)
-        if not root.is_alpha and not root.like_num:
+        if not root.is_alpha and not root.like_num and not kept_whole(root):
             return [Sentence(text=text, type="unknown")]
         return [Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")]
     return [Sentence(text=text, type="unknown")]
+
+
+def _adjective_word(tok) -> bool:
+    """A word used as an adjective after a noun ("toolbox red", "bottle blue?"), not a direction ("left")."""
+    lex = lexicon()
+    if tok.lower_ in lex.direction_words or tok.pos_ in ("VERB", "AUX", "ADP", "DET", "PRON"):
+        return False
+    return tok.tag_ == "JJ" or tok.lower_ in lex.compound_adjectives
+
+
+def _singular(word: str) -> Optional[str]:
+    """The singular of a regular English plural ("teacups" -> "teacup"), None if ``word`` is no plural noun."""
+    nouns = _word_index(None, "noun")
+    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
+        if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
+            return word[: -len(suffix)] + repl
+    return None
+
+
+def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[Sentence]:
+    """A sloppy statement without "is/are": "toolbox red", "the bottle blue?", "teacups tableware".
+
+    The colour (or any adjective after the noun) is the predicate, as in "the toolbox is red";
+    two bare nouns with a plural first are a class statement ("teacups [are] tableware").
+    """
+    if any(c.dep_ in ("aux", "auxpass", "cop") or c.pos_ in VERB_POS for c in rest if c.i != root.i):
+        return None
+    last = rest[-1]
+    subject_tok = predicate = None
+    if _adjective_word(root) and root.pos_ not in VERB_POS | {"ADP"}:
+        subj = [c for c in root.children if c.dep_ in SUBJECT_DEPS and c.i < root.i and c.i not in b.skip]
+        if subj and root.i == last.i and not any(c.dep_ == "det" for c in root.children):
+            subject_tok, predicate = subj[0], root          # "the toolbox red": spaCy made "red" the head
+    elif root.pos_ in ("NOUN", "PROPN") and len(rest) >= 2 and last.i > root.i and last.head.i == root.i \
+            and _adjective_word(last) and not list(last.children) or (
+            root.pos_ in ("NOUN", "PROPN") and len(rest) >= 3 and last.i > root.i and last.head.i == root.i
+            and _adjective_word(last) and all(c.dep_ == "advmod" for c in last.children)
+            and rest[-2].head.i == last.i):
+        subject_tok, predicate = root, last                # "toolbox red", "the bottle very big"
+    elif root.pos_ in ("NOUN", "PROPN") and len(rest) == 2 and rest[0].head.i == root.i \
+            and rest[0].dep_ == "compound" and rest[0].is_alpha and root.is_alpha:
+        singular = _singular(rest[0].lower_)
+        # "sports car" (a plural modifier tagged NNS before a singular) stays a compound
+        if singular and rest[0].lower_ not in _word_index(None, "noun") and (
+                root.tag_ == "NNS" or rest[0].tag_ != "NNS"):
+            subject = NominalGroup(noun=singular, quantifier="all")
+            b.skip.add(rest[0].i)
+            vg = VerbalGroup(verb="be", direct_objects=tuple(b.ng_list(root)))
+            return Sentence(text=text, type=kind, subject=(subject,), verbs=(vg,))
+    if subject_tok is None:
+        return None
+    b.skip.add(predicate.i)
+    subject = b.ng_list(subject_tok)
+    b.skip.discard(predicate.i)
+    vg = VerbalGroup(verb="be", direct_objects=tuple(b.adjective_groups(predicate)))
+    return Sentence(text=text, type=kind, subject=tuple(subject), verbs=(vg,))
 
 
 def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
@@ -440,8 +518,11 @@ def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
     det = None
     adjectives = []
     ordinal = None
+    negative = False
     for t in rest[:-1]:
-        if det is None and (t.pos_ == "DET" or t.lower_ in lex.possessive_determiners) and not adjectives:
+        if t.dep_ == "neg" or t.lower_ in ("not", "n't"):
+            negative = True                 # "not the purple one"
+        elif det is None and (t.pos_ == "DET" or t.lower_ in lex.possessive_determiners) and not adjectives:
             det = t.lower_
         elif ordinal_value(t.text) is not None:
             ordinal = ordinal_value(t.text)
@@ -451,7 +532,7 @@ def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
         adjectives.insert(0, ("other", ()))
     quantifier = lex.determiner_quantifiers.get(det or "", "one")
     return NominalGroup(det=det, noun=last.lower_, pronoun=True, adjectives=tuple(adjectives),
-                        quantifier=quantifier, ordinal=ordinal)
+                        quantifier=quantifier, ordinal=ordinal, negative=negative)
 
 
 def _bare_adjective(root, rest) -> bool:

@@ -24,6 +24,7 @@ from typing import Callable, Iterable, Optional
 from dialogs.parser.lexicon import Lexicon, lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
 from dialogs.parser.numbers import ordinal_value, word_value
+from dialogs.parser.repair import kept_whole
 
 Reparse = Callable[[str], object]   # text -> spaCy Doc
 
@@ -199,12 +200,15 @@ class _Builder:
         proper = pronoun = False
         low = n.lower_
         quantifier = None
-        if n.pos_ == "PRON" or (n.pos_ == "DET" and n.tag_ != "PDT") or low in lex.indefinite_pronouns \
+        if kept_whole(n):
+            proper, noun = True, n.text          # an id or a name kept whole by repair.py ("bottle_2", "jido-e")
+        elif n.pos_ == "PRON" or (n.pos_ == "DET" and n.tag_ != "PDT") or low in lex.indefinite_pronouns \
                 or low in lex.possessive_pronouns:
             noun = "I" if n.text == "I" else low
             pronoun = True
             quantifier = lex.indefinite_pronouns.get(low)
-        elif (n.pos_ == "PROPN" and n.text[:1].isupper() and not (n.tag_ != "NNP" and self._common_at_start(n))) \
+        elif (n.pos_ == "PROPN" and n.text[:1].isupper() and not (n.tag_ != "NNP" and self._common_at_start(n))
+              and not self._generic_plural_at_start(n)) \
                 or (n.pos_ == "NOUN" and n.text[:1].isupper() and not compounds
                     and (not self._sentence_initial(n)
                          or (n.lower_ not in _noun_index(self.doc) and n.lemma_.lower() not in _noun_index(self.doc)))):
@@ -247,7 +251,7 @@ class _Builder:
         elif n.text[:1].isupper() and n.i == self.fragment_start and not compounds and low not in _noun_index(self.doc):
             proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
         else:
-            lemma = n.lemma_.lower() if n.pos_ != "PROPN" else low
+            lemma = n.lemma_.lower() if n.pos_ != "PROPN" else (self._generic_plural_at_start(n) or low)
             if compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
                 noun = "".join(t.text_with_ws if t.pos_ == "PROPN" else t.text_with_ws.lower()
                                for t in self.doc[compounds[0].i:n.i]) + lemma
@@ -267,14 +271,28 @@ class _Builder:
                 quantifier = "all"      # generic "cats", or definite plural "the bottles", "my keys"
             else:
                 quantifier = "one"
+        negative = any(c.dep_ == "neg" for c in self.kids(n))      # "not the bottle"
         return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
                             adjectives=tuple(adjectives), quantifier=quantifier, number=number,
-                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives))
+                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
+                            negative=negative)
 
     def _sentence_initial(self, n) -> bool:
         """Is ``n`` the first word of the sentence (or of a clause after a comma)?"""
         prev = [t for t in self.tokens[:n.i] if not t.is_space]
         return not prev or prev[-1].is_punct or all(t.i in self.skip for t in prev)
+
+    def _generic_plural_at_start(self, n) -> Optional[str]:
+        """ "Bananas are fruits" with "Bananas" tagged NNPS: a capitalised plural of an English noun
+        at the start of the sentence is a generic common noun, not a name; its singular, else None."""
+        if n.tag_ != "NNPS" or not self._sentence_initial(n):
+            return None
+        index = _noun_index(self.doc)
+        low = n.lower_
+        for suf, rep in (("ies", "y"), ("es", ""), ("s", "")):
+            if low.endswith(suf) and low[: len(low) - len(suf)] + rep in index:
+                return low[: len(low) - len(suf)] + rep
+        return None
 
     def _common_at_start(self, n) -> bool:
         """A capitalised first word of a fragment that is an English noun ("Mug", "Bottle.")."""
@@ -285,7 +303,8 @@ class _Builder:
 
     def adjective_groups(self, tok) -> list[NominalGroup]:
         """Noun-less groups for a predicative adjective and its coordinated ones ("blue or yellow")."""
-        groups = [NominalGroup(adjectives=(self.adjective(tok),))]
+        negative = any(c.dep_ == "neg" and c.i not in self.skip for c in tok.children)   # "not red"
+        groups = [NominalGroup(adjectives=(self.adjective(tok),), negative=negative)]
         ccs = [c for c in tok.children if c.dep_ == "cc"]
         for a in tok.conjuncts:
             if a.i > tok.i and a.i not in self.skip:

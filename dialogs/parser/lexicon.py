@@ -33,6 +33,7 @@ class Lexicon:
     """Everything ``build.py`` knows about English words, as sets and maps."""
 
     social: dict[str, str]                  # phrase -> sentence type
+    addressable_social: frozenset[str]      # social kinds after which a noun is an addressee
     starts: frozenset[str]
     initial_conjunctions: frozenset[str]
     addressees: frozenset[str]
@@ -61,6 +62,9 @@ class Lexicon:
     dative_verbs: frozenset[str]
     dative_pronouns: frozenset[str]
     tag_words: frozenset[str]
+    surrogate_verbs: dict[str, str]          # verb spaCy misreads -> synonym it parses well
+    surrogate_name: str                      # a name spaCy parses well, in place of ids and titles
+    name_links: tuple[str, ...]              # lower-case words inside a title ("Lord of the Robots")
 
 
 @lru_cache(maxsize=1)
@@ -72,6 +76,7 @@ def lexicon() -> Lexicon:
     s = lambda key: frozenset(str(w) for w in d[key])  # noqa: E731
     return Lexicon(
         social=social,
+        addressable_social=s("addressable_social"),
         starts=s("starts"),
         initial_conjunctions=s("initial_conjunctions"),
         addressees=s("addressees"),
@@ -100,4 +105,7 @@ def lexicon() -> Lexicon:
         dative_verbs=s("dative_verbs"),
         dative_pronouns=s("dative_pronouns"),
         tag_words=s("tag_words"),
+        surrogate_verbs=dict(d["surrogate_verbs"]),
+        surrogate_name=str(d["surrogate_name"]),
+        name_links=tuple(str(w) for w in d["name_links"]),
     )

@@ -40,9 +40,10 @@ class NominalGroup:
     complements: tuple["NominalGroup", ...] = ()
     relatives: tuple["Sentence", ...] = ()
     conjunction: Optional[str] = None
+    negative: bool = False      # a negated fragment: "not the bottle", "no, not that one" (key only when true)
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        d = {
             "det": self.det,
             "noun": self.noun,
             "proper": self.proper,
@@ -55,6 +56,9 @@ class NominalGroup:
             "relatives": [r.to_json() for r in self.relatives],
             "conjunction": self.conjunction,
         }
+        if self.negative:
+            d["negative"] = True
+        return d
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "NominalGroup":
@@ -70,6 +74,7 @@ class NominalGroup:
             complements=tuple(cls.from_json(c) for c in d.get("complements", [])),
             relatives=tuple(Sentence.from_json(r) for r in d.get("relatives", [])),
             conjunction=d.get("conjunction"),
+            negative=bool(d.get("negative", False)),
         )
 
 

@@ -19,6 +19,8 @@ def ng_text(g: NominalGroup) -> str:
         flags.append("proper")
     if g.pronoun:
         flags.append("pronoun")
+    if g.negative:
+        flags.append("negative")
     if g.quantifier != "one":
         flags.append(f"quantifier {g.quantifier}" + (f" {g.number}" if g.number is not None else ""))
     text = " ".join(words) or "(empty)"

@@ -106,3 +106,28 @@ def test_render_tree_figure_5_3(parse):
                       "indirect objects:", "NP: me"]
     pos = [text.index(e) for e in expected_order]
     assert pos == sorted(pos)
+
+
+def test_generic_plural_tagged_as_proper_noun_at_start(nlp):
+    # the small model sometimes tags a capitalised sentence-initial plural NNPS ("Bananas are fruits");
+    # the rule must read it as the generic common noun. The tags are forced to reproduce that reading.
+    from spacy.tokens import Doc
+
+    from dialogs.parser.analysis import analyse
+
+    words = ["Bananas", "are", "fruits", "."]
+    doc = Doc(nlp.vocab, words=words, spaces=[True, True, False, False],
+              tags=["NNPS", "VBP", "NNS", "."], pos=["PROPN", "AUX", "NOUN", "PUNCT"],
+              lemmas=["Bananas", "be", "fruit", "."], heads=[1, 1, 1, 1], deps=["nsubj", "ROOT", "attr", "punct"])
+    s = analyse(doc)[0]
+    assert s.type == "statement"
+    assert (s.subject[0].noun, s.subject[0].proper, s.subject[0].quantifier) == ("banana", False, "all")
+    assert s.verbs[0].direct_objects[0].noun == "fruit"
+
+
+def test_repair_keeps_words_and_text(parse):
+    # the surrogate parses ("like" -> "enjoy", ids -> a name) never show in the output text
+    r = parse("does Tom like bottle_2?")
+    s = r.sentences[0]
+    assert s.text == "does Tom like bottle_2?"
+    assert s.verbs[0].verb == "like" and s.verbs[0].direct_objects[0].noun == "bottle_2"

@@ -22,6 +22,10 @@ social:
   exclamation: [wow, oh, ah, oh no, great job, well done, cool, awesome, nice, damn, ouch, hooray, yay,
                 oh my god, hmm, hm, huh, uh, um, er, eh, bravo]
 
+# Social kinds that take no object: a noun after them addresses someone ("thanks jido",
+# "hello tom"). After the others ("ok", "no") only an unknown word does ("ok jido", not "no milk").
+addressable_social: [greeting, farewell, gratitude, apology]
+
 # Sentence-start words: emitted as a separate `start` sentence.
 starts: [so, well, anyway, actually, now then, alright then, hmm, um, uh, er]
 # Sentence-initial coordinators: kept as the sentence's `conjunction`.
@@ -211,3 +215,13 @@ dative_pronouns: [me, us, him, her, them, you]
 
 # One-word question tags: "..., right?"
 tag_words: [right, ok, okay, yes, no, correct, "true", eh, huh]
+
+# Surrogate parses (repair.py). Verbs the small model reads as prepositions in
+# some sentences ("does Tom like Jerry?", "Cats like milk"), with a synonym it
+# parses as a verb; the original word is put back on the synonym's tree.
+surrogate_verbs: {like: enjoy}
+# The name parsed in place of ids and titles ("bottle_2", "OBJ002", "jido-e",
+# "Lord of the Robots"), which then stay one proper-noun token.
+surrogate_name: Tom
+# Lower-case words allowed inside a capitalised title: "Lord of the Robots".
+name_links: [of, the]

@@ -237,3 +237,32 @@ cases:
         expect:
           statements: [banana_02 hasFeature good]
           reply: ^Alright\.$
+
+  - id: negated-answer-picks-the-other
+    description: '"not the yellow one" (a negated nominal group) leaves the other candidate'
+    kb:
+      human: [banana_01 rdf:type Banana, banana_01 hasColor yellow, banana_02 rdf:type Banana, banana_02 hasColor green]
+    turns:
+      - say: The banana is good.
+        clarify:
+          - question: yellow.*green
+            answer: no, not the yellow one
+        expect:
+          statements: [banana_02 hasFeature good]
+          absent: [banana_01 hasFeature good]
+
+  - id: negated-answer-among-three
+    description: a negated answer that leaves two candidates asks again about those two only
+    kb:
+      human: [cup_1 rdf:type Cup, cup_1 hasColor red, cup_2 rdf:type Cup, cup_2 hasColor blue,
+              cup_3 rdf:type Cup, cup_3 hasColor white]
+    turns:
+      - say: give me the cup
+        clarify:
+          - question: red.*blue.*white|red.*white.*blue|blue.*red|white.*red
+            answer: not the red one
+          - question: blue.*white|white.*blue
+            answer: the white one
+        expect:
+          statements: ['human desires ?s', '?s actsOnObject cup_3']
+          absent: ['* actsOnObject cup_1', '* actsOnObject cup_2']

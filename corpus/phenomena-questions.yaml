@@ -74,6 +74,49 @@ cases:
         expect:
           answer: [tape_2]
 
+  - id: stranded-preposition-what-is-x-on
+    source: thesis 5.3.3, a w-question on the object of a spatial relation ("what is the toolbox on?")
+    description: The stranded preposition is the asked slot, X isOn ?answer; the located group is the subject.
+    turns:
+      - say: What is the bottle on?
+        expect:
+          answer: [table_1]
+          reply: ^The bottle is on the table\.$
+
+  - id: stranded-preposition-which-describes-the-answer
+    description: '"which box" both asks the slot of "in" and describes the answer; "the tape on the table" is no box.'
+    kb:
+      human: [tape_2 isNextTo box_2, box_2 rdf:type Toolbox]
+    turns:
+      - say: Which box is Jido-E in?
+        expect:
+          answer: [box_1]
+          reply: ^Jido-E is in the cardboard box\.$
+      - say: what is the other tape next to?
+        expect:
+          answer: [toolbox_1, box_2]
+          reply: next to
+
+  - id: stranded-preposition-of-a-relation-verb
+    description: '"belong to" is the relation belongsTo; its stranded "to" is the asked slot'
+    kb:
+      human: [tom rdf:type Human, 'tom rdfs:label "Tom"']
+    turns:
+      - say: the bottle belongs to Tom
+        expect:
+          statements: [bottle_1 belongsTo tom]
+      - say: Who does the bottle belong to?
+        expect:
+          answer: [tom]
+          reply: ^The bottle belongs to Tom\.$
+
+  - id: stranded-preposition-with-nothing-located
+    description: '"what is in?" locates nothing: a question back, no KB query, nothing added'
+    turns:
+      - say: What is in?
+        expect:
+          understood: false
+
   - id: what-is-this
     kb:
       human: [human pointsAt bottle_1]

@@ -49,23 +49,13 @@ def elliptic_order(sentence: Sentence, vocab: Vocabulary, said: str = "") -> boo
     return not sentence.verbs and bool(sentence.subject) and bool(words & vocab.polite_words)
 
 
-def social_type(sentence: Sentence, vocab: Vocabulary) -> Optional[str]:
-    """"thanks jido", "hello robot": a short turn opening with a social word, whatever the parse says."""
-    if sentence.type in SOCIAL_TYPES:
-        return sentence.type
-    words = sentence.text.lower().replace(",", " ").replace("!", " ").replace(".", " ").split()
-    if words and len(words) <= 3 and words[0] in vocab.social_openers:
-        return vocab.social_openers[words[0]]
-    return None
-
-
 def analyse(sentence: Sentence, vocab: Optional[Vocabulary] = None, said: str = "") -> str:
     """``social``, ``question``, ``polar``, ``desire``, ``learn``, ``information`` or ``unknown``.
 
     ``said`` is the input as typed (the parser drops words such as "please")."""
     vocab = vocab or vocabulary()
     t = sentence.type
-    if t in SOCIAL_TYPES or social_type(sentence, vocab):
+    if t in SOCIAL_TYPES:
         return "social"
     verbs = sentence.verbs
     if t == "w_question":

@@ -53,7 +53,6 @@ def _copula(sentence: Sentence, vg: VerbalGroup, turn: Turn):
     subjects = sentence.subject
     if not subjects:
         return out, None, None
-    subjects = [turn.resolver().as_common_noun(g) for g in subjects]
     first = subjects[0]
     # "bananas are fruits", "a cat is an animal": a statement about the class itself
     generic = turn.is_generic(first) or (

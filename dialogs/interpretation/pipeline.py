@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from typing import Any, Optional
 
 from action_library import ActionLibrary, default_library
-from dialogs.interpretation.analysis import analyse, social_type
+from dialogs.interpretation.analysis import analyse
 from dialogs.interpretation.desires import interpret_desire
 from dialogs.interpretation.information import interpret_information
 from dialogs.interpretation.outcome import Outcome, failure
@@ -135,12 +135,10 @@ class Pipeline:
     def _interpret(self, sentence: Sentence, choices: dict) -> Outcome:
         """One sentence: content analysis then the matching interpretation; resolution failures are said."""
         kind = analyse(sentence, self.vocab, self._said if len(self._said) < 200 else "")
-        turn = Turn(self.k, self.context, self.describer, self.vocab, self.library, choices=choices,
-                    words=tuple(w.strip(".,;:!?\"'") for w in sentence.text.split()))
+        turn = Turn(self.k, self.context, self.describer, self.vocab, self.library, choices=choices)
         try:
             if kind == "social":
-                kind_of = social_type(sentence, self.vocab) or sentence.type
-                return Outcome("social", self.vocab.social_replies.get(kind_of, "Alright."))
+                return Outcome("social", self.vocab.social_replies.get(sentence.type, "Alright."))
             if not sentence.verbs and sentence.subject and all(self._addresses_robot(g) for g in sentence.subject):
                 return Outcome("social", "")     # "hello jido": the name alone only says who is addressed
             if kind == "learn":
@@ -230,7 +228,7 @@ class Pipeline:
             self.pending = None                    # the speaker moved on: drop the question
             self._said = text
             return self._run(parsed, {}, [])
-        chosen, merged, problem = self._choose(p, text, first)
+        chosen, merged, problem = self._choose(p, text, parsed)
         if not chosen:
             return self._retry(p, problem or "Sorry, I didn't understand.")
         if len(chosen) > 1:
@@ -245,11 +243,13 @@ class Pipeline:
         choices[p.group] = Choice(tuple(chosen), merged)
         return self._run([p.sentence] + p.rest, choices, p.said)
 
-    def _choose(self, p: Pending, text: str, first: Optional[Sentence]):
+    def _choose(self, p: Pending, text: str, parsed: list):
         """(candidates the answer designates, the group completed by the answer, what went wrong)."""
         candidates = list(p.question.candidates)
         base = p.group_answer or p.group
-        group = _answer_group(first) if first is not None else None
+        first = parsed[0] if parsed else None
+        # "no, not the yellow one": the group may come after a disagreement
+        group = next((g for g in map(_answer_group, parsed) if g is not None), None)
         said = _normalise(text)
         for opt in p.question.options:
             if _normalise(opt.text) == said:
@@ -267,6 +267,12 @@ class Pipeline:
                 return list(polar["no"].ids), base, None
         if group is None:
             return [], base, None
+        if group.negative:
+            # "not the yellow one": every candidate but the ones it designates
+            excluded, problem = self._among(merge_answer(base, replace(group, negative=False), self.vocab),
+                                            candidates)
+            rest = [c for c in candidates if c not in excluded]
+            return (rest, base, None) if excluded and rest else ([], base, problem)
         if group.ordinal and p.question.options and group.ordinal <= len(p.question.options) \
                 and (group.noun or "one") in ("one", p.group.noun):
             opt = p.question.options[group.ordinal - 1]
@@ -375,13 +381,7 @@ def _answer_group(sentence: Sentence) -> Optional[NominalGroup]:
         if vg.verb == "mean" and vg.direct_objects:
             return vg.direct_objects[0]            # "I mean the green one"
     if sentence.subject:
-        first = sentence.subject[0]
-        if len(sentence.subject) == 2 and (sentence.subject[1].noun or "").lower() == "one" \
-                and not sentence.subject[1].det and first.noun and not first.pronoun:
-            # "the cardboard one" split into "the cardboard" + "one": the noun was an adjective
-            return NominalGroup(det=first.det, noun="one", pronoun=True,
-                                adjectives=first.adjectives + ((first.noun, ()),))
-        return first
+        return sentence.subject[0]
     for vg in sentence.verbs:
         if vg.direct_objects:
             return vg.direct_objects[0]
@@ -389,7 +389,7 @@ def _answer_group(sentence: Sentence) -> Optional[NominalGroup]:
             if ic.groups and ic.prep:
                 rel = Sentence(type="statement", verbs=(
                     type(vg)(verb="be", indirect=(ic,)),))
-                return NominalGroup(det="the", noun="one", pronoun=True, relatives=(rel,))
+                return NominalGroup(det="the", noun="one", pronoun=True, relatives=(rel,), negative=vg.negative)
     return None
 
 

@@ -15,7 +15,7 @@ from typing import Optional, Sequence
 from dialogs.interpretation.outcome import Outcome
 from dialogs.interpretation.turn import Turn
 from dialogs.parser.model import NominalGroup, Sentence, VerbalGroup
-from dialogs.resolution.nominal import Referent
+from dialogs.resolution.nominal import Referent, ResolutionError
 from dialogs.resolution.vocabulary import vocabulary
 from dialogs.verbalisation.phrases import (capitalise, indefinite, join, location_phrase, number_word, plural,
                                            relation_verb, feature_name, say_fact)
@@ -26,7 +26,11 @@ def _wh_words(turn: Turn) -> frozenset:
 
 
 def _query(turn: Turn, patterns: list[str], var: str) -> list:
-    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows)."""
+    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows).
+
+    A question that constrains nothing is not asked to the KB: it gets "I'm not sure what you are asking."."""
+    if not patterns:
+        raise ResolutionError("I'm not sure what you are asking.")
     found = turn.k.find(patterns, var)
     return found or turn.k.find(patterns, var, models=[turn.k.robot])
 
@@ -75,28 +79,44 @@ def interpret_question(sentence: Sentence, turn: Turn) -> Outcome:
     return _what(sentence, vg, turn, aim)
 
 
-def _where(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Outcome:
-    """"Where is the other tape?" → "The other tape is on the table and next to the toolbox."."""
-    if not sentence.subject:
-        return Outcome("failure", "Where is what?")
-    group = sentence.subject[0]
-    ref = turn.resolve(group)
+def _places(turn: Turn, ident: str) -> list[tuple[str, str]]:
+    """(location predicate, place) of one thing, the most specific predicates first (isAt only when alone)."""
     places: list[tuple[str, str]] = []
     for pred in turn.vocab.location_predicates:
-        for o in _query(turn, [f"{ref.id} {pred} ?o"], "?o"):
+        for o in _query(turn, [f"{ident} {pred} ?o"], "?o"):
             if not any(o == known for _, known in places):
                 places.append((pred, o))
     specific = [(p, o) for p, o in places if p != turn.vocab.location_root]
     covered = {o for _, o in specific}
-    places = specific + [(p, o) for p, o in places if p == turn.vocab.location_root and o not in covered]
-    who = _subject_phrase(turn, ref.group, ref)
-    if not places:
-        return Outcome("answer", f"I don't know where {_inner(who)} "
-                                 f"{_be(who, ref, turn)}.", answer=[], mentions=(ref.id,), active=(ref.id,))
-    where = join([f"{location_phrase(p) or 'at'} {turn.describer.name(o)}" for p, o in places])
-    ids = [o for _, o in places]
-    return Outcome("answer", f"{who} {_be(who, ref, turn)} {where}.", answer=ids,
-                   mentions=(ref.id,) + tuple(ids), active=(ref.id,) + tuple(ids), topic_class=ref.cls,
+    return specific + [(p, o) for p, o in places if p == turn.vocab.location_root and o not in covered]
+
+
+def _where(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Outcome:
+    """"Where is the other tape?" → "The other tape is on the table and next to the toolbox."; several things
+    ("where are the tapes?") are each said with their places."""
+    if not sentence.subject:
+        return Outcome("failure", "Where is what?")
+    group = sentence.subject[0]
+    refs = [turn.resolve(g) for g in sentence.subject]         # "where are the bottle and the toolbox?"
+    ref = refs[0]
+    things = tuple(dict.fromkeys(i for r in refs for i in r.ids))
+    say = lambda places: join([f"{location_phrase(p) or 'at'} {turn.describer.name(o)}" for p, o in places])  # noqa: E731
+    each = [(i, _places(turn, i)) for i in things]
+    ids = list(dict.fromkeys(o for _, places in each for _, o in places))
+    mentions = things + tuple(ids)
+    who = _subject_phrase(turn, ref.group, ref) if len(refs) == 1 else capitalise(turn.describer.names(things))
+    if not ids:
+        be = _be(who, ref, turn) if len(refs) == 1 else "are"
+        return Outcome("answer", f"I don't know where {_inner(who)} {be}.", answer=[], mentions=things,
+                       active=things)
+    if len(things) == 1:
+        text = f"{who} {_be(who, ref, turn)} {say(each[0][1])}."
+    else:
+        known = [f"{turn.describer.name(i, 'subject')} is {say(places)}" for i, places in each if places]
+        unknown = [i for i, places in each if not places]
+        text = capitalise(join(known)) + "." + (f" I don't know where {turn.describer.names(unknown)} "
+                                                  f"{'is' if len(unknown) == 1 else 'are'}." if unknown else "")
+    return Outcome("answer", text, answer=ids, mentions=mentions, active=mentions, topic_class=ref.cls,
                    topic_noun=group.noun)
 
 
@@ -178,6 +198,8 @@ def _what(sentence: Sentence, vg: VerbalGroup, turn: Turn, aim: str) -> Outcome:
     wh = next((g for g in sentence.subject if _is_wh(g, turn)), None)
     described = wh if wh is not None and wh.noun and wh.noun.lower() not in _wh_words(turn) else None
     if verb == "be":
+        if any(not ic.groups for ic in vg.indirect):
+            return _what_is_it_at(sentence, vg, turn, described)
         if any(turn.vocab.preposition_predicate(ic.prep) for ic in vg.indirect):
             return _what_is_there(vg, turn, described)
         if described is not None and vg.direct_objects:
@@ -212,6 +234,41 @@ def _what_is_there(vg: VerbalGroup, turn: Turn, described: Optional[NominalGroup
     text = f"{capitalise(turn.describer.names(found))} {'are' if len(found) > 1 else 'is'} {place}."
     return Outcome("answer", text, answer=list(found), mentions=tuple(found) + tuple(turn.mentions),
                    active=tuple(found) + tuple(turn.mentions))
+
+
+def _what_is_it_at(sentence: Sentence, vg: VerbalGroup, turn: Turn, described: Optional[NominalGroup]) -> Outcome:
+    """A stranded preposition is the asked slot: "what is the toolbox on?" → ``toolbox isOn ?x``;
+    "which box is the tape in?" also describes the answer (a box)."""
+    stranded = [ic for ic in vg.indirect if not ic.groups]
+    preds = [(ic.prep, turn.vocab.preposition_predicate(ic.prep)) for ic in stranded]
+    unknown = next((prep for prep, pred in preds if not pred), None)
+    if unknown:
+        return Outcome("failure", f"Sorry, I only know where things are, not what they are {unknown}.")
+    located = next((g for g in tuple(sentence.subject) + tuple(vg.direct_objects) if not _is_wh(g, turn)), None)
+    if located is None:
+        return Outcome("failure", f"What do you want to know is {stranded[0].prep} something?")
+    ref = turn.resolve(located, exclude=tuple(pred for _, pred in preds))
+    answer_desc = turn.resolver().describe(_strip_wh(described), "?x").patterns if described is not None else []
+    others, _ = _constraints(vg, turn, "?x")        # "which box is the tape in, next to the table?"
+    places: list[tuple[str, list]] = []             # (preposition, what the located thing is that way of)
+    for prep, pred in preds:
+        found: list = []
+        for i in ref.ids:
+            found += [x for x in _query(turn, [f"{i} {pred} ?x"] + answer_desc + others, "?x")
+                      if x not in found and x not in ref.ids]
+        if found:
+            places.append((prep, found))
+    who = _subject_phrase(turn, ref.group, ref)
+    be = _be(who, ref, turn)
+    mentions = tuple(dict.fromkeys(tuple(ref.ids) + tuple(turn.mentions)))
+    if not places:
+        asked = f"which {described.noun}" if described is not None and described.noun else "what"
+        return Outcome("answer", f"I don't know {asked} {_inner(who)} {be} {' and '.join(p for p, _ in preds)}.",
+                       answer=[], mentions=mentions, active=mentions)
+    ids = tuple(dict.fromkeys(x for _, found in places for x in found))
+    where = join([f"{prep} {turn.describer.names(found)}" for prep, found in places])
+    return Outcome("answer", f"{who} {be} {where}.", answer=list(ids), mentions=mentions + ids,
+                   active=mentions + ids, topic_class=ref.cls, topic_noun=located.noun)
 
 
 def _which_is(vg: VerbalGroup, turn: Turn, described: NominalGroup) -> Outcome:
@@ -309,6 +366,8 @@ def _identity(group: NominalGroup, turn: Turn, aim: str) -> Outcome:
     name = turn.k.label(ref.id)
     pronoun = group.pronoun or not group.noun
     who = ("It" if pronoun else capitalise(d.group(group, ref.id, role="subject")))
+    if group.proper and not name and group.noun:
+        who = group.noun                # "what is OBJ002?": the id as typed, not "the computer is a computer"
     if ref.id == turn.k.speaker:
         who = "You"
     elif ref.id == turn.k.robot:
@@ -378,7 +437,6 @@ def _how_many(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Outcome:
 # ------------------------------------------------------------------ polar questions
 def interpret_polar(sentence: Sentence, turn: Turn) -> Outcome:
     """Yes / no / I don't know: ``exist`` in the KB, else ``check`` tells whether it is impossible."""
-    sentence = _split_trailing_adjectives(_lift_relative(_subject_from_object(sentence)), turn)
     vg = sentence.verbs[0] if sentence.verbs else VerbalGroup(verb="be")
     verb = (vg.verb or "be").lower()
     stmts: list[str] = []
@@ -433,13 +491,13 @@ def _generic_polar(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Optional[
     """(sub-class, super-class) when a polar copula asks about classes ("are cats animals?")."""
     if (vg.verb or "") != "be" or not sentence.subject:
         return None
-    subj = turn.resolver().as_common_noun(sentence.subject[0])
+    subj = sentence.subject[0]
     words = (subj.noun or "").split()
     if turn.is_generic(subj) and vg.direct_objects and vg.direct_objects[0].noun:
         sub, sup = turn.k.find_class(subj.noun), turn.k.find_class(vg.direct_objects[0].noun)
         return (sub, sup) if sub and sup else None
     if not vg.direct_objects and not vg.indirect and len(words) >= 2 and not turn.k.find_class(subj.noun):
-        # "teacups tableware" read as one compound noun
+        # "are bananas fruits?": the parser still reads "bananas fruits" as one compound noun
         for i in range(1, len(words)):
             sub, sup = turn.k.find_class(" ".join(words[:i])), turn.k.find_class(" ".join(words[i:]))
             if sub and sup:
@@ -471,53 +529,3 @@ def _yes_no(turn: Turn, answer: str, ids: Sequence[str] = (), clauses: Sequence 
         text = f"{text[:-1]}, {join(list(clauses))}."
     mentions = tuple(ids) + tuple(turn.mentions)
     return Outcome("answer", text, answer=answer, mentions=mentions, active=mentions)
-
-
-def _subject_from_object(sentence: Sentence) -> Sentence:
-    """"Is the blue bottle on the left of ...?" parsed without subject: the first object is the subject."""
-    from dataclasses import replace
-    if sentence.subject or not sentence.verbs or sentence.verbs[0].verb != "be":
-        return sentence
-    vg = sentence.verbs[0]
-    if not vg.direct_objects or not vg.indirect:
-        return sentence
-    return replace(sentence, subject=vg.direct_objects[:1],
-                   verbs=(replace(vg, direct_objects=vg.direct_objects[1:]),) + sentence.verbs[1:])
-
-
-def _lift_relative(sentence: Sentence) -> Sentence:
-    """"is the bottle on the table?" parsed as "(the bottle on the table) is?": move the location to the verb."""
-    from dataclasses import replace
-    if not sentence.verbs or not sentence.subject:
-        return sentence
-    vg = sentence.verbs[0]
-    subj = sentence.subject[0]
-    if vg.verb != "be" or vg.direct_objects or vg.indirect or not subj.relatives:
-        return sentence
-    rel = subj.relatives[-1]
-    if rel.subject or not rel.verbs or rel.verbs[0].verb != "be":
-        return sentence
-    moved = rel.verbs[0]
-    new_subj = replace(subj, relatives=subj.relatives[:-1])
-    new_vg = replace(vg, direct_objects=moved.direct_objects, indirect=moved.indirect)
-    return replace(sentence, subject=(new_subj,) + sentence.subject[1:], verbs=(new_vg,) + sentence.verbs[1:])
-
-
-def _split_trailing_adjectives(sentence: Sentence, turn: Turn) -> Sentence:
-    """"is the toolbox red?" parsed as "(the toolbox red) is?": the trailing feature words are the attribute."""
-    from dataclasses import replace
-    if not sentence.verbs or not sentence.subject or sentence.verbs[0].verb != "be":
-        return sentence
-    vg, subj = sentence.verbs[0], sentence.subject[0]
-    words = (subj.noun or "").split()
-    if vg.direct_objects or vg.indirect or len(words) < 2 or turn.k.find_class(subj.noun):
-        return sentence
-    resolver = turn.resolver()
-    for i in range(len(words) - 1, 0, -1):
-        head, tail = " ".join(words[:i]), words[i:]
-        if turn.k.find_class(head) and all(resolver.adjective(w)[0] != turn.vocab.default_adjective_predicate
-                                           for w in tail):
-            attr = NominalGroup(adjectives=tuple((w, ()) for w in tail))
-            return replace(sentence, subject=(replace(subj, noun=head),) + sentence.subject[1:],
-                           verbs=(replace(vg, direct_objects=(attr,)),) + sentence.verbs[1:])
-    return sentence

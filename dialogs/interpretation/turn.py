@@ -42,16 +42,12 @@ class Turn:
     choices: dict = field(default_factory=dict)
     learn: bool = False
     mentions: list = field(default_factory=list)
-    words: tuple = ()                   # the sentence as typed, split in words
-    pieces: dict = field(default_factory=dict)
     new_classes: list = field(default_factory=list)     # classes this sentence teaches ("cats are animals")
 
     def resolver(self, exclude: Sequence[str] = (), learn: Optional[bool] = None) -> Resolver:
         """A resolver for this sentence (shares its mentions and clarified choices)."""
-        r = Resolver(self.k, self.context, choices=self.choices, exclude=tuple(exclude),
-                     learn=self.learn if learn is None else learn, vocab=self.vocab, current=self.mentions)
-        r.words, r.pieces = self.words, self.pieces
-        return r
+        return Resolver(self.k, self.context, choices=self.choices, exclude=tuple(exclude),
+                        learn=self.learn if learn is None else learn, vocab=self.vocab, current=self.mentions)
 
     def resolve(self, group: NominalGroup, exclude: Sequence[str] = (), learn: Optional[bool] = None) -> Referent:
         """Resolve a group; its ids join this sentence's mentions (for anaphora and the history)."""

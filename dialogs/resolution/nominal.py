@@ -10,7 +10,6 @@ clarification question.
 from __future__ import annotations
 
 import logging
-import re
 from dataclasses import dataclass, field, replace
 from typing import Optional
 
@@ -31,7 +30,6 @@ class Referent:
     cls: Optional[str] = None
     plural: bool = False
     facts: tuple[str, ...] = ()     # statements describing newly created individuals ("learn that")
-    piece: bool = False             # only a fragment of a name grounded by another group
 
     @property
     def id(self) -> str:
@@ -87,9 +85,6 @@ class Description:
     features: list[str] = field(default_factory=list)    # the adjective patterns among ``patterns``
 
 
-MAX_NAME_WORDS = 6       # longest multi-word name looked up in the typed words
-
-
 class Resolver:
     """Grounds nominal groups from the speaker's perspective."""
 
@@ -99,8 +94,6 @@ class Resolver:
         self.k = knowledge
         self.context = context
         self.current = current if current is not None else []   # ids resolved so far in this sentence
-        self.words: tuple[str, ...] = ()     # the sentence's words as typed (names the parser may have cut)
-        self.pieces: dict[str, str] = {}     # fragments of such a word ("e" of "jido-e") -> the id it named
         self.choices = choices if choices is not None else {}   # group -> ids chosen by clarification
         self.exclude = exclude                                   # features the question asks about
         self.learn = learn
@@ -120,22 +113,15 @@ class Resolver:
 
     def _resolve(self, group: NominalGroup, extra: tuple = ()) -> Referent:
         """Resolution proper: choices, pronouns and names, then description and find."""
-        piece = (group.noun or "").lower()
-        if piece in self.pieces and not group.adjectives and (not group.det or group.det in self.pieces):
-            # the rest of a name already grounded ("e" of "jido-e", "the Robots" of "Lord of the Robots")
-            return Referent(ids=(self.pieces[piece],), group=group, piece=True)
         if group in self.choices:
             choice = self.choices[group]
             if len(choice.ids) == 1 or group.quantifier == "all":
                 return Referent(ids=choice.ids, group=choice.group or group,
                                 cls=self._noun_class(group, required=False))
-        group = self.as_common_noun(self._name_from_adjective(group))
+        group = self.as_common_noun(group)
         direct = self._direct(group)
         if direct is not None:
             return direct
-        original, group = group, self._split_compound(group)
-        if group is not original and original in self.choices:
-            self.choices.setdefault(group, self.choices[original])
         named = self._instances_named_by_noun(group)
         if named:
             return self._select(group, Description("?obj"), named)
@@ -195,18 +181,6 @@ class Resolver:
             raise ResolutionError(f"I don't know who or what {noun} is.")
         return None
 
-    def _split_compound(self, group: NominalGroup) -> NominalGroup:
-        """"red cup" read as one compound noun: the longest known class at the end is the noun, the rest adjectives."""
-        noun = (group.noun or "").strip()
-        words = noun.split()
-        if len(words) < 2 or group.proper or self.k.find_class(noun) or self.k.find_instances_named(noun):
-            return group
-        for i in range(1, len(words)):
-            if self.k.find_class(" ".join(words[i:])):
-                adjs = tuple((w, ()) for w in words[:i])
-                return replace(group, noun=" ".join(words[i:]), adjectives=group.adjectives + adjs)
-        return group
-
     def _instances_named_by_noun(self, group: NominalGroup) -> list[str]:
         """A common noun that is no class but the id or label of individuals ("go to toto")."""
         noun = (group.noun or "").strip()
@@ -214,25 +188,9 @@ class Resolver:
             return []
         return self._restrict_to_choices(group, self._named(noun))
 
-    def _name_from_adjective(self, group: NominalGroup) -> NominalGroup:
-        """"what kind of object is OBJ002?" with OBJ002 read as an adjective or a determiner: a lone word
-        naming an individual is its name."""
-        if group.noun:
-            return group
-        if len(group.adjectives) == 1 and not group.det:
-            word = group.adjectives[0][0]
-            if self.adjective(word)[0] != self.vocab.default_adjective_predicate:
-                return group
-        elif not group.adjectives and group.det:
-            word = group.det
-        else:
-            return group
-        if not self._named(word):
-            return group
-        return replace(group, noun=word, proper=True, adjectives=(), det=None)
-
     def as_common_noun(self, group: NominalGroup) -> NominalGroup:
-        """A capitalised word that names no individual but a class ("Bananas are fruits") is a common noun."""
+        """A capitalised word that names no individual but a class is a common noun ("Juice please.": the parser
+        keeps a sentence-initial capital as a proper noun when there is no verb)."""
         noun = (group.noun or "").strip()
         if not group.proper or not noun or self._named(noun) or not self.k.find_class(noun):
             return group
@@ -242,25 +200,6 @@ class Resolver:
     def _named(self, noun: str) -> list[str]:
         """Individuals whose id or label is the proper noun (also with underscores)."""
         bare = noun.strip().rstrip(".!?,;")
-        # a typed word that extends the noun ("jido-e" read as "jido") names the thing more precisely
-        longer = [w for w in self.words if w.lower().startswith(bare.lower()) and len(w) > len(bare)
-                  and not w[len(bare)].isalpha()]
-        for text in longer:
-            ids = self.k.find_instances_named(text)
-            if ids:
-                for piece in re.split(r"[^\w]+", text.lower())[1:]:
-                    self.pieces[piece] = ids[0]
-                return ids
-        # a name of several typed words the parser split ("Lord of the Robots" → "Lord" + "of the Robots")
-        lowered = [w.lower() for w in self.words]
-        if bare.lower() in lowered and " " not in bare:
-            start = lowered.index(bare.lower())
-            for end in range(min(len(self.words), start + MAX_NAME_WORDS), start + 1, -1):
-                ids = self.k.find_instances_named(" ".join(self.words[start:end]))
-                if ids:
-                    for piece in lowered[start + 1:end]:
-                        self.pieces[piece] = ids[0]
-                    return ids
         for text in dict.fromkeys([noun, bare, bare.replace(" ", "_"), bare.replace(" ", "-"), bare.replace(" ", "")]):
             ids = self.k.find_instances_named(text)
             if ids:

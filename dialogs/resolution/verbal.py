@@ -108,8 +108,6 @@ def ground_action(vg: VerbalGroup, performer: str, resolver: Resolver, *,
                     msg = explain(action, vg, ident, role.range, clash[0]) if explain else \
                         f"I can't {vg.verb} that: it is not a {role.range}."
                     raise RangeViolation(action, ident, role.range, clash[0], msg)
-        if referent.piece:
-            continue                           # "of the Robots" was part of the name "Lord of the Robots"
         if role and role.locates:
             near.extend(referent.ids)
         fillers.append(Filler(predicate, referent, slot, prep))

@@ -52,7 +52,6 @@ class Vocabulary:
     yes_words: frozenset
     no_words: frozenset
     social_replies: dict
-    social_openers: dict
 
     def pronoun_class(self, word: Optional[str]) -> Optional[str]:
         """``speaker``, ``robot``, ``anaphoric``, ``demonstrative``, ``substitute``... or None."""
@@ -109,5 +108,4 @@ def vocabulary() -> Vocabulary:
         yes_words=lower(d["yes_words"]),
         no_words=lower(d["no_words"]),
         social_replies=dict(d["social_replies"]),
-        social_openers={str(k).lower(): v for k, v in d.get("social_openers", {}).items()},
     )

@@ -123,6 +123,7 @@ relation_verbs:
   hold: hasInHand
   like: likes
   know: knows
+  belong: belongsTo                   # "the book belongs to me", "who does the book belong to?"
 
 # Verbs expressing a desire of the subject: their secondary verb (or object) is what is desired.
 # The value says in which tense the verb is a desire ("I'd like" but not "I like").
@@ -156,18 +157,6 @@ learning_verbs: [learn, remember, know, note, memorise, memorize]
 # Answers to a yes/no clarification ("Do you mean the green bottle?")
 yes_words: ["yes", yeah, yep, sure, right, correct, exactly, indeed, ok, okay, "of course", absolutely, affirmative, true]
 no_words: ["no", nope, nah, wrong, "not really", negative, false, neither]
-
-# Short social turns the parser may read as statements ("thanks jido"): first word -> sentence type
-social_openers:
-  thanks: gratitude
-  thank: gratitude
-  thx: gratitude
-  hello: greeting
-  hi: greeting
-  hey: greeting
-  bye: farewell
-  goodbye: farewell
-  sorry: apology
 
 # Social turns (by parser sentence type) -> the robot's reply
 social_replies:

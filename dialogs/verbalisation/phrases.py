@@ -170,13 +170,13 @@ class Describer:
         if ident is not None and (ident in (self.k.speaker, self.k.robot) or group.pronoun or group.proper):
             return self.name(ident, role)
         noun = (group.noun or "").strip()
-        if ident is not None and noun and not group.adjectives and not self.k.find_class(noun):
+        if not noun or _stands_for_anything(noun) and ident is not None:
+            return self.name(ident, role) if ident is not None else "it"     # "the one", "the things"
+        if ident is not None and not group.adjectives and not self.k.find_class(noun):
             # "jerry", "toto": a name typed in lower case; its label, else the name as a name
             if ident in (self.k.speaker, self.k.robot) or self.k.label(ident):
                 return self.name(ident, role)
             return " ".join(w[:1].upper() + w[1:] for w in noun.split())
-        if not noun or noun.lower() in ("one", "ones", "thing", "something") and ident is not None:
-            return self.name(ident, role) if ident is not None else "it"
         det = (group.det or "the").lower()
         if ident is not None and det in ("this", "that", "these", "those"):
             return self.name(ident, role)       # "this box" was made clear by a gesture: say which
@@ -186,6 +186,12 @@ class Describer:
         adjs = [a for a, _ in group.adjectives]
         words = [det] + adjs + [noun]
         return " ".join(w for w in words if w)
+
+
+def _stands_for_anything(noun: str) -> bool:
+    """"one", "thing", "something": a noun that says nothing of its referent (named by its id instead)."""
+    from dialogs.resolution.vocabulary import vocabulary
+    return vocabulary().pronoun_class(noun) in ("substitute", "indefinite")
 
 
 def say_fact(describer: "Describer", stmt: str, negative: bool = False) -> Optional[str]:

@@ -199,10 +199,11 @@ def test_yes_no_clarification(session_for, kb):
     assert any("actsOnObject b2" in x for x in statements(reply))
 
 
-def test_social_turns_the_parser_misreads(session_for):
-    s = session_for()
-    assert s.handle("thanks jido").text == "You're welcome."
-    assert s.handle("hello").kind == "social"
+@pytest.mark.parametrize("text,reply", [("thanks jido", "You're welcome."), ("thank you jido", "You're welcome."),
+                                        ("hello", "Hello!"), ("bye jido", "Goodbye!"), ("hey robot", "Hello!")])
+def test_social_turns_with_a_vocative(session_for, text, reply):
+    r = session_for().handle(text)
+    assert r.kind == "social" and r.text.startswith(reply) and r.added == {}
 
 
 def test_can_i_have(session_for, kb):
@@ -239,3 +240,31 @@ def test_speaker_ids_from_chat_transports(session_for, kb):
     kb.add(["banana_01 rdf:type Banana"], models=["tom_jabber.example_phone"])
     reply = s.handle("give me the banana")
     assert reply.kind == "ack" and "tom_jabber.example_phone" in reply.added
+
+
+@pytest.mark.parametrize("answer,chosen", [("not the toolbox", "box_1"), ("no, not the cardboard box", "box_2"),
+                                           ("not the cardboard one", "box_2")])
+def test_negated_clarification_answer_keeps_the_others(session_for, kb, answer, chosen):
+    kb.add(["box_1 rdf:type CardBoardBox", 'box_1 rdfs:label "cardboard box"', "box_2 rdf:type Toolbox",
+            'box_2 rdfs:label "toolbox"'], models=["human"])
+    s = session_for()
+    assert s.handle("give me the box").kind == "clarification"
+    reply = s.handle(answer)
+    assert s.pending is None and any(f"actsOnObject {chosen}" in x for x in statements(reply))
+
+
+def test_negated_location_answer(session_for, kb):
+    kb.add(["b1 rdf:type Banana", "b1 hasColor yellow", "b1 isOn t1", "t1 rdf:type Table",
+            "b2 rdf:type Banana", "b2 hasColor green"], models=["human"])
+    s = session_for()
+    s.handle("the banana is good")
+    assert "b2 hasFeature good" in statements(s.handle("not on the table"))
+
+
+def test_negated_answer_excluding_everything_asks_again(session_for, kb):
+    kb.add(["b1 rdf:type Banana", "b1 hasColor yellow", "b2 rdf:type Banana", "b2 hasColor green"],
+           models=["human"])
+    s = session_for()
+    s.handle("the banana is good")
+    reply = s.handle("not the banana")
+    assert reply.kind == "clarification" and s.pending is not None and reply.added == {}

@@ -1,0 +1,130 @@
+"""``dialogs chat`` driven through subprocesses: piped stdin, and a pseudo-terminal (real pipeline, KB, scene)."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def chat(stdin: str, *args: str, timeout: float = 120) -> subprocess.CompletedProcess:
+    exe = Path(sys.executable).with_name("dialogs")
+    cmd = [str(exe), "chat", *args] if exe.exists() else [sys.executable, "-m", "dialogs.cli", "chat", *args]
+    return subprocess.run(cmd, input=stdin.encode("utf-8", "surrogateescape"), capture_output=True,
+                          timeout=timeout, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+@pytest.fixture(scope="module")
+def living_room():
+    """One chat in the built-in scene: a question, its clarification answer, bad inputs, then quit."""
+    lines = [
+        "what is in the box?",
+        "the cardboard box",
+        "",                                   # empty line: skipped
+        'give me the "{weird}" thing',        # quotes and braces in a word
+        "x" * 100_000,                        # 100 kB line
+        "quit",
+        "this line comes after quit and must not be processed",
+    ]
+    return chat("\n".join(lines) + "\n")
+
+
+def test_piped_chat_replies_once_per_input_without_prompt(living_room):
+    out = living_room.stdout.decode()
+    assert living_room.returncode == 0, living_room.stderr.decode()
+    replies = out.splitlines()
+    assert len(replies) == 4, replies          # empty line skipped, nothing after quit
+    assert "tom>" not in out and "Ctrl-D" not in out   # no prompt, no banner when stdin is not a tty
+    assert "Traceback" not in living_room.stderr.decode()
+
+
+def test_living_room_is_loaded_by_default(living_room):
+    question, answer = living_room.stdout.decode().splitlines()[:2]
+    assert "box" in question.lower()           # the scene has boxes: a question or an answer about one
+    assert "Jido-E" in question + answer       # the tape in the cardboard box is named by its label
+
+
+def test_end_of_input_exits_cleanly_and_bad_bytes_do_not_crash():
+    result = chat("hello\n\udcff\udcfe broken bytes\n")
+    assert result.returncode == 0, result.stderr.decode()
+    assert len(result.stdout.decode().splitlines()) == 2
+    assert "Traceback" not in result.stderr.decode()
+
+
+def test_debug_shows_parse_kb_calls_and_statements():
+    result = chat("the toolbox is next to the cardboard box\n", "--debug", "--speaker", "jerry")
+    out = result.stdout.decode()
+    assert result.returncode == 0, result.stderr.decode()
+    assert "  parse: " in out and '"type": "statement"' in out
+    assert "  kb: " in out
+    assert "  + [" in out                     # what the turn added, per model
+
+
+def test_scenario_option_and_bad_scenario(tmp_path):
+    scene = tmp_path / "scene.yaml"
+    scene.write_text("speaker: alice\nkb:\n  all: [cup_1 rdf:type Cup, table_1 rdf:type Table, cup_1 isOn table_1]\n")
+    result = chat("what is on the table?\n", "--scenario", str(scene))
+    assert result.returncode == 0, result.stderr.decode()
+    assert "cup" in result.stdout.decode().lower()
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("kb:\n  all: [cup_1 rdf:type]\n")
+    result = chat("hello\n", "--scenario", str(bad))
+    assert result.returncode == 2
+    err = result.stderr.decode()
+    assert str(bad) in err and "kb.all[0]" in err and "Traceback" not in err
+
+
+def test_interactive_prompt_history_ctrl_c_and_ctrl_d(tmp_path):
+    """In a terminal: banner, prompt, readline history (up arrow), Ctrl-C keeps the chat, Ctrl-D leaves it."""
+    import pty
+    import select
+
+    exe = Path(sys.executable).with_name("dialogs")
+    pid, fd = pty.fork()
+    if pid == 0:   # child: the chat in a pseudo-terminal
+        os.environ["DIALOGS_HISTORY"] = str(tmp_path / "history")
+        os.environ["PYTHONPATH"] = str(ROOT)
+        os.environ["TERM"] = "xterm"       # arrow keys as readline expects them, whatever CI sets
+        os.execv(str(exe), [str(exe), "chat"])
+    seen = b""
+
+    def expect(text: bytes, timeout: float = 90) -> None:
+        nonlocal seen
+        deadline = time.monotonic() + timeout
+        while text not in seen:
+            assert time.monotonic() < deadline, f"{text!r} never came; got {seen!r}"
+            ready, _, _ = select.select([fd], [], [], 0.5)
+            if ready:
+                try:
+                    seen += os.read(fd, 4096)
+                except OSError:
+                    break
+    try:
+        expect(b"tom> ")
+        assert b"Ctrl-D" in seen
+        os.write(fd, b"what is in the box?\r")
+        expect(b"toolbox")
+        seen = seen[seen.index(b"toolbox"):]
+        expect(b"tom> ")
+        os.write(fd, b"\x03")                 # Ctrl-C at the prompt: a new prompt, still running
+        seen = b""
+        expect(b"tom> ")
+        os.write(fd, b"\x1b[A\x1b[A")          # up arrow twice: back in history
+        expect(b"what is in the box?")
+        os.write(fd, b"\x15")                  # Ctrl-U: clear the line
+        os.write(fd, b"\x04")                  # Ctrl-D: leave
+        _, status = os.waitpid(pid, 0)
+        assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
+    finally:
+        with contextlib.suppress(ChildProcessError, ProcessLookupError):
+            os.kill(pid, 9)
+            os.waitpid(pid, 0)
+        os.close(fd)

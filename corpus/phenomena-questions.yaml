@@ -326,3 +326,54 @@ cases:
       - say: are bananas tables?
         expect:
           answer: "no"
+
+  - id: feature-of-generic-things-described-by-a-place
+    source: issue 5 follow-up, "the things" next to the toolbox once marked the whole ontology as active
+    kb:
+      human: [tape_2 hasColor black]
+    turns:
+      - say: what colour are the things next to the toolbox?
+        expect:
+          answer: [black]
+          reply: black
+          statements: [tape_2 rdf:type ActiveConcept]
+          absent: [VideoTape rdf:type ActiveConcept, black rdf:type ActiveConcept,
+                   bottle_1 rdf:type ActiveConcept, human rdf:type ActiveConcept]
+
+  - id: identity-of-the-thing-described-by-a-place
+    turns:
+      - say: what is the thing next to the toolbox?
+        expect:
+          answer: [VideoTape]
+          reply: video tape
+          absent: [Toolbox rdf:type ActiveConcept, table_1 rdf:type ActiveConcept]
+
+  - id: polar-subject-described-by-a-place
+    source: the place says which bottle; the attribute is what is asked
+    kb:
+      human: [bottle_2 rdf:type Bottle, bottle_2 hasColor red, bottle_2 isIn box_1]
+    turns:
+      - say: is the bottle on the table blue?
+        expect:
+          answer: "yes"
+
+  - id: generic-things-are-individuals-not-colours
+    kb:
+      human: [tape_1 hasColor black]
+    turns:
+      - say: what colour are the things in the cardboard box?
+        expect:
+          answer: [black]
+          absent: [Color rdf:type ActiveConcept, black rdf:type ActiveConcept]
+
+  - id: too-many-things-asks-for-more
+    source: an unconstrained group over a crowded scene is not listed
+    kb:
+      human: [ball_1 rdf:type Ball, ball_2 rdf:type Ball, ball_3 rdf:type Ball, ball_4 rdf:type Ball,
+              ball_5 rdf:type Ball, ball_6 rdf:type Ball, ball_7 rdf:type Ball, ball_8 rdf:type Ball,
+              ball_9 rdf:type Ball, ball_10 rdf:type Ball, ball_11 rdf:type Ball, ball_12 rdf:type Ball]
+    turns:
+      - say: what colour are the things?
+        expect:
+          understood: false
+          reply: too many .*more information

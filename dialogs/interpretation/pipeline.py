@@ -34,6 +34,7 @@ log = logging.getLogger(__name__)
 
 MAX_ROUNDS = 3
 ACTIVE_LIFESPAN = "short_term"
+MAX_ACTIVE = 10          # concepts marked ActiveConcept per turn (the referents, not whole query results)
 
 
 @dataclass
@@ -209,13 +210,24 @@ class Pipeline:
                 if cls:
                     self.context.last_class = cls
                     self.context.last_noun = self.describer.class_name(cls)
-        active = [a for a in dict.fromkeys(outcome.active) if isinstance(a, str) and _is_name(a)]
+        active = self._active(outcome.active)
         if active:
             try:
                 self.k.add([f"{a} rdf:type ActiveConcept" for a in active], models=[self.k.robot],
                            lifespan=ACTIVE_LIFESPAN)
             except Exception:
                 log.debug("could not mark active concepts", exc_info=True)
+
+    def _active(self, referents) -> list[str]:
+        """The individuals a turn talked about, at most MAX_ACTIVE of them: never classes or the ontology."""
+        active: list[str] = []
+        for a in dict.fromkeys(referents):
+            if len(active) >= MAX_ACTIVE:
+                break
+            if isinstance(a, str) and _is_name(a) and not self.k.exist([f"{a} rdf:type owl:Class"]) \
+                    and not self.k.exist([f"{a} rdf:type owl:Class"], models=[self.k.robot]):
+                active.append(a)
+        return active
 
     # ------------------------------------------------------------ clarification answers
     def _answer(self, text: str):

@@ -97,7 +97,8 @@ def _where(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Outcome:
     if not sentence.subject:
         return Outcome("failure", "Where is what?")
     group = sentence.subject[0]
-    refs = [turn.resolve(g) for g in sentence.subject]         # "where are the bottle and the toolbox?"
+    # "where are the bottle and the toolbox?"; "where is the tape next to the toolbox?" (the place describes it)
+    refs = [turn.resolve(turn.located(g, vg)) for g in sentence.subject]
     ref = refs[0]
     things = tuple(dict.fromkeys(i for r in refs for i in r.ids))
     say = lambda places: join([f"{location_phrase(p) or 'at'} {turn.describer.name(o)}" for p, o in places])  # noqa: E731
@@ -163,7 +164,11 @@ def _feature(sentence: Sentence, turn: Turn, predicate: str, group: Optional[Nom
     group = group or (sentence.subject[0] if sentence.subject else None)
     if group is None:
         return Outcome("failure", f"The {feature_name(predicate)} of what?")
+    if sentence.verbs:
+        group = turn.located(group, sentence.verbs[0])     # "what colour are the things next to the toolbox?"
     ref = turn.resolve(group, exclude=(predicate,))
+    if len(ref.ids) > 1:
+        return _features_of_each(turn, ref, predicate)
     values = _query(turn, [f"{ref.id} {predicate} ?v"], "?v")
     who = _subject_phrase(turn, ref.group, ref)
     if not values:
@@ -173,6 +178,21 @@ def _feature(sentence: Sentence, turn: Turn, predicate: str, group: Optional[Nom
     said = join([turn.describer.value(v) for v in values])
     return Outcome("answer", f"{who} {_be(who, ref, turn)} {said}.", answer=list(values), mentions=ref.ids,
                    active=ref.ids, topic_class=ref.cls, topic_noun=group.noun)
+
+
+def _features_of_each(turn: Turn, ref: Referent, predicate: str) -> Outcome:
+    """"What colour are the tapes?" → "The toolbox is red and Lord of the Robots is blue." (each thing)."""
+    d = turn.describer
+    each = [(i, _query(turn, [f"{i} {predicate} ?v"], "?v")) for i in ref.ids]
+    known = [f"{d.name(i, 'subject')} is {join([d.value(v) for v in vs])}" for i, vs in each if vs]
+    unknown = [i for i, vs in each if not vs]
+    text = capitalise(join(known)) + "." if known else ""
+    if unknown:
+        be = "is" if len(unknown) == 1 else "are"
+        text += (" " if text else "") + f"I don't know what {feature_name(predicate)} {d.names(unknown)} {be}."
+    values = list(dict.fromkeys(v for _, vs in each for v in vs))
+    return Outcome("answer", capitalise(text), answer=values, mentions=ref.ids, active=ref.ids,
+                   topic_class=ref.cls, topic_noun=ref.group.noun)
 
 
 def _constraints(vg: VerbalGroup, turn: Turn, var: str) -> tuple[list[str], list[str]]:
@@ -200,6 +220,9 @@ def _what(sentence: Sentence, vg: VerbalGroup, turn: Turn, aim: str) -> Outcome:
     if verb == "be":
         if any(not ic.groups for ic in vg.indirect):
             return _what_is_it_at(sentence, vg, turn, described)
+        target = next((g for g in sentence.subject if not _is_wh(g, turn)), None)
+        if target is not None and described is None and turn.locations(vg):
+            return _identity(turn.located(target, vg), turn, aim)     # "what is the thing on the table?"
         if any(turn.vocab.preposition_predicate(ic.prep) for ic in vg.indirect):
             return _what_is_there(vg, turn, described)
         if described is not None and vg.direct_objects:
@@ -224,9 +247,12 @@ def _what(sentence: Sentence, vg: VerbalGroup, turn: Turn, aim: str) -> Outcome:
 def _what_is_there(vg: VerbalGroup, turn: Turn, described: Optional[NominalGroup]) -> Outcome:
     """"What is in the box?" → "Jido-E is in the box."; "which tape is on the table?"."""
     patterns, said = _constraints(vg, turn, "?x")
-    if described is not None:
-        patterns += turn.resolver().describe(_strip_wh(described), "?x").patterns
+    desc = turn.resolver().describe(_strip_wh(described), "?x") if described is not None else None
+    if desc is not None:
+        patterns += desc.patterns
     found = _query(turn, patterns, "?x")
+    if desc is not None:
+        found = turn.resolver().keep_individuals(desc, found)      # "which things are on the table?"
     place = join(said)
     if not found:
         return Outcome("answer", f"I don't know of anything {place}.", answer=[],
@@ -273,8 +299,8 @@ def _what_is_it_at(sentence: Sentence, vg: VerbalGroup, turn: Turn, described: O
 
 def _which_is(vg: VerbalGroup, turn: Turn, described: NominalGroup) -> Outcome:
     """"Which bottle is blue?", "which cup is a mug?"."""
-    patterns = turn.resolver().describe(_strip_wh(described), "?x").patterns + turn.attribute_facts("?x", vg)
-    found = _query(turn, patterns, "?x")
+    desc = turn.resolver().describe(_strip_wh(described), "?x")
+    found = turn.resolver().keep_individuals(desc, _query(turn, desc.patterns + turn.attribute_facts("?x", vg), "?x"))
     if not found:
         return Outcome("answer", f"I don't know any {described.noun} like that.", answer=[])
     text = f"{capitalise(turn.describer.names(found))} {'are' if len(found) > 1 else 'is'} " \
@@ -335,7 +361,7 @@ def _which_related(subj: NominalGroup, obj: NominalGroup, turn: Turn, rel: str) 
     desc = turn.resolver().describe(_strip_wh(obj), "?x")
     model = [turn.k.robot] if ref.id == turn.k.robot else [ref.id]
     seeing = rel == turn.vocab.relation_verbs.get("see")
-    found = [x for x in _query(turn, desc.patterns, "?x")
+    found = [x for x in turn.resolver().keep_individuals(desc, _query(turn, desc.patterns, "?x"))
              if turn.k.exist([f"{ref.id} {rel} {x}"]) or turn.k.exist([f"{ref.id} {rel} {x}"], models=[turn.k.robot])
              or (seeing and turn.k.exist([f"{x} isVisible true"], models=model))]
     who, third = turn.describer.name(ref.id, "subject"), ref.id not in (turn.k.speaker, turn.k.robot)
@@ -376,7 +402,7 @@ def _identity(group: NominalGroup, turn: Turn, aim: str) -> Outcome:
     kinds = join([indefinite(d.class_name(c)) for c in sorted(classes)])
     kind_names = {d.class_name(c).lower() for c in classes}
     said = " ".join([a for a, _ in group.adjectives] + [group.noun or ""]).strip().lower()
-    if name and (name.lower() in kind_names or name.lower() == said):
+    if name and (name.lower() in kind_names or name.lower() in (said, who.lower())):
         name = None                     # "the cardboard box" labelled "cardboard box": nothing to add
     if name and not group.proper:
         text = f"{who} {be} {name}" + (f", {kinds}." if kinds else ".")
@@ -412,7 +438,7 @@ def _how_many(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Outcome:
     verb = (vg.verb or "be").lower()
     rel = turn.vocab.relation_verbs.get(verb)
     who = None
-    found = _query(turn, desc.patterns + patterns, "?x")
+    found = turn.resolver().keep_individuals(desc, _query(turn, desc.patterns + patterns, "?x"))
     if rel:
         subj = next((g for g in sentence.subject if g is not counted), None)
         if subj is not None:
@@ -455,8 +481,13 @@ def interpret_polar(sentence: Sentence, turn: Turn) -> Outcome:
             desc = turn.resolver().describe(sentence.subject[0], "?x")
             found = _query(turn, desc.patterns + turn.attribute_facts("?x", vg), "?x")
             return _yes_no(turn, "yes" if found else "unknown", list(found))
+        subjects = sentence.subject
+        if vg.direct_objects and turn.locations(vg):
+            # "are the cups on the table red?": the place says which cups, the attribute is asked
+            subjects = tuple(turn.located(g, vg) for g in subjects)
+            vg = turn.without_locations(vg)
         exclude = turn.predicates_in(vg)
-        for g in sentence.subject:
+        for g in subjects:
             ref = turn.resolve(g, exclude)
             for i in ref.ids:
                 stmts += turn.attribute_facts(i, vg, exclude)

@@ -9,11 +9,11 @@ then the robot when consistent).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Optional, Sequence
 
 from action_library import ActionLibrary
-from dialogs.parser.model import NominalGroup, VerbalGroup
+from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
 from dialogs.resolution.context import DialogueContext
 from dialogs.resolution.knowledge import Knowledge, is_safe_term
 from dialogs.resolution.nominal import Referent, ResolutionError, Resolver, UnknownConcept
@@ -54,6 +54,24 @@ class Turn:
         return self.resolver(exclude, learn).resolve(group)
 
     # ------------------------------------------------------------ copula complements
+    def locations(self, vg: VerbalGroup) -> tuple[IndirectComplement, ...]:
+        """The copula's location complements with their groups ("... next to the toolbox")."""
+        return tuple(ic for ic in vg.indirect if ic.groups and self.vocab.preposition_predicate(ic.prep))
+
+    def located(self, group: NominalGroup, vg: VerbalGroup) -> NominalGroup:
+        """The group described by the copula's locations: in "what colour are the things next to the toolbox?"
+        the parser may attach the place to the verb, but it tells which things are meant (a relative clause)."""
+        places = self.locations(vg)
+        if not places:
+            return group
+        rel = Sentence(type="statement", verbs=(VerbalGroup(verb="be", indirect=places),))
+        return replace(group, relatives=group.relatives + (rel,))
+
+    def without_locations(self, vg: VerbalGroup) -> VerbalGroup:
+        """The copula once its locations have moved to the subject ("are the cups [on the table] red?")."""
+        places = self.locations(vg)
+        return replace(vg, indirect=tuple(ic for ic in vg.indirect if ic not in places))
+
     def is_generic(self, group: NominalGroup) -> bool:
         """"bananas" (bare plural), "a banana" in "a banana is a fruit": the class, not an individual."""
         return (group.quantifier == "all" and not group.det and not group.pronoun and not group.proper)

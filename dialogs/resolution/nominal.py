@@ -49,6 +49,19 @@ class UnknownConcept(ResolutionError):
         super().__init__(f"I don't know what {_indefinite(noun)} is.")
 
 
+class TooVague(ResolutionError):
+    """A generic group ("the things", "everything") matches too many things to list: ask for more."""
+
+    def __init__(self, group: NominalGroup, count: int):
+        from dialogs.verbalisation.phrases import number_word, plural
+        self.group, self.count = group, count
+        noun = (group.noun or "thing").lower()
+        noun = noun if noun.endswith("s") or noun.startswith(("some", "any", "every", "no")) else plural(noun)
+        noun = "things" if noun.startswith(("some", "any", "every", "no")) else noun
+        super().__init__(f"That makes {number_word(count)} {noun}, too many to go through. "
+                         "Which ones do you mean? Give me more information.")
+
+
 class Ambiguous(Exception):
     """Several referents remain: a clarification question is needed."""
 
@@ -83,6 +96,7 @@ class Description:
     demonstrative: bool = False
     possessor: Optional[str] = None
     features: list[str] = field(default_factory=list)    # the adjective patterns among ``patterns``
+    generic: bool = False                                 # "the things", "everything": individuals only
 
 
 class Resolver:
@@ -258,15 +272,37 @@ class Resolver:
             desc.patterns.append(f"{var} belongsTo {self._term(cmplt, desc)}")
         for rel in group.relatives:
             self._relative(rel, var, desc)
-        if not desc.patterns:
-            desc.patterns.append(f"{var} rdf:type ?{var.lstrip('?')}_class")
+        desc.generic = cls is None and self.is_generic(group)
+        if desc.generic or not desc.patterns:
+            # an individual of some class: never a class, a property or the ontology itself
+            kind = f"?{var.lstrip('?')}_class"
+            desc.patterns += [f"{var} rdf:type {kind}", f"{kind} rdf:type owl:Class"]
         return desc
+
+    def is_generic(self, group: NominalGroup) -> bool:
+        """Does the group's head say nothing of its referent ("the things", "everything", "the one" alone)?"""
+        noun = (group.noun or "").strip().lower()
+        kind = self.vocab.pronoun_class(noun)
+        if kind == "substitute":
+            return self.context.last_class is None
+        return not noun or (kind == "indefinite" and noun not in self.vocab.generic_classes)
+
+    def keep_individuals(self, desc: Description, found: list) -> list:
+        """A generic description's matches minus the ontology's values and the agents (colours are no things)."""
+        if not desc.generic or not found:
+            return list(found)
+        excluded: set = set()
+        for cls in self.vocab.generic_excluded_classes:
+            excluded.update(self.k.find([f"?x rdf:type {cls}"], "?x"))
+        return [f for f in found if f not in excluded and is_safe_term(str(f))]
 
     def _noun_class(self, group: NominalGroup, required: bool) -> Optional[str]:
         """The class the head noun names; "one" stands for the noun of the group spoken about last."""
         noun = (group.noun or "").strip()
         kind = self.vocab.pronoun_class(noun)
-        if not noun or kind in ("indefinite", "interrogative", "demonstrative"):
+        if kind == "indefinite":
+            return self.vocab.generic_classes.get(noun.lower())       # "someone" -> Agent, "thing" -> None
+        if not noun or kind in ("interrogative", "demonstrative"):
             return None
         if kind == "substitute":
             return self.context.last_class
@@ -354,7 +390,8 @@ class Resolver:
     # ---------------------------------------------------------- finding and narrowing
     def _find(self, desc: Description) -> list[str]:
         """Candidates of a description in the speaker's model, sorted (deterministic)."""
-        return sorted(self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None), key=str)
+        found = self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None)
+        return sorted(self.keep_individuals(desc, found), key=str)
 
     def _restrict_to_choices(self, group: NominalGroup, candidates: list[str]) -> list[str]:
         """Keep the candidates a clarification already settled for this group."""
@@ -390,6 +427,8 @@ class Resolver:
         """Several matches: plural groups take them all; singular ones are narrowed down or asked about."""
         cls = desc.cls
         q = group.quantifier
+        if desc.generic and len(candidates) > 1:
+            candidates = self._generic_candidates(group, desc, candidates)
         if q == "all" or (q == "none" and len(candidates) > 1):
             return Referent(ids=tuple(candidates), group=group, cls=cls, plural=True)
         if q == "digit" and group.number and group.number > 1:
@@ -415,6 +454,23 @@ class Resolver:
         if q == "some" or (group.det or "").lower() in self.vocab.indefinite_determiners:
             return Referent(ids=(narrowed[0],), group=group, cls=cls)
         raise Ambiguous(group, narrowed, cls, self.exclude)
+
+    def _generic_candidates(self, group: NominalGroup, desc: Description, candidates: list[str]) -> list[str]:
+        """A generic group keeps what the speaker can see; too many left and it asks for more (``TooVague``)."""
+        cands = self._visible_among(candidates) or candidates
+        indefinite = group.quantifier == "some" or (group.det or "").lower() in self.vocab.indefinite_determiners
+        if len(cands) > self.vocab.generic_referent_cap:
+            if not indefinite:
+                raise TooVague(group, len(cands))
+            cands = cands[:self.vocab.generic_referent_cap]      # "something": any of them will do
+        return cands
+
+    def _visible_among(self, candidates: list[str]) -> list[str]:
+        """The candidates the speaker can see, in one query per visibility pattern (fast on large scenes)."""
+        wanted, seen = set(candidates), set()
+        for p in self.vocab.visible_patterns:
+            seen.update(f for f in self.k.find([p.format(x="?x", speaker=self.k.speaker)], "?x") if f in wanted)
+        return [c for c in candidates if c in seen]
 
     def _narrow(self, group: NominalGroup, desc: Description, candidates: list[str], keep: int = 1) -> list[str]:
         """Reduce ambiguity without asking: visible to the speaker, focused on, just mentioned (5.3.3)."""

@@ -23,6 +23,9 @@ class Vocabulary:
 
     pronouns: dict
     plural_pronouns: frozenset
+    generic_excluded_classes: tuple
+    generic_classes: dict
+    generic_referent_cap: int
     possessive_determiners: dict
     possessive_pronouns: dict
     demonstrative_determiners: frozenset
@@ -78,6 +81,9 @@ def vocabulary() -> Vocabulary:
     return Vocabulary(
         pronouns={k: lower(v) for k, v in d["pronouns"].items()},
         plural_pronouns=lower(d.get("plural_pronouns", [])),
+        generic_excluded_classes=tuple(d.get("generic_excluded_classes", [])),
+        generic_classes={str(k).lower(): v for k, v in d.get("generic_classes", {}).items()},
+        generic_referent_cap=int(d.get("generic_referent_cap", 10)),
         possessive_determiners={str(k).lower(): v for k, v in d["possessive_determiners"].items()},
         possessive_pronouns={str(k).lower(): v for k, v in d["possessive_pronouns"].items()},
         demonstrative_determiners=lower(d["demonstrative_determiners"]),

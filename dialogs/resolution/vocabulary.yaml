@@ -9,7 +9,21 @@ pronouns:
   substitute: [one, ones]                   # "the green one" -> noun of the group it stands for
   place: [here, there]
   interrogative: [what, which, who, whom, whose, where, when, how, why]
-  indefinite: [something, anything, everything, nothing, someone, somebody, anyone, anybody, everyone, everybody, thing, things, object, objects]
+  indefinite: [something, anything, everything, nothing, someone, somebody, anyone, anybody, everyone, everybody, thing, things, object, objects, stuff]
+
+# Generic groups ("the things", "everything", "something"): their description says almost nothing, so they
+# stand for individuals only (never classes), minus the ontology's values and the agents; a word listed in
+# `generic_classes` stands for that class instead ("someone" -> an Agent).
+generic_excluded_classes: [Intangible, Agent]   # colours, sizes, materials, postures; people and robots
+generic_classes:
+  someone: Agent
+  somebody: Agent
+  anyone: Agent
+  anybody: Agent
+  everyone: Agent
+  everybody: Agent
+# More referents than this for a generic group: ask for more information (with a count), never list them
+generic_referent_cap: 10
 
 # pronouns standing for several things at once ("give me all the red cups. put them on the table")
 plural_pronouns: [they, them, these, those, theirs]

@@ -22,8 +22,9 @@ _WORDS = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|_|-")
 
 
 @lru_cache(maxsize=1)
+@lru_cache(maxsize=1)
 def phrases() -> dict:
-    """The verbalisation data (phrases.yaml)."""
+    """The verbalisation data (phrases.yaml), read once (callers only read it)."""
     return yaml.safe_load(PHRASES_FILE.read_text(encoding="utf-8"))
 
 
@@ -135,7 +136,13 @@ class Describer:
         return words_of(ident) or ident
 
     def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object") -> str:
-        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle")."""
+        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle").
+
+        More than ``list_cap`` of them are counted, with a few examples, instead of listed."""
+        cap = phrases().get("list_cap", 10)
+        if len(ids) > cap:
+            examples = self.names(list(ids)[:3], "and", role)
+            return f"{number_word(len(ids))} things, among them {examples}"
         plain = [self.name(i, role) for i in ids]
         said = list(plain)
         for i, text in enumerate(plain):

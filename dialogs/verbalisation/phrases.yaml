@@ -56,3 +56,6 @@ perspective_swap: {my: your, your: my, mine: yours, yours: mine, i: you, me: you
 neutral_determiners: [this, that, a, an, some, any, these, those, which, what]
 # Classes never used to name or tell things apart
 unspeakable_classes: [ActiveConcept]
+
+# More items than this in a list are counted, with a few examples, instead of listed one by one
+list_cap: 10

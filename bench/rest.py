@@ -62,7 +62,7 @@ def percentile(values: list[float], p: float) -> float:
 
 def in_process(turns: int) -> list[float]:
     """Latencies (ms) of ``Session.handle`` on the same scene in this process, no HTTP."""
-    from dialogs.rest.backend import open_scene, warm_up
+    from dialogs.scene import open_scene, warm_up
 
     scene = open_scene(None)
     warm_up()

@@ -117,21 +117,10 @@ def _setup_readline() -> None:
     atexit.register(save)
 
 
-def open_scene(scenario_path: Optional[str], kb_address: str, speaker: Optional[str]) -> tuple[Any, Any, str]:
-    """Load the scenario and build its KB; return (scenario, kb, speaker)."""
-    from dialogs.scenario import load_scenario, new_kb, prepare
-
-    scenario = load_scenario(scenario_path)
-    speaker = speaker or scenario.speaker
-    agents = scenario.agents() + ([speaker] if speaker not in scenario.agents() and speaker != scenario.robot else [])
-    kb = new_kb(scenario.ontology, kb_address, agents)   # a remote KB is reset to the scenario's ontology
-    prepare(kb, [scenario.kb], scenario.robot, agents)
-    return scenario, kb, speaker
-
-
 def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[TextIO] = None) -> int:
     """Run the chat until Ctrl-D, "quit" or the end of piped input."""
     from dialogs.scenario import BUILTIN_SCENARIO, ScenarioError, check_id
+    from dialogs.scene import open_scene_for, warm_up
 
     # The pipeline logs its internal errors; in a chat they are noise unless debugging.
     logging.basicConfig(level=logging.WARNING if args.debug else logging.CRITICAL + 1,
@@ -141,25 +130,23 @@ def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[
     if isinstance(stdin, io.TextIOWrapper):
         stdin.reconfigure(errors="replace")   # a stray byte must not end the chat
     interactive = stdin.isatty()
-    try:
-        if args.speaker is not None:
+    if args.speaker is not None:
+        try:
             check_id(args.speaker, "--speaker", "--speaker")
-        scenario, kb, speaker = open_scene(args.scenario, args.kb, args.speaker)
-    except ScenarioError as exc:
-        print(f"dialogs chat: {exc}", file=sys.stderr)
+        except ScenarioError as exc:
+            print(f"dialogs chat: {exc}", file=sys.stderr)
+            return 2
+    scene = open_scene_for("dialogs chat", args.scenario, args.kb)
+    if scene is None:
         return 2
-    except Exception as exc:
-        print(f"dialogs chat: cannot set up the scene: {type(exc).__name__}: {exc}", file=sys.stderr)
-        return 2
+    scenario, kb = scene.scenario, scene.kb
+    speaker = args.speaker or scene.speaker
+    scene.ensure_agent(speaker)
 
     from dialogs.evaluation.instrument import RecordingKB
     from dialogs.session import Session
 
-    try:   # load the language model now, so that the first reply comes as fast as the others
-        from dialogs.parser import parse
-        parse("hello")
-    except Exception:
-        pass   # the session reports a broken parser itself
+    warm_up()   # load the language model now, so that the first reply comes as fast as the others
     recorder = RecordingKB(kb, record=args.debug)
     session = Session(recorder, speaker, scenario.robot)
     chat = Chat(session, recorder, out, debug=args.debug)

@@ -17,7 +17,7 @@ from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from dialogs.rest import models as m
-from dialogs.rest.backend import speaker_problem
+from dialogs.scene import speaker_problem
 from dialogs.rest.guards import MAX_BODY, BearerAuth, BodyLimit
 from dialogs.rest.store import Entry, SessionStore, StoreFull
 
@@ -30,7 +30,7 @@ TURN_WAIT = 120.0   # seconds a message waits for the session's previous turn be
 def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 1800.0,
                max_sessions: int = 1000, max_body: int = MAX_BODY,
                session_factory: Optional[Callable[[str], Any]] = None) -> FastAPI:
-    """Build the ASGI app serving ``scene`` (a :class:`dialogs.rest.backend.Scene`).
+    """Build the ASGI app serving ``scene`` (a :class:`dialogs.scene.Scene`).
 
     ``token``: required as ``Authorization: Bearer`` on every route but /healthz.
     ``session_ttl``: seconds of idleness after which a session is dropped (0: never).

@@ -6,8 +6,10 @@ Heavy imports (FastAPI, spaCy, the KB) happen in ``run``, so ``--help`` is insta
 from __future__ import annotations
 
 import argparse
+import ipaddress
 import logging
 import os
+import socket
 import sys
 
 
@@ -33,7 +35,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Check the security options, build the scene, and serve until interrupted."""
-    from dialogs.rest.backend import is_loopback
 
     token = args.token or os.environ.get("DIALOGS_TOKEN") or None
     if not token and not is_loopback(args.host):
@@ -49,16 +50,10 @@ def run(args: argparse.Namespace) -> int:
     import uvicorn
 
     from dialogs.rest.app import create_app
-    from dialogs.rest.backend import open_scene, warm_up
-    from dialogs.scenario import ScenarioError
+    from dialogs.scene import open_scene_for, warm_up
 
-    try:
-        scene = open_scene(args.scenario, args.kb)
-    except ScenarioError as exc:
-        print(f"dialogs serve: {exc}", file=sys.stderr)
-        return 2
-    except Exception as exc:
-        print(f"dialogs serve: cannot set up the scene: {type(exc).__name__}: {exc}", file=sys.stderr)
+    scene = open_scene_for("dialogs serve", args.scenario, args.kb)
+    if scene is None:
         return 2
     warm_up()
     app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions)
@@ -67,3 +62,18 @@ def run(args: argparse.Namespace) -> int:
     server = uvicorn.Server(config)
     server.run()
     return 0 if server.started else 1
+
+
+def is_loopback(host: str) -> bool:
+    """True if ``host`` (a name or an address) only listens on the loopback interface."""
+    if host in ("localhost", "localhost.localdomain"):
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        pass
+    try:
+        addresses = {info[4][0] for info in socket.getaddrinfo(host, None)}
+    except OSError:
+        return False
+    return bool(addresses) and all(ipaddress.ip_address(a.split("%")[0]).is_loopback for a in addresses)

@@ -10,7 +10,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 
-from dialogs.rest.backend import ID_PATTERN
+from dialogs.scene import ID_PATTERN
 
 MAX_STATEMENTS = 1000        # per request
 MAX_STATEMENT_LENGTH = 2000  # characters

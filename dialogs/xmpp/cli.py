@@ -54,7 +54,7 @@ def parse_allow(entries: list[str]) -> dict[str, str]:
     from slixmpp import JID
     from slixmpp.jid import InvalidJID
 
-    from dialogs.rest.backend import speaker_problem
+    from dialogs.scene import speaker_problem
 
     allowed: dict[str, str] = {}
     for entry in entries:
@@ -112,17 +112,11 @@ def run(args: argparse.Namespace) -> int:
     if not allowed:
         logging.getLogger(__name__).warning("no --allow given: every message will be ignored")
 
-    from dialogs.rest.backend import open_scene, warm_up
-    from dialogs.scenario import ScenarioError
+    from dialogs.scene import open_scene_for, warm_up
     from dialogs.xmpp.bot import DialogsBot
 
-    try:
-        scene = open_scene(args.scenario, args.kb)
-    except ScenarioError as exc:
-        print(f"dialogs xmpp: {exc}", file=sys.stderr)
-        return 2
-    except Exception as exc:
-        print(f"dialogs xmpp: cannot set up the scene: {type(exc).__name__}: {exc}", file=sys.stderr)
+    scene = open_scene_for("dialogs xmpp", args.scenario, args.kb)
+    if scene is None:
         return 2
     for jid_text, speaker in allowed.items():
         if speaker == scene.robot:

@@ -1,15 +1,14 @@
-"""The scene a transport talks about: the scenario, its KB, and a Session per speaker.
+"""The scene a front end talks about: the scenario, its KB, and a Session per speaker.
 
-Shared by ``dialogs serve`` and ``dialogs xmpp`` so both set up a scene the same
-way as ``dialogs chat`` and the evaluation harness (``dialogs.scenario``).
+Shared by ``dialogs chat``, ``dialogs serve`` and ``dialogs xmpp``, so that all set
+up a scene the same way as the evaluation harness (``dialogs.scenario``).
 """
 
 from __future__ import annotations
 
-import ipaddress
 import logging
 import re
-import socket
+import sys
 import threading
 from dataclasses import dataclass, field
 from typing import Any, Optional
@@ -29,6 +28,7 @@ class Scene:
     robot: str
     speaker: str                     # the scenario's default speaker
     shared: tuple[str, ...] = ()     # the scenario's ``all`` statements, for speakers it does not name
+    scenario: Any = None             # the dialogs.scenario.Scenario it was built from
     _models_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def new_session(self, speaker: Optional[str] = None) -> Any:
@@ -61,7 +61,20 @@ def open_scene(scenario_path: Optional[str], kb_address: str = "embedded") -> Sc
     scenario = load_scenario(scenario_path)
     kb = build_kb(scenario, kb_address or "embedded")
     return Scene(kb=kb, robot=scenario.robot, speaker=scenario.speaker,
-                 shared=tuple(scenario.kb.get(ALL, ())))
+                 shared=tuple(scenario.kb.get(ALL, ())), scenario=scenario)
+
+
+def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded") -> Optional[Scene]:
+    """``open_scene`` for a command line: on failure, say why on stderr (prefixed by ``command``) and return None."""
+    from dialogs.scenario import ScenarioError
+
+    try:
+        return open_scene(scenario_path, kb_address)
+    except ScenarioError as exc:
+        print(f"{command}: {exc}", file=sys.stderr)
+    except Exception as exc:
+        print(f"{command}: cannot set up the scene: {type(exc).__name__}: {exc}", file=sys.stderr)
+    return None
 
 
 def warm_up() -> None:
@@ -89,18 +102,3 @@ def speaker_problem(speaker: str, robot: str = "myself") -> Optional[str]:
     if speaker in RESERVED_MODELS or speaker == robot:
         return f"{speaker!r} names the robot or a special KB model, not a person"
     return None
-
-
-def is_loopback(host: str) -> bool:
-    """True if ``host`` (a name or an address) only listens on the loopback interface."""
-    if host in ("localhost", "localhost.localdomain"):
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        pass
-    try:
-        addresses = {info[4][0] for info in socket.getaddrinfo(host, None)}
-    except OSError:
-        return False
-    return bool(addresses) and all(ipaddress.ip_address(a.split("%")[0]).is_loopback for a in addresses)

@@ -435,8 +435,8 @@ class Resolver:
             narrowed = self._narrow(group, desc, candidates, keep=group.number)
             if len(narrowed) < group.number:
                 from dialogs.verbalisation.phrases import number_word, plural
-                n = len(candidates)
-                raise ResolutionError(f"I only know {number_word(n)} {group.noun if n == 1 else plural(group.noun)}.")
+                n, noun = len(candidates), group.noun or "thing"   # "two" alone has no noun
+                raise ResolutionError(f"I only know {number_word(n)} {noun if n == 1 else plural(noun)}.")
             return Referent(ids=tuple(narrowed[:group.number]), group=group, cls=cls, plural=True)
         if len(candidates) == 1:
             return Referent(ids=(candidates[0],), group=group, cls=cls)

@@ -13,7 +13,7 @@ NONSENSE = [
     "the bottle is <http://x>", "🙂", "🍌🍌🍌", "give me the 🍌", "\x00", "\x07\x1b[31m", "\ufeff", "\u200b",
     "ça va ?", "Gib mir die Flasche", "Дай мне бутылку", "给我瓶子", "ボトルをください", "أعطني الزجاجة",
     "a" * 100_000, "give me the bottle " * 6000, "x" * 19_999, "%s %d {0}", "$(rm -rf /)", "'; --",
-    "NaN", "null", "None", "true", "0", "-1", "1e308", "What is in?", "Is the toolbox on?",
+    "NaN", "null", "None", "true", "0", "-1", "1e308", "What is in?", "Is the toolbox on?", "(4)", "give me 3",
 ]
 
 # a real request wrapped in junk: it may be understood, but only well-formed statements reach the KB

@@ -8,8 +8,9 @@
    ``MAX_SENTENCES`` sentences and ``MAX_WORDS`` words per sentence
    (``ParseResult.truncated`` says when input was cut).
 2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence; ``repair.py`` fixes
-   its known misparses (copula questions, "like" read as a preposition) and keeps
-   ids and names ("bottle_2", "jido-e", "Lord of the Robots") one proper noun.
+   its known misparses (copula questions, "like" read as a preposition, progressive
+   questions, nouns tagged as adjectives, one-word fragments) and keeps ids and names
+   ("bottle_2", "jido-e", "Lord of the Robots") one proper noun.
 3. ``analysis.py``: sentence-level rules (social turns, "so"/"well" starts,
    vocatives, tag questions, sentence type, w-question aim, fragments);
    ``build.py``: nominal and verbal groups. Word lists live in ``data/*.yaml``.
@@ -43,6 +44,17 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 - Ids and names stay one proper noun as written ("bottle_2", "OBJ002", "jido-e",
   "Lord of the Robots"); a lower-case name after a social phrase is its vocative
   ("thanks jido").
+- A stranded preposition is the asked slot, an indirect complement with no group,
+  whatever its meaning: "What is the toolbox on?", "What is the book about?", "What
+  is Tom pointing at?" (verb ``point``, present progressive, subject Tom).
+- "are cats animals?": a copula question needs a predicate, so a compound noun with
+  nothing after it is subject + predicate ("are teacups tableware?").
+- An article is never a noun: left alone it is the determiner of a noun-less group.
+  An emoji right after an article is kept as the noun typed ("give me the 🍌": det
+  ``the``, noun ``🍌``); other emoji are dropped.
+- Each NG from the parse has the extra key ``text``: its words as typed, with its
+  complements and relatives ("lord of the robots", whose complement noun is the
+  lemma "robot"), so that names can be looked up as typed. It is not compared.
 - "another bottle": det ``another`` plus the adjective ``other``. The particle of
   a phrasal verb is an adverb ("pick up the cup": verb ``pick``, adverbs
   ``["up"]``), so that verbs match the action library; "please" is dropped.

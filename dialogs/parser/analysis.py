@@ -45,7 +45,7 @@ def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
                     noun = " ".join(t.text for t in tail)
                     proper = tail[-1].lower_ not in lex.addressees
                     return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
-                                              pronoun=tail[-1].lower_ == "you")
+                                              pronoun=tail[-1].lower_ == "you", text=noun)
     return None, None
 
 
@@ -230,7 +230,8 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
             groups = _Builder(doc, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
             if not groups:
-                groups = [NominalGroup(noun=" ".join(t.text for t in prefix), proper=True)]
+                typed = " ".join(t.text for t in prefix)
+                groups = [NominalGroup(noun=typed, proper=True, text=typed)]
             if groups[0].noun and groups[0].noun.lower() in lex.addressees:   # "Robot, ...": a common noun
                 groups[0] = replace(groups[0], noun=groups[0].noun.lower(), proper=False,
                                     pronoun=groups[0].noun.lower() == "you")
@@ -240,7 +241,7 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
     # "jido give me the bottle": a singular name before a base-form imperative verb
     if len(rest) > 2 and rest[0].tag_ == "NNP" and rest[0].dep_ == "nsubj" and rest[0].head.i == rest[1].i \
             and rest[1].tag_ in ("VB", "VBP") and rest[1].lower_ in lex.imperative_verbs:
-        g = NominalGroup(noun=rest[0].text, proper=True)
+        g = NominalGroup(noun=rest[0].text, proper=True, text=rest[0].text)
         skip.add(rest[0].i)
         return g, [g]
     # "jido can you give me...": a name before an inverted auxiliary and "you"
@@ -249,7 +250,8 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
             and rest[0].pos_ in ("PROPN", "NOUN") and (rest[1].tag_ == "MD" or rest[1].pos_ == "AUX") \
             and rest[2].lower_ == "you":
         low = rest[0].lower_
-        g = NominalGroup(noun=low if low in lex.addressees else rest[0].text, proper=low not in lex.addressees)
+        g = NominalGroup(noun=low if low in lex.addressees else rest[0].text, proper=low not in lex.addressees,
+                         text=rest[0].text)
         skip.add(rest[0].i)
         return g, [g]
     # tail vocative: "give me the bottle, Jido"
@@ -262,7 +264,7 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
             noun = " ".join(t.text for t in tail)
             proper = tail[-1].pos_ == "PROPN"
             g = NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
-                             pronoun=tail[-1].lower_ == "you")
+                             pronoun=tail[-1].lower_ == "you", text=noun)
             skip.update(t.i for t in tail)
             skip.add(last.i)
             return g, [g]
@@ -489,7 +491,7 @@ def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[
         # "sports car" (a plural modifier tagged NNS before a singular) stays a compound
         if singular and rest[0].lower_ not in _word_index(None, "noun") and (
                 root.tag_ == "NNS" or rest[0].tag_ != "NNS"):
-            subject = NominalGroup(noun=singular, quantifier="all")
+            subject = NominalGroup(noun=singular, quantifier="all", text=rest[0].text)
             b.skip.add(rest[0].i)
             vg = VerbalGroup(verb="be", direct_objects=tuple(b.ng_list(root)))
             return Sentence(text=text, type=kind, subject=(subject,), verbs=(vg,))
@@ -532,6 +534,7 @@ def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
         adjectives.insert(0, ("other", ()))
     quantifier = lex.determiner_quantifiers.get(det or "", "one")
     return NominalGroup(det=det, noun=last.lower_, pronoun=True, adjectives=tuple(adjectives),
+                        text=" ".join(t.text for t in rest if t.dep_ != "neg" and t.lower_ not in ("not", "n't")),
                         quantifier=quantifier, ordinal=ordinal, negative=negative)
 
 

@@ -141,6 +141,7 @@ class _Builder:
         if n.i in self.skip:
             return None
         lex = self.lex
+        skipped = set(self.skip)       # before this group's relatives skip their relative pronouns
         det: Optional[str] = None
         predet: Optional[str] = None
         number = ordinal = None
@@ -202,6 +203,8 @@ class _Builder:
         quantifier = None
         if kept_whole(n):
             proper, noun = True, n.text          # an id or a name kept whole by repair.py ("bottle_2", "jido-e")
+        elif low in lex.articles and det is None:
+            noun, det = None, low                # "give me the 🍌": the emoji is dropped, the article stays a det
         elif n.pos_ == "PRON" or (n.pos_ == "DET" and n.tag_ != "PDT") or low in lex.indefinite_pronouns \
                 or low in lex.possessive_pronouns:
             noun = "I" if n.text == "I" else low
@@ -275,7 +278,21 @@ class _Builder:
         return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
                             adjectives=tuple(adjectives), quantifier=quantifier, number=number,
                             ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
-                            negative=negative)
+                            negative=negative, text=self.typed(n, skipped))
+
+    def typed(self, n, skipped: set[int]) -> str:
+        """The words of the group headed by ``n`` as typed: its subtree without its coordinated groups,
+        the prepositions moved to the verb and the words skipped before (vocative, "please", the asked slot)."""
+        drop = set(skipped)
+        for c in n.children:
+            if c.i in self.detached or c.dep_ in ("conj", "cc", "preconj", "appos") \
+                    or (c.dep_ == "neg" and c.i < n.i):
+                drop.update(t.i for t in c.subtree)
+        toks = {t.i: t for t in n.subtree if t.i not in drop and not t.is_punct}
+        for p in self.moved.get(n.i, []):
+            toks.update((t.i, t) for t in p.subtree if not t.is_punct)
+        toks[n.i] = n
+        return "".join(toks[i].text_with_ws for i in sorted(toks)).strip()
 
     def _sentence_initial(self, n) -> bool:
         """Is ``n`` the first word of the sentence (or of a clause after a comma)?"""
@@ -304,14 +321,20 @@ class _Builder:
     def adjective_groups(self, tok) -> list[NominalGroup]:
         """Noun-less groups for a predicative adjective and its coordinated ones ("blue or yellow")."""
         negative = any(c.dep_ == "neg" and c.i not in self.skip for c in tok.children)   # "not red"
-        groups = [NominalGroup(adjectives=(self.adjective(tok),), negative=negative)]
+        groups = [NominalGroup(adjectives=(self.adjective(tok),), negative=negative, text=self._adjective_text(tok))]
         ccs = [c for c in tok.children if c.dep_ == "cc"]
         for a in tok.conjuncts:
             if a.i > tok.i and a.i not in self.skip:
                 conj = next((c.lower_ for c in ccs if c.i < a.i), None) or next(
                     (c.lower_ for c in a.children if c.dep_ == "cc"), "and")
-                groups.append(NominalGroup(adjectives=(self.adjective(a),), conjunction=conj))
+                groups.append(NominalGroup(adjectives=(self.adjective(a),), conjunction=conj,
+                                           text=self._adjective_text(a)))
         return groups
+
+    def _adjective_text(self, tok) -> str:
+        """An adjective with its adverbs as typed ("very big")."""
+        words = [c for c in tok.children if c.dep_ in ("advmod", "npadvmod") and c.i not in self.skip] + [tok]
+        return " ".join(t.text for t in sorted(words, key=lambda t: t.i))
 
     def reduced_relative(self, prep) -> Optional[Sentence]:
         """ "the bottle on the table" -> relative "(which is) on the table"."""
@@ -644,9 +667,10 @@ class _Builder:
         # "What is the name of the cluster on the table?": the question word is the predicate
         gap = any(c.i in self.skip and c.lower_ in self.lex.wh_words for c in v.children)
         if subj:
+            # a stranded preposition is the asked slot whatever its meaning ("What is the book about?")
             preps = [p for p in subj[-1].children if p.dep_ in ("prep", "advmod", "amod") and p.i not in self.skip
-                     and p.i not in self.detached and self.is_spatial(p) and p.i > subj[-1].i
-                     and not (gap and self.prep_objects(p))]
+                     and p.i not in self.detached and p.i > subj[-1].i
+                     and (self.is_spatial(p) or (gap and p.pos_ == "ADP")) and not (gap and self.prep_objects(p))]
             if preps:
                 self.detached.add(preps[0].i)
                 self.moved.setdefault(v.i, []).append(preps[0])

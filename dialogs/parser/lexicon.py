@@ -54,6 +54,7 @@ class Lexicon:
     indefinite_pronouns: dict[str, str]
     determiner_quantifiers: dict[str, str]
     possessive_determiners: frozenset[str]
+    articles: frozenset[str]                 # never a noun: "the", "a", "an"
     pronoun_nouns: frozenset[str]
     possessive_pronouns: frozenset[str]
     phrasal_verbs: frozenset[str]
@@ -97,6 +98,7 @@ def lexicon() -> Lexicon:
         indefinite_pronouns=dict(d["indefinite_pronouns"]),
         determiner_quantifiers=dict(d["determiner_quantifiers"]),
         possessive_determiners=s("possessive_determiners"),
+        articles=s("articles"),
         pronoun_nouns=s("pronoun_nouns"),
         possessive_pronouns=s("possessive_pronouns"),
         phrasal_verbs=s("phrasal_verbs"),

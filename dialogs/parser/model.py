@@ -41,6 +41,10 @@ class NominalGroup:
     relatives: tuple["Sentence", ...] = ()
     conjunction: Optional[str] = None
     negative: bool = False      # a negated fragment: "not the bottle", "no, not that one" (key only when true)
+    # Extra key (allowed by the spec): the group's words as typed, with its complements and relatives
+    # ("lord of the robots", whose "robots" the noun of the complement lemmatises); not compared, so
+    # that a group stays equal to itself rebuilt from other words.
+    text: Optional[str] = field(default=None, compare=False)
 
     def to_json(self) -> dict[str, Any]:
         d = {
@@ -58,6 +62,8 @@ class NominalGroup:
         }
         if self.negative:
             d["negative"] = True
+        if self.text is not None:
+            d["text"] = self.text
         return d
 
     @classmethod
@@ -75,6 +81,7 @@ class NominalGroup:
             relatives=tuple(Sentence.from_json(r) for r in d.get("relatives", [])),
             conjunction=d.get("conjunction"),
             negative=bool(d.get("negative", False)),
+            text=d.get("text"),
         )
 
 

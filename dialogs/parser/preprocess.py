@@ -61,8 +61,20 @@ _WORD = re.compile(r"[\w']+(?:-[\w']+)*|[^\w\s]", re.UNICODE)
 _SENT_END = re.compile(r"([.!?;]+)(?=\s|$)")
 
 
+@lru_cache(maxsize=1)
+def _after_article():
+    """Text ending with an article ("give me the"): an emoji there is the thing named ("the 🍌")."""
+    from dialogs.parser.lexicon import lexicon
+
+    words = "|".join(re.escape(w) for w in sorted(lexicon().articles))
+    return re.compile(rf"(?:^|[^\w'])(?:{words}) *$", re.I)
+
+
 def _clean_chars(text: str) -> str:
-    """Normalise Unicode, drop control characters, emoji and markup symbols."""
+    """Normalise Unicode, drop control characters, emoji and markup symbols.
+
+    An emoji right after an article is kept as a word ("give me the 🍌"): it is what the speaker named,
+    and the article must not be left alone; other emoji are dropped ("I like it 😀")."""
     text = unicodedata.normalize("NFKC", text)
     out = []
     for ch in text:
@@ -72,6 +84,8 @@ def _clean_chars(text: str) -> str:
         cat = unicodedata.category(ch)
         if ch in "\n\t":
             out.append("\n" if ch == "\n" else " ")
+        elif cat == "So" and _after_article().search("".join(out[-8:])):
+            out.append(" " + ch + " ")
         elif cat[0] == "C" or cat in ("So", "Sk", "Sm"):
             out.append(" ")
         else:

@@ -4,12 +4,15 @@
 Two kinds of repair:
 
 - re-labelling a known misparse in place ("Is the banana yellow?" where spaCy
-  makes "yellow" the subject and "banana" a compound of it);
+  makes "yellow" the subject and "banana" a compound of it; "Are cats animals?"
+  read as one compound; "What is Tom pointing at?" with "Tom" a compound of the
+  verb; "Mugs are tableware." with the noun tagged as an adjective);
 - parsing a *surrogate* sentence where a word that confuses the small model is
   replaced by one it handles ("does Tom like Jerry?" with "like" read as a
   preposition is parsed as "does Tom enjoy Jerry?"; an id such as "bottle_2",
   "OBJ002" or a name such as "jido-e", "Lord of the Robots" is parsed as the
-  name "Tom"), then putting the original words back on the surrogate's tree.
+  name "Tom"; "Juice." is tagged without its final stop, which makes any
+  capitalised word a name), then putting the original words back on the surrogate's tree.
 
 The surrogate words live in ``data/lexicon.yaml`` (``surrogate_verbs``, ``surrogate_name``, ``name_links``).
 """
@@ -171,6 +174,27 @@ def _surrogate_verbs(doc, nlp):
         return doc
 
 
+# ------------------------------------------------------------------ one-word fragments
+def _retag_one_word(doc, nlp):
+    """ "Juice." (also "Juice please.", whose "please" preprocess drops): with the final stop the tagger
+    reads any capitalised word as a name; the word alone is tagged as a person means it ("Juice", "Tom")."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) != 1 or len(doc) != 2 or doc[1].text not in (".", "!"):
+        return doc
+    w = words[0]
+    if w.tag_ != "NNP" or not w.is_alpha or not w.text[:1].isupper() or kept_whole(w):
+        return doc
+    alone = nlp(w.text)
+    if len(alone) != 1 or alone[0].tag_ == w.tag_:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    tags[w.i], pos[w.i], lemmas[w.i] = alone[0].tag_, alone[0].pos_, alone[0].lemma_
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
 # ------------------------------------------------------------------ re-labelling
 def _relabel_copula_questions(doc):
     """ "Is the banana yellow?", "is Jerry a human?", "Is the blue bottle on the table?": subject and predicate."""
@@ -206,6 +230,17 @@ def _relabel_copula_questions(doc):
                     heads[c.i] = noun.i
             heads[s.i], labels[s.i], tags[s.i], pos[s.i] = root.i, "acomp", "JJ", "ADJ"
             changed = True
+        elif compounds and s.i == words[-1].i and s.pos_ == "NOUN" and compounds[-1].pos_ == "NOUN" \
+                and compounds[-1].i == s.i - 1:
+            # "Are cats animals?", "Are teacups tableware?": a copula question needs a predicate, so the
+            # compound "cats animals" is the subject "cats" and the predicate "animals"
+            noun = compounds[-1]
+            heads[noun.i], labels[noun.i] = root.i, "nsubj"
+            for c in s.children:
+                if c.i < noun.i:
+                    heads[c.i] = noun.i
+            heads[s.i], labels[s.i] = root.i, "attr"
+            changed = True
         elif subj:
             appos = [c for c in s.children if c.dep_ == "appos" and c.i > s.i and c.pos_ in ("NOUN", "PROPN")]
             if appos:           # "is Jerry a human?": the apposition is the predicate
@@ -225,9 +260,102 @@ def _relabel_copula_questions(doc):
         return doc
 
 
+_PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
+
+
+def _relabel_progressive_questions(doc, nlp):
+    """ "What is Tom pointing at?", "Is the robot holding the cup?": the subject read as a compound of the
+    "-ing" word (or the "-ing" word as a noun or a participle of the subject); it is the progressive verb."""
+    from dialogs.parser.build import _word_index
+
+    lex = lexicon()
+    words = [t for t in doc if not t.is_punct]
+    k = next((i for i, t in enumerate(words[:4]) if t.lemma_.lower() == "be" and t.pos_ == "AUX"), None)
+    if k is None or len(words) < k + 3 or (k and (words[0].lower_ not in lex.wh_words or any(
+            t.pos_ in ("VERB", "AUX") for t in words[:k]))):
+        return doc
+    be, wh = words[k], set(t.i for t in words[:k])
+    cands = [t for t in words[k + 1:] if t.lower_.endswith("ing") and t.pos_ in ("NOUN", "VERB") and t.is_alpha]
+    if not cands:
+        return doc
+    g = cands[0]
+    compounds = [c for c in g.children if c.dep_ == "compound" and c.i == g.i - 1 and c.pos_ in ("NOUN", "PROPN")]
+    if compounds and not any(c.dep_ in ("nsubj", "nsubjpass") for c in g.children):
+        subject = compounds[0]          # "Tom pointing", "the robot pointing"
+    elif g.dep_ == "acl" and g.tag_ == "VBG" and g.head.dep_ == "nsubj" and g.head.head.i == be.i \
+            and g.head.i < g.i:
+        subject = g.head                # "the robot (holding the cup)"
+    else:
+        return doc
+    name = subject.pos_ == "PROPN" and not any(c.dep_ == "det" for c in g.children)      # "Tom", not "the Jido"
+    if g.tag_ != "VBG" and not name and not any(c.dep_ in ("prep", "dobj") for c in g.children):
+        return doc                      # a noun with no verb-like complement: "Where is the office building?"
+    if g.dep_ == "ROOT" and g.pos_ == "VERB" and be.head.i == g.i and subject.dep_ == "compound":
+        pass                            # only the subject is wrong ("What is Tom pointing at?")
+    elif be.dep_ != "ROOT" and be.head.i != g.i:
+        return doc
+    # a copula with its own predicate is no progressive ("Is the building tall?")
+    if any(c.dep_ in _PREDICATE_DEPS and c.i not in wh and c.i not in (g.i, subject.i)
+           for c in be.children):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[g.i], labels[g.i], tags[g.i], pos[g.i] = g.i, "ROOT", "VBG", "VERB"
+    heads[subject.i], labels[subject.i] = g.i, "nsubj"
+    for c in g.children:
+        if c.i < subject.i:             # "the" of "the robot pointing"
+            heads[c.i] = subject.i
+    for c in be.children:
+        if c.i != subject.i:
+            heads[c.i] = g.i
+    heads[be.i], labels[be.i] = g.i, "aux"
+    stranded = next((c for c in g.children if c.dep_ == "prep" and c.i > g.i
+                     and not any(o.dep_ == "pobj" for o in c.children)), None)
+    for c in be.children:
+        if c.i in wh:
+            if stranded is not None and c.tag_ in ("WP", "WDT", "NN", "NNS"):
+                heads[c.i], labels[c.i] = stranded.i, "pobj"     # "What is Tom pointing at?"
+            elif c.tag_ == "WP" or c.pos_ == "NOUN":
+                labels[c.i] = "dobj"                             # "What is Tom holding?"
+    try:
+        new = _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+    if g.pos_ != "VERB":
+        if nlp is None:
+            return doc
+        try:
+            new[g.i].lemma_ = nlp.get_pipe("lemmatizer").rule_lemmatize(new[g.i])[0]
+        except Exception:  # noqa: BLE001
+            return doc
+    if new[g.i].lemma_.lower() not in _word_index(doc, "verb"):
+        return doc
+    return new
+
+
+def _relabel_predicate_nouns(doc):
+    """ "Mugs are tableware.": a predicate word tagged JJ that English knows only as a noun is a noun."""
+    from dialogs.parser.build import _word_index
+
+    found = [t for t in doc if t.dep_ == "acomp" and t.tag_ == "JJ" and t.head.lemma_.lower() == "be"
+             and t.is_alpha and not any(not c.is_punct for c in t.children)]
+    found = [t for t in found if t.lower_ in _word_index(doc, "noun") and t.lower_ not in _word_index(doc, "adj")
+             and t.lower_ not in lexicon().compound_adjectives]
+    if not found:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    for t in found:
+        labels[t.i], tags[t.i], pos[t.i], lemmas[t.i] = "attr", "NN", "NOUN", t.lower_
+    try:
+        return _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
 def repair(doc, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
         doc = _protect_names(doc, nlp)
         doc = _surrogate_verbs(doc, nlp)
-    return _relabel_copula_questions(doc)
+        doc = _retag_one_word(doc, nlp)
+    doc = _relabel_progressive_questions(doc, nlp)
+    return _relabel_predicate_nouns(_relabel_copula_questions(doc))

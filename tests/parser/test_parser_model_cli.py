@@ -17,6 +17,7 @@ DIALOGS = ROOT / ".venv" / "bin" / "dialogs"
 SENTENCE_KEYS = {"text", "type", "aim", "vocative", "subject", "verbs"}
 NG_KEYS = {"det", "noun", "proper", "pronoun", "adjectives", "quantifier", "number", "ordinal",
            "complements", "relatives", "conjunction"}
+EXTRA_NG_KEYS = {"negative", "text"}      # extra keys, allowed by the spec
 VG_KEYS = {"verb", "tense", "negative", "modal", "passive", "direct_objects", "indirect", "secondary",
            "adverbs", "subordinates", "conjunction"}
 
@@ -30,7 +31,8 @@ def _check_sentence(s):
 
 
 def _check_ng(g):
-    assert set(g) == NG_KEYS
+    assert NG_KEYS <= set(g) and set(g) - NG_KEYS <= EXTRA_NG_KEYS
+    assert isinstance(g.get("text", ""), str)
     for a in g["adjectives"]:
         assert isinstance(a[0], str) and isinstance(a[1], list)
     for c in g["complements"]:
@@ -133,3 +135,17 @@ def test_cli_odd_stdin(cli):
     out = cli("--json", stdin="\x00\x01 😀 {\"a\": [1,2]} " + "x" * 50_000)
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["truncated"] is True
+
+
+def test_group_text_round_trips_and_is_not_compared(parse):
+    from dataclasses import replace
+
+    from dialogs.parser.model import NominalGroup
+
+    result = parse("where is lord of the robots?")
+    g = result.sentences[0].subject[0]
+    assert g.text == "lord of the robots" and g.complements[0].text == "the robots"
+    again = NominalGroup.from_json(json.loads(json.dumps(g.to_json())))
+    assert again.text == g.text
+    assert replace(g, text="other words") == g and hash(replace(g, text=None)) == hash(g)
+    assert "text" not in NominalGroup(noun="cup").to_json()

@@ -191,6 +191,9 @@ determiner_quantifiers:
   another: some
 
 possessive_determiners: [my, your, his, her, its, our, their, whose]
+# Articles: never a group's noun; an article left alone ("give me the 🍌" once the emoji is dropped) is
+# the determiner of a group without noun.
+articles: [the, a, an]
 # Pronoun-like nouns.
 pronoun_nouns: [one, ones, this, that, these, those]
 

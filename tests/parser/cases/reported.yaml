@@ -77,3 +77,60 @@
 - {text: "not on the table", s: [{type: statement, fragment: prepositional, verbs: [{verb: be, negative: true, indirect: [{prep: on, groups: ["the table"]}]}]}]}
 - {text: "the green one", why: "no key when not negated", s: [{type: statement, fragment: nominal, subject: [{det: the, noun: one, negative: null}]}]}
 - {text: "Point at bottle_2", why: "the imperative reparse keeps the id whole too", s: [{type: imperative, verbs: [{verb: point, indirect: [{prep: at, groups: [{noun: bottle_2, proper: true}]}]}]}]}
+
+# 10. copula questions about classes: spaCy reads "cats animals" as one compound noun, leaving no predicate
+- {text: "Are cats animals?", why: "spaCy: cats/compound of animals/attr", s: [{type: yes_no_question, subject: [{det: null, noun: cat, proper: false, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: animal, quantifier: all, complements: []}]}]}]}
+- {text: "are bananas fruits?", s: [{type: yes_no_question, subject: [{noun: banana, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: fruit, quantifier: all}]}]}]}
+- {text: "Are teacups tableware?", s: [{type: yes_no_question, subject: [{noun: teacup, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: tableware, adjectives: []}]}]}]}
+- {text: "Are the cats animals?", s: [{type: yes_no_question, subject: [{det: the, noun: cat, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: animal}]}]}]}
+- {text: "Is the mug tableware?", s: [{type: yes_no_question, subject: [{det: the, noun: mug}], verbs: [{verb: be, direct_objects: [{noun: tableware}]}]}]}
+- {text: "Are coffee cups tableware?", why: "the compound before the subject stays", s: [{type: yes_no_question, subject: [{noun: coffee cup, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: tableware}]}]}]}
+- {text: "are cats animals", why: "no question mark", s: [{type: yes_no_question, subject: [{noun: cat}], verbs: [{verb: be, direct_objects: [{noun: animal}]}]}]}
+- {text: "Are sports cars fast?", why: "a compound subject with its own predicate stays whole", s: [{type: yes_no_question, subject: [{noun: sports car}]}]}
+
+# 11. a predicate tagged JJ that English knows only as a noun is a noun
+- {text: "Mugs are tableware.", why: "spaCy: tableware/JJ/acomp", s: [{type: statement, subject: [{noun: mug, quantifier: all}], verbs: [{verb: be, direct_objects: [{det: null, noun: tableware, adjectives: []}]}]}]}
+- {text: "Forks are cutlery.", s: [{type: statement, subject: [{noun: fork, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: cutlery, adjectives: []}]}]}]}
+- {text: "It is okay.", why: "a word English also knows as an adjective stays one", s: [{type: statement, verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[okay, []]]}]}]}]}
+
+# 12. one-word fragments: with a final stop the tagger makes any capitalised word a name
+- {text: "Juice please.", why: "'please' is dropped; spaCy: Juice./NNP", s: [{type: statement, fragment: nominal, subject: [{det: null, noun: juice, proper: false}]}]}
+- {text: "Juice.", s: [{type: statement, fragment: nominal, subject: [{noun: juice, proper: false}]}]}
+- {text: "water please", s: [{type: statement, fragment: nominal, subject: [{noun: water, proper: false}]}]}
+- {text: "the juice please", s: [{type: statement, fragment: nominal, subject: [{det: the, noun: juice, proper: false}]}]}
+- {text: "juice pls", s: [{type: statement, fragment: nominal, subject: [{noun: juice, proper: false}]}]}
+- {text: "Coffee!", s: [{type: statement, fragment: nominal, subject: [{noun: coffee, proper: false}]}]}
+- {text: "Tom.", why: "a name stays a name", s: [{type: statement, fragment: nominal, subject: [{noun: Tom, proper: true}]}]}
+
+# 13. progressive questions: the subject read as a compound of the "-ing" word, or the "-ing" word as a noun
+- {text: "What is Tom pointing at?", why: "spaCy: Tom/compound of pointing", s: [{type: w_question, aim: thing, subject: [{noun: Tom, proper: true}], verbs: [{verb: point, tense: present progressive, direct_objects: [], indirect: [{prep: at, groups: []}]}]}]}
+- {text: "What is the robot pointing at?", why: "spaCy: pointing/NN/nsubj", s: [{type: w_question, aim: thing, subject: [{det: the, noun: robot}], verbs: [{verb: point, tense: present progressive, direct_objects: [], indirect: [{prep: at, groups: []}]}]}]}
+- {text: "What is Tom holding?", why: "spaCy: is/ROOT, holding/nsubj", s: [{type: w_question, aim: thing, subject: [{noun: Tom, proper: true}], verbs: [{verb: hold, tense: present progressive, direct_objects: [], indirect: []}]}]}
+- {text: "Is Tom pointing at the box?", s: [{type: yes_no_question, subject: [{noun: Tom, proper: true}], verbs: [{verb: point, tense: present progressive, indirect: [{prep: at, groups: ["the box"]}]}]}]}
+- {text: "Is the robot holding the cup?", why: "spaCy: holding/acl of robot", s: [{type: yes_no_question, subject: [{det: the, noun: robot, relatives: []}], verbs: [{verb: hold, tense: present progressive, direct_objects: ["the cup"]}]}]}
+- {text: "What are the robots holding?", s: [{type: w_question, aim: thing, subject: [{det: the, noun: robot, relatives: [], quantifier: all}], verbs: [{verb: hold, tense: present progressive, direct_objects: []}]}]}
+- {text: "Which box is Tom pointing at?", why: "'which' stays the determiner of its group, in its slot", s: [{type: w_question, aim: choice, subject: ["Tom"], verbs: [{verb: point, indirect: [{prep: at, groups: [{det: which, noun: box}]}]}]}]}
+- {text: "Is the building tall?", why: "a copula with its own predicate", s: [{type: yes_no_question, subject: ["the building"], verbs: [{verb: be, direct_objects: ["tall"]}]}]}
+- {text: "Where is the office building?", why: "an -ing noun without verb-like complement stays a noun", s: [{type: w_question, aim: place, subject: [{det: the, noun: office building}], verbs: [{verb: be}]}]}
+
+# 14. a stranded preposition after the subject of "be" is the asked slot, whatever its meaning
+- {text: "What is the book about?", why: "'about' was a reduced relative of the book", s: [{type: w_question, aim: thing, subject: [{det: the, noun: book, relatives: []}], verbs: [{verb: be, direct_objects: [], indirect: [{prep: about, groups: []}]}]}]}
+- {text: "Who is the letter from?", s: [{type: w_question, aim: person, subject: [{det: the, noun: letter, relatives: []}], verbs: [{verb: be, indirect: [{prep: from, groups: []}]}]}]}
+- {text: "What is the toolbox on?", why: "the spatial case, for consistency", s: [{type: w_question, aim: thing, subject: [{det: the, noun: toolbox, relatives: []}], verbs: [{verb: be, indirect: [{prep: on, groups: []}]}]}]}
+
+# 15. "give me the 🍌" gave the noun "the": an emoji right after an article is kept as the noun typed (so the
+#     pipeline can say it does not know it); other emoji are dropped; an article is never a noun
+- {text: "give me the 🍌", pre: "give me the 🍌", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{det: the, noun: "🍌", pronoun: false, adjectives: []}], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "give me a 🍌", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{det: a, noun: "🍌", quantifier: some}]}]}]}
+- {text: "put the 🍌🍌 on the table", pre: "put the 🍌 on the table", s: [{type: imperative, verbs: [{verb: put, direct_objects: [{det: the, noun: "🍌"}], indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "give me the bottle 😀", pre: "give me the bottle", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
+- {text: "give me the", why: "an article left alone: a group without noun", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{det: the, noun: null, pronoun: false, adjectives: []}], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "give me this", why: "a demonstrative stays a pronoun", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: this, pronoun: true}]}]}]}
+
+# 16. the extra NG key `text`: the group's words as typed, so that names can be looked up as typed
+- {text: "where is lord of the robots?", why: "a lower-case title: the noun of the complement is the lemma 'robot'", s: [{type: w_question, aim: place, subject: [{noun: lord, text: lord of the robots, complements: [{det: the, noun: robot, text: the robots}]}]}]}
+- {text: "Lord of the Robots", s: [{type: statement, fragment: nominal, subject: [{noun: Lord of the Robots, text: Lord of the Robots}]}]}
+- {text: "give me the bottle on the table and the red cup, Jido", why: "coordinated groups have their own text", s: [{type: imperative, vocative: {noun: Jido, text: Jido}, verbs: [{verb: give, direct_objects: [{noun: bottle, text: the bottle on the table}, {noun: cup, text: the red cup}], indirect: [{prep: null, groups: [{noun: me, text: me}]}]}]}]}
+- {text: "put the cup on the table", why: "a complement of the verb is not in the group's text", s: [{type: imperative, verbs: [{verb: put, direct_objects: [{noun: cup, text: the cup}], indirect: [{prep: on, groups: [{text: the table}]}]}]}]}
+- {text: "the bottle that I bought", s: [{type: statement, fragment: nominal, subject: [{noun: bottle, text: the bottle that I bought}]}]}
+- {text: "not the purple one", s: [{type: statement, fragment: nominal, subject: [{noun: one, text: the purple one, negative: true}]}]}

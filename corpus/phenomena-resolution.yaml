@@ -338,3 +338,23 @@ cases:
         expect:
           statements: ['?s rdf:type Put', '?s actsOnObject tape_1', '?s receivedBy box_1']
           absent: ['?s involves *']
+
+  - id: multi-word-name-typed-in-lower-case
+    source: thesis 6.2.3 (tapes named by the users); the parser splits "lord" + "of the robots"
+    kb:
+      human: [tape_1 rdf:type VideoTape, 'tape_1 rdfs:label "Lord of the Robots"', tape_2 rdf:type VideoTape, box_1 rdf:type CardBoardBox, robot_1 rdf:type Robot]
+    turns:
+      - say: put lord of the robots in the box
+        expect:
+          statements: ['?s rdf:type Put', '?s actsOnObject tape_1', '?s receivedBy box_1']
+          absent: ['?s actsOnObject tape_2']
+
+  - id: article-alone-is-asked-about
+    source: "\"give me the\": a group without noun, adjective or complement constrains nothing"
+    kb:
+      human: [cup_1 rdf:type Cup, cup_2 rdf:type Cup, tape_1 rdf:type VideoTape]
+    turns:
+      - say: give me the
+        expect:
+          understood: false
+          reply: '^Give you what\?$'

@@ -25,7 +25,7 @@ from dialogs.interpretation.turn import Turn
 from dialogs.parser.model import NominalGroup, Sentence
 from dialogs.resolution.context import DialogueContext
 from dialogs.resolution.knowledge import Knowledge
-from dialogs.resolution.nominal import Ambiguous, Choice, Resolver, ResolutionError, merge_answer
+from dialogs.resolution.nominal import Ambiguous, Choice, EmptyGroup, Resolver, ResolutionError, merge_answer
 from dialogs.resolution.vocabulary import vocabulary
 from dialogs.verbalisation.clarification import Question, ask
 from dialogs.verbalisation.phrases import Describer
@@ -168,6 +168,8 @@ class Pipeline:
                                (f" by \"{sentence.text.strip()}\"." if sentence.text.strip() else "."))
         except Ambiguous:
             raise
+        except EmptyGroup:
+            return failure(_what_do_you_mean(sentence))
         except ResolutionError as err:
             return failure(str(err))
         if outcome.kind != "failure":
@@ -424,3 +426,17 @@ def _normalise(text: str) -> str:
 def _is_name(term: str) -> bool:
     """Is the term a bare KB name?"""
     return bool(re.fullmatch(r"[A-Za-z_][\w\-]*", term))
+
+
+def _what_do_you_mean(sentence: Sentence) -> str:
+    """"give me the" -> "Give you what?": the order echoed from the robot's side, asking for the missing thing."""
+    from dialogs.verbalisation.phrases import phrases
+    data = phrases()
+    vg = sentence.verbs[0] if sentence.verbs else None
+    if vg is None or sentence.type != "imperative" or not vg.verb:
+        return data["empty_group_plain"]
+    swap = data["perspective_swap"]
+    objects = [swap.get((g.noun or "").lower(), g.noun) for ic in vg.indirect if ic.prep is None
+               for g in ic.groups if g.pronoun and g.noun]
+    order = " ".join([vg.verb.capitalize(), *objects])
+    return data["empty_group"].format(order=order)

@@ -523,16 +523,9 @@ def _generic_polar(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> Optional[
     if (vg.verb or "") != "be" or not sentence.subject:
         return None
     subj = sentence.subject[0]
-    words = (subj.noun or "").split()
     if turn.is_generic(subj) and vg.direct_objects and vg.direct_objects[0].noun:
         sub, sup = turn.k.find_class(subj.noun), turn.k.find_class(vg.direct_objects[0].noun)
         return (sub, sup) if sub and sup else None
-    if not vg.direct_objects and not vg.indirect and len(words) >= 2 and not turn.k.find_class(subj.noun):
-        # "are bananas fruits?": the parser still reads "bananas fruits" as one compound noun
-        for i in range(1, len(words)):
-            sub, sup = turn.k.find_class(" ".join(words[:i])), turn.k.find_class(" ".join(words[i:]))
-            if sub and sup:
-                return sub, sup
     return None
 
 

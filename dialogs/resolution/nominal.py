@@ -62,12 +62,27 @@ class TooVague(ResolutionError):
                          "Which ones do you mean? Give me more information.")
 
 
+class EmptyGroup(ResolutionError):
+    """A group that constrains nothing ("give me the": a determiner alone): ask what the speaker means."""
+
+    def __init__(self, group: NominalGroup):
+        from dialogs.verbalisation.phrases import phrases
+        self.group = group
+        super().__init__(phrases()["empty_group_plain"])
+
+
 class Ambiguous(Exception):
     """Several referents remain: a clarification question is needed."""
 
     def __init__(self, group: NominalGroup, candidates: list[str], cls: Optional[str], exclude: tuple[str, ...]):
         self.group, self.candidates, self.cls, self.exclude = group, candidates, cls, exclude
         super().__init__(f"ambiguous {group.noun!r}: {candidates}")
+
+
+def _constrains_nothing(group: NominalGroup) -> bool:
+    """"the" alone: no noun, adjective, complement, relative, number or ordinal to look anything up with."""
+    return not (group.noun or "").strip() and not group.pronoun and not group.adjectives and \
+        not group.complements and not group.relatives and group.number is None and group.ordinal is None
 
 
 def _indefinite(noun: str) -> str:
@@ -132,7 +147,13 @@ class Resolver:
             if len(choice.ids) == 1 or group.quantifier == "all":
                 return Referent(ids=choice.ids, group=choice.group or group,
                                 cls=self._noun_class(group, required=False))
-        group = self.as_common_noun(group)
+        if _constrains_nothing(group):
+            raise EmptyGroup(group)
+        typed = self._typed_name(group)
+        if len(typed) == 1:
+            return Referent(ids=(typed[0],), group=group, cls=self._class_of(typed[0]))
+        if typed:
+            return self._select(group, Description("?obj"), typed)
         direct = self._direct(group)
         if direct is not None:
             return direct
@@ -195,21 +216,20 @@ class Resolver:
             raise ResolutionError(f"I don't know who or what {noun} is.")
         return None
 
+    def _typed_name(self, group: NominalGroup) -> list[str]:
+        """Individuals labelled as the group was typed ("where is lord of the robots?": the parser splits the
+        title into "lord" + complement "the robots"); only for groups that could be names."""
+        text = (group.text or "").strip()
+        if not text or group.pronoun or text == (group.noun or "").strip() or (group.det and not group.complements):
+            return []
+        return self._restrict_to_choices(group, self._named(text))
+
     def _instances_named_by_noun(self, group: NominalGroup) -> list[str]:
         """A common noun that is no class but the id or label of individuals ("go to toto")."""
         noun = (group.noun or "").strip()
         if not noun or group.pronoun or self.vocab.pronoun_class(noun) or self.k.find_class(noun):
             return []
         return self._restrict_to_choices(group, self._named(noun))
-
-    def as_common_noun(self, group: NominalGroup) -> NominalGroup:
-        """A capitalised word that names no individual but a class is a common noun ("Juice please.": the parser
-        keeps a sentence-initial capital as a proper noun when there is no verb)."""
-        noun = (group.noun or "").strip()
-        if not group.proper or not noun or self._named(noun) or not self.k.find_class(noun):
-            return group
-        plural = noun.lower() != noun.lower().rstrip("s") and not group.det
-        return replace(group, proper=False, noun=noun.lower(), quantifier="all" if plural else group.quantifier)
 
     def _named(self, noun: str) -> list[str]:
         """Individuals whose id or label is the proper noun (also with underscores)."""

@@ -59,3 +59,8 @@ unspeakable_classes: [ActiveConcept]
 
 # More items than this in a list are counted, with a few examples, instead of listed one by one
 list_cap: 10
+
+# A group that constrains nothing ("give me the"): ask what the speaker means. {order} is the verb with its
+# pronoun objects seen from the robot's side ("Give you"); the plain form when there is no verb to echo.
+empty_group: "{order} what?"
+empty_group_plain: "What do you mean?"

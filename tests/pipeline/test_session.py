@@ -268,3 +268,37 @@ def test_negated_answer_excluding_everything_asks_again(session_for, kb):
     s.handle("the banana is good")
     reply = s.handle("not the banana")
     assert reply.kind == "clarification" and s.pending is not None and reply.added == {}
+
+
+# ------------------------------------------------------------------ names typed in lower case
+@pytest.mark.parametrize("text", ["where is lord of the robots?", "Where is lord of the robots?"])
+def test_lower_case_title_is_found_by_its_label(session_for, kb, text):
+    kb.add(["tape_1 rdf:type VideoTape", 'tape_1 rdfs:label "Lord of the Robots"', "table_1 rdf:type Table",
+            "tape_1 isOn table_1", "robot_1 rdf:type Robot"], models=["human"])
+    r = session_for().handle(text)
+    assert r.kind == "answer" and "table_1" in (r.answer or []), r.text
+
+
+def test_lower_case_title_in_an_order(session_for, kb):
+    kb.add(["tape_1 rdf:type VideoTape", 'tape_1 rdfs:label "Lord of the Robots"', "tape_2 rdf:type VideoTape",
+            "robot_1 rdf:type Robot"], models=["human"])
+    r = session_for().handle("give me lord of the robots")
+    assert r.kind == "ack", r.text
+    added = statements(r)
+    assert any(s.endswith("actsOnObject tape_1") for s in added) and not any("tape_2" in s for s in added)
+
+
+def test_a_group_that_is_no_name_still_resolves_as_before(session_for, kb):
+    kb.add(["cup_1 rdf:type Cup", "cup_1 hasColor red", "table_1 rdf:type Table", "cup_1 isOn table_1"],
+           models=["human"])
+    r = session_for().handle("where is the red cup?")
+    assert r.kind == "answer" and "table_1" in (r.answer or []), r.text
+
+
+# ------------------------------------------------------------------ a group that constrains nothing
+def test_an_article_alone_gets_asked_what_it_means(session_for, kb):
+    kb.add(["cup_1 rdf:type Cup", "cup_2 rdf:type Cup", "tape_1 rdf:type VideoTape"], models=["human"])
+    s = session_for()
+    r = s.handle("give me the")
+    assert r.kind == "failure" and r.text == "Give you what?", r.text
+    assert r.clarification is None and s.pending is None and not statements(r)

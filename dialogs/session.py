@@ -52,6 +52,7 @@ class Reply:
     removed: dict[str, list[str]] = field(default_factory=dict)
     answer: Union[list[str], str, None] = None
     clarification: Optional[Clarification] = None
+    closing: bool = False        # the speaker ended the dialogue ("bye"): a front end may close it
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -61,6 +62,7 @@ class Reply:
             "removed": {m: list(s) for m, s in self.removed.items()},
             "answer": self.answer if not isinstance(self.answer, (list, tuple)) else list(self.answer),
             "clarification": self.clarification.to_json() if self.clarification else None,
+            "closing": self.closing,
         }
 
 

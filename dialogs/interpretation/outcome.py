@@ -17,6 +17,7 @@ class Outcome:
     topic_class: Optional[str] = None           # class of the topic ("the green one" → its noun)
     topic_noun: Optional[str] = None
     active: tuple[str, ...] = ()                # ids to mark as ActiveConcept
+    closing: bool = False                       # a farewell: the dialogue ends here
 
 
 def failure(text: str) -> Outcome:

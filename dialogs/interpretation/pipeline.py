@@ -139,7 +139,8 @@ class Pipeline:
         turn = Turn(self.k, self.context, self.describer, self.vocab, self.library, choices=choices)
         try:
             if kind == "social":
-                return Outcome("social", self.vocab.social_replies.get(sentence.type, "Alright."))
+                return Outcome("social", self.vocab.social_replies.get(sentence.type, "Alright."),
+                               closing=sentence.type == "farewell")
             if not sentence.verbs and sentence.subject and all(self._addresses_robot(g) for g in sentence.subject):
                 return Outcome("social", "")     # "hello jido": the name alone only says who is addressed
             if kind == "learn":
@@ -350,6 +351,7 @@ class Pipeline:
         kinds = [o.kind for o in outcomes]
         answer = next((o.answer for o in reversed(outcomes) if o.answer is not None), None)
         added, removed = self.drain_added(), self.drain_removed()
+        closing = any(o.closing for o in outcomes)
         if question is not None:
             return Reply(text=" ".join(texts + [question.text]), kind="clarification", added=added,
                          removed=removed, answer=answer, clarification=_clarification(question))
@@ -361,7 +363,8 @@ class Pipeline:
             kind = "failure"
         if kind != "failure" and "failure" in kinds and not added and answer is None:
             kind = "failure"
-        return Reply(text=" ".join(texts) or "Alright.", kind=kind, added=added, removed=removed, answer=answer)
+        return Reply(text=" ".join(texts) or "Alright.", kind=kind, added=added, removed=removed, answer=answer,
+                     closing=closing)
 
 
 def kb_name(ident: str) -> str:

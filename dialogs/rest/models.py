@@ -71,6 +71,7 @@ class ReplyOut(BaseModel):
     answer: Union[list[str], str, None] = Field(
         description="KB ids for a w-question, yes/no/unknown for a polar one, else null")
     clarification: Optional[Clarification]
+    closing: bool = Field(False, description="true when the speaker ended the dialogue (\"bye\")")
 
 
 class Exchange(BaseModel):

@@ -62,30 +62,43 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 
 from __future__ import annotations
 
-from typing import Iterable
+import logging
+from typing import TYPE_CHECKING, Iterable, Optional
 
 from dialogs.parser.model import (  # noqa: F401  (public API)
     IndirectComplement, NominalGroup, ParseResult, Sentence, VerbalGroup,
 )
 
+if TYPE_CHECKING:
+    from dialogs.language.lexicon import Lexicon
+
 __all__ = ["parse", "parse_many", "ParseResult", "Sentence", "NominalGroup", "VerbalGroup",
            "IndirectComplement"]
 
-
-def parse(text: object) -> ParseResult:
-    """Parse one input (any number of sentences); never raises."""
-    return parse_many([text])[0]
+log = logging.getLogger(__name__)
 
 
-def parse_many(texts: Iterable[object]) -> list[ParseResult]:
+def parse(text: object, lexicon: Optional["Lexicon"] = None) -> ParseResult:
+    """Parse one input (any number of sentences); never raises.
+
+    ``lexicon``: the parser's word lists (``Language.lexicon``); without one the shipped language data
+    is loaded for this call (slower: pass it when parsing many inputs)."""
+    return parse_many([text], lexicon)[0]
+
+
+def parse_many(texts: Iterable[object], lexicon: Optional["Lexicon"] = None) -> list[ParseResult]:
     """Parse several inputs, batching the spaCy calls."""
     from dialogs.nlp import load_nlp
     from dialogs.parser.analysis import analyse
     from dialogs.parser.preprocess import preprocess
     from dialogs.parser.repair import repair
 
+    if lexicon is None:
+        from dialogs.language import load_language
+        lexicon = load_language().lexicon
+    lex = lexicon
     nlp = load_nlp()
-    prepared = [(t, preprocess(t)) for t in texts]
+    prepared = [(t, preprocess(t, lex)) for t in texts]
     pieces = [s for _, p in prepared for s in p.sentences]
     docs = iter(nlp.pipe(pieces)) if pieces else iter(())
     results = []
@@ -94,8 +107,9 @@ def parse_many(texts: Iterable[object]) -> list[ParseResult]:
         for piece in pre.sentences:
             doc = next(docs)
             try:
-                sentences.extend(analyse(repair(doc, nlp), reparse=lambda t: repair(nlp(t), nlp)))
-            except Exception:  # noqa: BLE001 - a rule bug must not lose the input
+                sentences.extend(analyse(repair(doc, lex, nlp), lex, reparse=lambda t: repair(nlp(t), lex, nlp)))
+            except Exception:  # noqa: BLE001 - a rule bug must not lose the input, but it is logged
+                log.exception("parser rule failed on %r", piece)
                 sentences.append(Sentence(text=piece, type="unknown"))
         raw_text = raw if isinstance(raw, str) else ("" if raw is None else str(raw))
         if not sentences:   # empty input, only punctuation or symbols

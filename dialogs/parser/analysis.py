@@ -11,9 +11,11 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Callable, Optional
 
-from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder, _word_index
-from dialogs.parser.lexicon import lexicon
+from dialogs.nlp import word_index
+from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder
+from dialogs.language.lexicon import Lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
+from dialogs.parser.numbers import ordinal_value
 from dialogs.parser.repair import kept_whole
 
 Reparse = Optional[Callable[[str], object]]
@@ -27,9 +29,8 @@ def _phrase(tokens) -> str:
     return " ".join(t.lower_ for t in tokens if not t.is_punct and not t.is_space).replace("'", "")
 
 
-def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
+def social_type(tokens, lex: Lexicon) -> tuple[Optional[str], Optional[NominalGroup]]:
     """Type of a whole social turn ("thanks", "hello Jido"), with a trailing addressee."""
-    lex = lexicon()
     words = _alpha(tokens)
     kind = lex.social.get(_phrase(words))
     if kind:
@@ -39,7 +40,7 @@ def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
         if len(words) > k:
             tail = words[-k:]
             if all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail) \
-                    or _lowercase_addressee(tail, lex.social.get(_phrase(words[:-k]))):
+                    or _lowercase_addressee(tail, lex.social.get(_phrase(words[:-k])), lex):
                 kind = lex.social.get(_phrase(words[:-k]))
                 if kind:
                     noun = " ".join(t.text for t in tail)
@@ -49,7 +50,7 @@ def social_type(tokens) -> tuple[Optional[str], Optional[NominalGroup]]:
     return None, None
 
 
-def _lowercase_addressee(tail, kind: Optional[str]) -> bool:
+def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:
     """ "thanks jido", "bye tom", "ok jido": a lower-case name after a social phrase.
 
     After the kinds that take no object (``addressable_social``: "hello", "thanks") any
@@ -57,28 +58,26 @@ def _lowercase_addressee(tail, kind: Optional[str]) -> bool:
     """
     if kind is None or not all(t.is_alpha and not t.is_stop for t in tail):
         return False
-    lex = lexicon()
-    known = lambda t, pos: t.lower_ in _word_index(t.doc, pos)  # noqa: E731
+    known = lambda t, pos: t.lower_ in word_index(pos)  # noqa: E731
     if kind in lex.addressable_social:
         return not any(known(t, "adj") or known(t, "adv") for t in tail)
     return not any(known(t, pos) for t in tail for pos in ("noun", "adj", "adv", "verb"))
 
 
-def analyse(doc, reparse: Reparse = None) -> list[Sentence]:
+def analyse(doc, lex: Lexicon, reparse: Reparse = None) -> list[Sentence]:
     """All sentences of one doc."""
     try:
-        return _analyse(doc, reparse)
+        return _analyse(doc, lex, reparse)
     except RecursionError:
         return [Sentence(text=doc.text, type="unknown")]
 
 
-def _analyse(doc, reparse: Reparse) -> list[Sentence]:
-    lex = lexicon()
+def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
     text = doc.text
     tokens = [t for t in doc if not t.is_space]
     if not any(t.is_alpha or t.like_num or kept_whole(t) for t in tokens):
         return [Sentence(text=text, type="unknown")]
-    kind, voc = social_type(tokens)
+    kind, voc = social_type(tokens, lex)
     if kind:
         return [Sentence(text=text, type=kind, vocative=voc)]
     if not _looks_english(tokens):
@@ -98,7 +97,7 @@ def _analyse(doc, reparse: Reparse) -> list[Sentence]:
         comma = next((k for k in range(i, min(n, i + 5)) if doc[k].text == ","), None)
         if comma is not None and comma > i:
             head = doc[i:comma]
-            k2, v2 = social_type(head)
+            k2, v2 = social_type(head, lex)
             if k2:
                 out.append(Sentence(text=head.text, type=k2, vocative=v2))
                 skip.update(range(i, comma + 1))
@@ -115,7 +114,7 @@ def _analyse(doc, reparse: Reparse) -> list[Sentence]:
             i += 1
             continue
         if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation") \
-                and doc[i].lower_ != "please":
+                and doc[i].lower_ not in lex.polite_words:
             out.append(Sentence(text=doc[i].text, type=lex.social[doc[i].lower_]))
             skip.add(i)
             i += 1
@@ -131,38 +130,38 @@ def _analyse(doc, reparse: Reparse) -> list[Sentence]:
         conjunction = rest[0].lower_
         skip.add(rest[0].i)
         rest = rest[1:]
-    if len(rest) > 2 and rest[0].lower_ == "please" and doc[rest[0].i + 1].text == ",":
+    if len(rest) > 2 and rest[0].lower_ in lex.polite_words and doc[rest[0].i + 1].text == ",":
         skip.update((rest[0].i, rest[0].i + 1))      # "Please, Jido, give me..."
         rest = [t for t in rest if t.i not in skip]
-    tag_question = _tag_question(doc, rest, skip)
+    tag_question = _tag_question(doc, rest, skip, lex)
     rest = [t for t in rest if t.i not in skip]
-    vocative, voc_groups = _vocative(doc, rest, skip)
+    vocative, voc_groups = _vocative(doc, rest, skip, lex)
     rest = [t for t in rest if t.i not in skip]
     if not rest:
         return out + [Sentence(text=text, type="unknown", vocative=vocative)]
     for t in rest:
-        if t.lower_ == "please" and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")):
+        if t.lower_ in lex.polite_words and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")):
             skip.add(t.i)
     rest = [t for t in rest if t.i not in skip]
     if not rest:
         return out + [Sentence(text=text, type="unknown", vocative=vocative)]
 
     # imperatives that spaCy read as nouns: reparse with "please" in front
-    if reparse is not None and _misread_imperative(rest):
+    if reparse is not None and _misread_imperative(rest, lex):
         start = rest[0].idx
         rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
         new = reparse(rewritten)
         first = next((t for t in new if t.i == 1), None)
         if first is not None and first.pos_ == "VERB" and first.tag_ == "VB":
-            built = _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text)
+            built = _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text, lex)
             return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
-    built = _clause_sentences(doc, skip, rest, text)
+    built = _clause_sentences(doc, skip, rest, text, lex)
     if tag_question and built and built[0].type == "statement":
         built[0] = replace(built[0], type="yes_no_question")
     return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
 
 
-def _tag_question(doc, rest, skip: set[int]) -> bool:
+def _tag_question(doc, rest, skip: set[int], lex: Lexicon) -> bool:
     """ "The bottle is red, isn't it?", "..., right?": drop the tag, the sentence is a yes/no question."""
     if len(rest) < 4 or not any(t.text == "?" for t in doc[-2:]):
         return False
@@ -171,7 +170,7 @@ def _tag_question(doc, rest, skip: set[int]) -> bool:
         return False
     tail = [t for t in doc[commas[-1].i + 1:] if not t.is_punct]
     words = [t.lower_ for t in tail]
-    is_tag = (len(tail) == 1 and words[0] in lexicon().tag_words) or (
+    is_tag = (len(tail) == 1 and words[0] in lex.tag_words) or (
         2 <= len(tail) <= 3 and (tail[0].pos_ == "AUX" or tail[0].tag_ == "MD")
         and tail[-1].pos_ == "PRON" and all(w in ("not", "n't") for w in words[1:-1]))
     if is_tag:
@@ -197,7 +196,7 @@ def _looks_english(tokens) -> bool:
         if t.is_stop:
             stops += 1
             known += 1
-        elif any(low in _word_index(t.doc, pos) or t.lemma_.lower() in _word_index(t.doc, pos)
+        elif any(low in word_index(pos) or t.lemma_.lower() in word_index(pos)
                  for pos in ("noun", "verb", "adj", "adv")):
             known += 1
     return (stops > 0 and known * 2 >= len(words)) or known * 10 >= len(words) * 9
@@ -212,23 +211,22 @@ def _decorate(s: Sentence, vocative, voc_groups, conjunction) -> Sentence:
                    conjunction=s.conjunction or conjunction)
 
 
-def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[NominalGroup]]:
+def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[NominalGroup], list[NominalGroup]]:
     """ "Jido, ...", "Patrick and you, ...", "..., Jido": mark the addressee tokens as skipped."""
-    lex = lexicon()
     # head vocative
     toks = [t for t in doc if t.i >= rest[0].i]
     comma = next((t for t in toks[:7] if t.text == ","), None)
     if comma is not None and comma.i > rest[0].i:
         prefix = [t for t in doc[rest[0].i:comma.i]]
         after = [t for t in doc[comma.i + 1:] if not t.is_punct]
-        if after and after[0].lower_ == "please" and len(after) > 1:
+        if after and after[0].lower_ in lex.polite_words and len(after) > 1:
             after = after[1:]
         ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
             (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix)
-        if ok_prefix and after and _starts_clause(after[0]):
+        if ok_prefix and after and _starts_clause(after[0], lex):
             heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
-            groups = _Builder(doc, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
+            groups = _Builder(doc, lex, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
             if not groups:
                 typed = " ".join(t.text for t in prefix)
                 groups = [NominalGroup(noun=typed, proper=True, text=typed)]
@@ -246,7 +244,7 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
         return g, [g]
     # "jido can you give me...": a name before an inverted auxiliary and "you"
     if len(rest) > 3 and (rest[0].pos_ == "PROPN" or rest[0].text[:1].isupper() or rest[0].lower_ in lex.addressees
-                          or rest[0].lower_ not in _word_index(doc, "noun")) \
+                          or rest[0].lower_ not in word_index("noun")) \
             and rest[0].pos_ in ("PROPN", "NOUN") and (rest[1].tag_ == "MD" or rest[1].pos_ == "AUX") \
             and rest[2].lower_ == "you":
         low = rest[0].lower_
@@ -271,16 +269,15 @@ def _vocative(doc, rest, skip: set[int]) -> tuple[Optional[NominalGroup], list[N
     return None, []
 
 
-def _starts_clause(tok) -> bool:
+def _starts_clause(tok, lex: Lexicon) -> bool:
     """Can ``tok`` open the clause after a vocative (verb, auxiliary, wh-word, "do")?"""
-    lex = lexicon()
     return (tok.tag_ in ("VB", "MD") or tok.pos_ == "AUX" or tok.lower_ in lex.wh_words
-            or tok.lower_ in lex.imperative_verbs or tok.lower_ in ("do", "let", "please", "can", "could"))
+            or tok.lower_ in lex.imperative_verbs or tok.lower_ in lex.polite_words or tok.lower_ in lex.modals
+            or tok.lower_ in ("do", "let"))
 
 
-def _misread_imperative(rest) -> bool:
+def _misread_imperative(rest, lex: Lexicon) -> bool:
     """First word is an imperative verb, no subject before it, but spaCy did not make it a base-form verb head."""
-    lex = lexicon()
     t0 = rest[0]
     if t0.lower_ not in lex.imperative_verbs:
         return False
@@ -304,9 +301,8 @@ def _content_root(doc, rest):
     return (verbs or roots or rest)[0]
 
 
-def _aim(doc, rest, skip: set[int]) -> tuple[Optional[str], set[int]]:
+def _aim(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[str], set[int]]:
     """W-question aim from the first words; the question words that leave a gap are skipped."""
-    lex = lexicon()
     t0 = rest[0]
     if t0.lower_ not in lex.wh_words:
         return None, set()
@@ -338,7 +334,7 @@ def _aim(doc, rest, skip: set[int]) -> tuple[Optional[str], set[int]]:
     return aim, {t0.i}
 
 
-def _clause_sentences(doc, skip: set[int], rest, text: str) -> list[Sentence]:
+def _clause_sentences(doc, skip: set[int], rest, text: str, lex: Lexicon) -> list[Sentence]:
     """Type, aim, and structure of the clause made of the ``rest`` tokens (one per spaCy root)."""
     groups: dict[int, list] = {}
     for t in rest:
@@ -353,26 +349,25 @@ def _clause_sentences(doc, skip: set[int], rest, text: str) -> list[Sentence]:
             inner = set(skip) | {t.i for t in doc if t.i < group[0].i or t.i > group[-1].i}
             if conj:
                 inner.add(group[0].i - 1)
-            part = _one_clause(doc, inner, group, doc[group[0].i:group[-1].i + 1].text if k else text)
+            part = _one_clause(doc, inner, group, doc[group[0].i:group[-1].i + 1].text if k else text, lex)
             if conj and part:
                 part[0] = replace(part[0], conjunction=conj)
             out.extend(part)
         return out
-    return _one_clause(doc, skip, rest, text)
+    return _one_clause(doc, skip, rest, text, lex)
 
 
-def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
+def _one_clause(doc, skip: set[int], rest, text: str, lex: Lexicon) -> list[Sentence]:
     """Type, aim, and structure of one clause."""
-    lex = lexicon()
     question_mark = any(t.text == "?" for t in doc[-2:])
-    aim, gone = _aim(doc, rest, skip)
+    aim, gone = _aim(doc, rest, skip, lex)
     skip = set(skip) | gone
     rest = [t for t in rest if t.i not in skip] or rest
     root = _content_root(doc, rest)
-    b = _Builder(doc, skip=skip)
+    b = _Builder(doc, lex, skip=skip)
     first = rest[0]
-    lone_noun = len(rest) == 1 and root.lower_ not in lex.imperative_verbs and root.lower_ in _word_index(doc, "noun")
-    if rest[-1].lower_ in ("one", "ones") and len(rest) <= 4 and aim is None:
+    lone_noun = len(rest) == 1 and root.lower_ not in lex.imperative_verbs and root.lower_ in word_index("noun")
+    if rest[-1].lower_ in lex.substitutes and len(rest) <= 4 and aim is None:
         one = _elliptic_one(b, rest)      # "left one": spaCy reads "left" as a verb
         if one is not None:
             kind = "yes_no_question" if question_mark else "statement"
@@ -448,9 +443,8 @@ def _one_clause(doc, skip: set[int], rest, text: str) -> list[Sentence]:
     return [Sentence(text=text, type="unknown")]
 
 
-def _adjective_word(tok) -> bool:
+def _adjective_word(tok, lex: Lexicon) -> bool:
     """A word used as an adjective after a noun ("toolbox red", "bottle blue?"), not a direction ("left")."""
-    lex = lexicon()
     if tok.lower_ in lex.direction_words or tok.pos_ in ("VERB", "AUX", "ADP", "DET", "PRON"):
         return False
     return tok.tag_ == "JJ" or tok.lower_ in lex.compound_adjectives
@@ -458,7 +452,7 @@ def _adjective_word(tok) -> bool:
 
 def _singular(word: str) -> Optional[str]:
     """The singular of a regular English plural ("teacups" -> "teacup"), None if ``word`` is no plural noun."""
-    nouns = _word_index(None, "noun")
+    nouns = word_index("noun")
     for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
         if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
             return word[: -len(suffix)] + repl
@@ -475,21 +469,21 @@ def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[
         return None
     last = rest[-1]
     subject_tok = predicate = None
-    if _adjective_word(root) and root.pos_ not in VERB_POS | {"ADP"}:
+    if _adjective_word(root, b.lex) and root.pos_ not in VERB_POS | {"ADP"}:
         subj = [c for c in root.children if c.dep_ in SUBJECT_DEPS and c.i < root.i and c.i not in b.skip]
         if subj and root.i == last.i and not any(c.dep_ == "det" for c in root.children):
             subject_tok, predicate = subj[0], root          # "the toolbox red": spaCy made "red" the head
     elif root.pos_ in ("NOUN", "PROPN") and len(rest) >= 2 and last.i > root.i and last.head.i == root.i \
-            and _adjective_word(last) and not list(last.children) or (
+            and _adjective_word(last, b.lex) and not list(last.children) or (
             root.pos_ in ("NOUN", "PROPN") and len(rest) >= 3 and last.i > root.i and last.head.i == root.i
-            and _adjective_word(last) and all(c.dep_ == "advmod" for c in last.children)
+            and _adjective_word(last, b.lex) and all(c.dep_ == "advmod" for c in last.children)
             and rest[-2].head.i == last.i):
         subject_tok, predicate = root, last                # "toolbox red", "the bottle very big"
     elif root.pos_ in ("NOUN", "PROPN") and len(rest) == 2 and rest[0].head.i == root.i \
             and rest[0].dep_ == "compound" and rest[0].is_alpha and root.is_alpha:
         singular = _singular(rest[0].lower_)
         # "sports car" (a plural modifier tagged NNS before a singular) stays a compound
-        if singular and rest[0].lower_ not in _word_index(None, "noun") and (
+        if singular and rest[0].lower_ not in word_index("noun") and (
                 root.tag_ == "NNS" or rest[0].tag_ != "NNS"):
             subject = NominalGroup(noun=singular, quantifier="all", text=rest[0].text)
             b.skip.add(rest[0].i)
@@ -506,11 +500,9 @@ def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[
 
 def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
     """ "the purple one", "the cardboard one": spaCy often heads these on the adjective; rebuild them."""
-    from dialogs.parser.numbers import ordinal_value
-
-    lex = lexicon()
     last = rest[-1]
-    if last.lower_ not in ("one", "ones") or len(rest) < 2 or last.head.i == last.i and all(
+    lex = b.lex
+    if last.lower_ not in lex.substitutes or len(rest) < 2 or last.head.i == last.i and all(
             t.head.i == last.i for t in rest[:-1]):
         return None
     modifiers = lex.compound_adjectives | lex.direction_words
@@ -526,8 +518,8 @@ def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
             negative = True                 # "not the purple one"
         elif det is None and (t.pos_ == "DET" or t.lower_ in lex.possessive_determiners) and not adjectives:
             det = t.lower_
-        elif ordinal_value(t.text) is not None:
-            ordinal = ordinal_value(t.text)
+        elif ordinal_value(t.text, lex) is not None:
+            ordinal = ordinal_value(t.text, lex)
         else:
             adjectives.append((t.lower_, ()))
     if det == "another":
@@ -540,8 +532,7 @@ def _elliptic_one(b: _Builder, rest) -> Optional[NominalGroup]:
 
 def _bare_adjective(root, rest) -> bool:
     """A one-word answer that English uses as an adjective ("Blue.", "green")."""
-    from dialogs.parser.build import _word_index
-    return len(rest) == 1 and root.pos_ in ("NOUN", "PROPN") and root.lower_ in _word_index(root.doc, "adj")
+    return len(rest) == 1 and root.pos_ in ("NOUN", "PROPN") and root.lower_ in word_index("adj")
 
 
 def _retype(s: Sentence) -> Sentence:

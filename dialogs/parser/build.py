@@ -21,7 +21,8 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Callable, Iterable, Optional
 
-from dialogs.parser.lexicon import Lexicon, lexicon
+from dialogs.language.lexicon import Lexicon
+from dialogs.nlp import word_index
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
 from dialogs.parser.numbers import ordinal_value, word_value
 from dialogs.parser.repair import kept_whole
@@ -40,9 +41,9 @@ def _words(tokens: Iterable) -> str:
 class _Builder:
     """Reads one doc; ``skip`` holds token indices that no group or verb may use."""
 
-    def __init__(self, doc, skip: Optional[set[int]] = None, lex: Optional[Lexicon] = None):
+    def __init__(self, doc, lex: Lexicon, skip: Optional[set[int]] = None):
         self.doc = doc
-        self.lex = lex or lexicon()
+        self.lex = lex
         self.tokens = list(doc)                       # Token objects are costly to create: make them once
         self.skip: set[int] = set(skip or ())
         self.skip.update(t.i for t in self.tokens if t.is_punct or t.is_space)
@@ -161,8 +162,8 @@ class _Builder:
                     adjectives.insert(0, ("other", ()))
             elif dep == "poss":
                 complements.extend(self.ng_list(c))
-            elif dep == "nummod" or (dep in ("amod", "compound", "quantmod") and c.like_num and ordinal_value(c.text) is None):
-                v = word_value(c.text) if word_value(c.text) is not None else _to_int(c.text)
+            elif dep == "nummod" or (dep in ("amod", "compound", "quantmod") and c.like_num and ordinal_value(c.text, self.lex) is None):
+                v = word_value(c.text, self.lex) if word_value(c.text, self.lex) is not None else _to_int(c.text)
                 if v is not None:
                     number = v
                     det = det or c.lower_
@@ -172,7 +173,7 @@ class _Builder:
                     relatives.append(rel)
             elif dep == "amod" or (dep == "compound" and (c.pos_ == "ADJ" or c.lower_ in lex.compound_adjectives)
                                    and not compounds) or (dep == "acomp"):
-                o = ordinal_value(c.text)
+                o = ordinal_value(c.text, self.lex)
                 if det is None and c.lower_ in lex.determiner_quantifiers and not list(c.children):
                     det = c.lower_              # "more information", "many bottles"
                 elif o is not None:
@@ -214,7 +215,7 @@ class _Builder:
               and not self._generic_plural_at_start(n)) \
                 or (n.pos_ == "NOUN" and n.text[:1].isupper() and not compounds
                     and (not self._sentence_initial(n)
-                         or (n.lower_ not in _noun_index(self.doc) and n.lemma_.lower() not in _noun_index(self.doc)))):
+                         or (n.lower_ not in word_index("noun") and n.lemma_.lower() not in word_index("noun")))):
             proper = True            # "Jido", "Xavier Brossard", "Jido-E", "Toto" (tagged NN mid-sentence)
             start = compounds[0].i if compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in compounds) else n.i
             if start != n.i:
@@ -224,8 +225,8 @@ class _Builder:
             if noun.endswith(".") and n.i == len(self.doc) - 1 and len(noun) > 2:
                 noun = noun[:-1]     # "Give me Jido-E.": the tokenizer kept the final dot
         elif n.pos_ == "NUM" or (n.like_num and n.pos_ != "NOUN"):
-            v = word_value(n.text) if word_value(n.text) is not None else _to_int(n.text)
-            o = ordinal_value(n.text)
+            v = word_value(n.text, self.lex) if word_value(n.text, self.lex) is not None else _to_int(n.text)
+            o = ordinal_value(n.text, self.lex)
             noun = None
             if o is not None and v is None:
                 ordinal = o
@@ -241,7 +242,7 @@ class _Builder:
             noun = None                         # "the red", "the yellow or the green": elliptic groups
             adjectives.append(self.adjective(n))
         elif n.pos_ == "ADJ" or (n.pos_ not in NOMINAL_POS and n.pos_ != "X"):
-            o = ordinal_value(n.text)
+            o = ordinal_value(n.text, self.lex)
             noun = None
             if o is not None:
                 ordinal = o
@@ -251,7 +252,7 @@ class _Builder:
                 noun, pronoun = low, True
             else:
                 adjectives.append(self.adjective(n))
-        elif n.text[:1].isupper() and n.i == self.fragment_start and not compounds and low not in _noun_index(self.doc):
+        elif n.text[:1].isupper() and n.i == self.fragment_start and not compounds and low not in word_index("noun"):
             proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
         else:
             lemma = n.lemma_.lower() if n.pos_ != "PROPN" else (self._generic_plural_at_start(n) or low)
@@ -304,7 +305,7 @@ class _Builder:
         at the start of the sentence is a generic common noun, not a name; its singular, else None."""
         if n.tag_ != "NNPS" or not self._sentence_initial(n):
             return None
-        index = _noun_index(self.doc)
+        index = word_index("noun")
         low = n.lower_
         for suf, rep in (("ies", "y"), ("es", ""), ("s", "")):
             if low.endswith(suf) and low[: len(low) - len(suf)] + rep in index:
@@ -315,7 +316,7 @@ class _Builder:
         """A capitalised first word of a fragment that is an English noun ("Mug", "Bottle.")."""
         if self.fragment_start is None or n.i != self.fragment_start:
             return False
-        index = _noun_index(self.doc)
+        index = word_index("noun")
         return n.lower_ in index
 
     def adjective_groups(self, tok) -> list[NominalGroup]:
@@ -721,22 +722,3 @@ def _to_int(text: str) -> Optional[int]:
     return int(t) if t.isdigit() else None
 
 
-_WORD_INDEX: dict[str, frozenset[str]] = {}
-
-
-def _word_index(doc, pos: str) -> frozenset[str]:
-    """English words of a part of speech ("noun", "adj") known to the model's lemmatizer (WordNet lists)."""
-    if pos not in _WORD_INDEX:
-        words: frozenset[str] = frozenset()
-        try:
-            from dialogs.nlp import load_nlp
-            lem = load_nlp().get_pipe("lemmatizer")
-            words = frozenset(lem.lookups.get_table("lemma_index").get(pos, []))
-        except Exception:  # pragma: no cover - a model without tables
-            pass
-        _WORD_INDEX[pos] = words
-    return _WORD_INDEX[pos]
-
-
-def _noun_index(doc) -> frozenset[str]:
-    return _word_index(doc, "noun")

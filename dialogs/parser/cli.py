@@ -17,6 +17,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Parse and print; returns the exit code (1 when no spaCy model is installed)."""
+    from dialogs.language import LanguageDataError, load_language
     from dialogs.nlp import ModelNotFound, load_nlp
     from dialogs.parser import parse_many
     from dialogs.parser.render import render
@@ -26,6 +27,11 @@ def run(args: argparse.Namespace) -> int:
     except ModelNotFound as exc:
         print(f"dialogs parse: {exc}", file=sys.stderr)
         return 1
+    try:
+        lexicon = load_language().lexicon
+    except LanguageDataError as exc:
+        print(f"dialogs parse: {exc}", file=sys.stderr)
+        return 2
     if args.text:
         inputs = [" ".join(args.text)]
     elif args.lines:
@@ -36,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     # Parse in batches so that a long --lines input streams and memory stays bounded.
     batch = 64
     for start in range(0, len(inputs), batch):
-        for result in parse_many(inputs[start:start + batch]):
+        for result in parse_many(inputs[start:start + batch], lexicon):
             if args.json:
                 indent = None if args.lines else 2
                 out.write(json.dumps(result.to_json(), ensure_ascii=False, indent=indent) + "\n")

@@ -7,7 +7,7 @@ answer is merged into it. ``to_json()`` gives the spec's JSON shape exactly.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any, Optional
 
 SENTENCE_TYPES = (

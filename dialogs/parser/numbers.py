@@ -3,16 +3,9 @@
 from __future__ import annotations
 
 import re
-from functools import lru_cache
 from typing import Optional
 
-from dialogs.parser.lexicon import load_yaml
-
-
-@lru_cache(maxsize=1)
-def _tables() -> tuple[dict[str, int], dict[str, int], dict[str, int], dict[str, int]]:
-    d = load_yaml("numbers.yaml")
-    return d["units"], d["tens"], d["scales"], d["ordinals"]
+from dialogs.language.lexicon import Lexicon
 
 
 def ordinal_suffix(n: int) -> str:
@@ -25,21 +18,20 @@ def ordinal_suffix(n: int) -> str:
 _ORDINAL_DIGITS = re.compile(r"^(\d+)(st|nd|rd|th)$", re.I)
 
 
-def word_value(word: str) -> Optional[int]:
+def word_value(word: str, lex: Lexicon) -> Optional[int]:
     """Cardinal value of one word or digit string ("two", "12"), else None."""
     w = word.lower()
-    units, tens, scales, _ = _tables()
     if w.isdigit():
         return int(w)
-    return units.get(w, tens.get(w, scales.get(w)))
+    return lex.units.get(w, lex.tens.get(w, lex.scales.get(w)))
 
 
-def ordinal_value(word: str) -> Optional[int]:
+def ordinal_value(word: str, lex: Lexicon) -> Optional[int]:
     """Ordinal value of "fourth" or "4th", else None."""
     m = _ORDINAL_DIGITS.match(word)
     if m:
         return int(m.group(1))
-    return _tables()[3].get(word.lower())
+    return lex.ordinals.get(word.lower())
 
 
 class _Run:
@@ -84,9 +76,9 @@ class _Run:
         return self.total + self.current
 
 
-def _category(word: str) -> Optional[tuple[str, int, bool]]:
+def _category(word: str, lex: Lexicon) -> Optional[tuple[str, int, bool]]:
     """(category, value, is_ordinal) of a number word."""
-    units, tens, scales, ordinals = _tables()
+    units, tens, scales, ordinals = lex.units, lex.tens, lex.scales, lex.ordinals
     w = word.lower()
     if w in units:
         return ("teen" if units[w] >= 10 else "unit"), units[w], False
@@ -107,7 +99,7 @@ def _category(word: str) -> Optional[tuple[str, int, bool]]:
     return None
 
 
-def convert_number_words(words: list[str]) -> list[str]:
+def convert_number_words(words: list[str], lex: Lexicon) -> list[str]:
     """Replace runs of two or more number words by digits ("twenty two" -> "22", "... eighth" -> "28th").
 
     Single words ("two", "fourth") are left as written; "and" inside a number
@@ -116,7 +108,7 @@ def convert_number_words(words: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(words):
-        cat = _category(words[i])
+        cat = _category(words[i], lex)
         if cat is None:
             out.append(words[i])
             i += 1
@@ -126,11 +118,11 @@ def convert_number_words(words: list[str]) -> list[str]:
         while j < len(words):
             w = words[j]
             if w.lower() == "and" and run.words and run.last in ("hundred", "scale") and j + 1 < len(words):
-                nxt = _category(words[j + 1])
+                nxt = _category(words[j + 1], lex)
                 if nxt and nxt[0] in ("unit", "teen", "tens"):
                     j += 1
                     continue
-            c = _category(w)
+            c = _category(w, lex)
             if c is None or not run.accepts(c[0], c[1]):
                 break
             run.add(c[0], c[1])

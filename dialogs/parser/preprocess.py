@@ -11,9 +11,8 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass
-from functools import lru_cache
 
-from dialogs.parser.lexicon import load_yaml
+from dialogs.language.lexicon import Lexicon
 from dialogs.parser.numbers import convert_number_words, ordinal_value, word_value
 
 MAX_CHARS = 5000
@@ -30,52 +29,25 @@ class Preprocessed:
     truncated: bool = False
 
 
-@dataclass(frozen=True)
-class _Tables:
-    contractions: dict[str, str]
-    suffixes: tuple[tuple[str, str], ...]
-    s_is_after: frozenset[str]
-    s_has_after_next: frozenset[str]
-    d_had_before: frozenset[str]
-    typos: dict[str, str]
-    abbreviations: frozenset[str]
-
-
-@lru_cache(maxsize=1)
-def _tables() -> _Tables:
-    d = load_yaml("preprocess.yaml")
-    return _Tables(
-        contractions={k.lower(): v for k, v in d["contractions"].items()},
-        suffixes=tuple(sorted(d["suffixes"].items(), key=lambda kv: -len(kv[0]))),
-        s_is_after=frozenset(d["s_is_after"]),
-        s_has_after_next=frozenset(d["s_has_after_next"]),
-        d_had_before=frozenset(d["d_had_before"]),
-        typos={str(k).lower(): v for k, v in d["typos"].items()},
-        abbreviations=frozenset(d["abbreviations"]),
-    )
-
-
 _QUOTES = {"\u2019": "'", "\u2018": "'", "`": "'", "\u00b4": "'", "\u201c": " ", "\u201d": " ", '"': " "}
 _DROP = re.compile(r"[*#~^|<>\[\]{}()\\]+")
 _WORD = re.compile(r"[\w']+(?:-[\w']+)*|[^\w\s]", re.UNICODE)
 _SENT_END = re.compile(r"([.!?;]+)(?=\s|$)")
 
 
-@lru_cache(maxsize=1)
-def _after_article():
+def _after_article(lex: Lexicon):
     """Text ending with an article ("give me the"): an emoji there is the thing named ("the 🍌")."""
-    from dialogs.parser.lexicon import lexicon
-
-    words = "|".join(re.escape(w) for w in sorted(lexicon().articles))
+    words = "|".join(re.escape(w) for w in sorted(lex.articles))
     return re.compile(rf"(?:^|[^\w'])(?:{words}) *$", re.I)
 
 
-def _clean_chars(text: str) -> str:
+def _clean_chars(text: str, lex: Lexicon) -> str:
     """Normalise Unicode, drop control characters, emoji and markup symbols.
 
     An emoji right after an article is kept as a word ("give me the 🍌"): it is what the speaker named,
     and the article must not be left alone; other emoji are dropped ("I like it 😀")."""
     text = unicodedata.normalize("NFKC", text)
+    after_article = _after_article(lex)
     out = []
     for ch in text:
         if ch in _QUOTES:
@@ -84,7 +56,7 @@ def _clean_chars(text: str) -> str:
         cat = unicodedata.category(ch)
         if ch in "\n\t":
             out.append("\n" if ch == "\n" else " ")
-        elif cat == "So" and _after_article().search("".join(out[-8:])):
+        elif cat == "So" and after_article.search("".join(out[-8:])):
             out.append(" " + ch + " ")
         elif cat[0] == "C" or cat in ("So", "Sk", "Sm"):
             out.append(" ")
@@ -93,9 +65,9 @@ def _clean_chars(text: str) -> str:
     return _DROP.sub(" ", "".join(out))
 
 
-def split_sentences(text: str) -> list[str]:
+def split_sentences(text: str, lex: Lexicon) -> list[str]:
     """Split on line breaks and on . ! ? ; followed by a space (not after an abbreviation)."""
-    abbrevs = _tables().abbreviations
+    abbrevs = lex.abbreviations
     sentences: list[str] = []
     for line in text.split("\n"):
         start = 0
@@ -116,9 +88,8 @@ def _case(word: str, template: str) -> str:
     return word
 
 
-def _expand_word(word: str, next_word: str) -> str:
+def _expand_word(word: str, next_word: str, t: Lexicon) -> str:
     """Expand one word: contractions, typos; returns possibly several words."""
-    t = _tables()
     low = word.lower()
     if low in t.contractions:
         return _case(t.contractions[low], word)
@@ -134,11 +105,11 @@ def _expand_word(word: str, next_word: str) -> str:
         return word
     if low.endswith("'d") and len(low) > 2:
         verb = "had" if next_word.lower() in t.d_had_before else "would"
-        return f"{_expand_word(word[:-2], '')} {verb}"
+        return f"{_expand_word(word[:-2], '', t)} {verb}"
     for suffix, expansion in t.suffixes:
         if low.endswith(suffix) and len(low) > len(suffix):
             stem = word[: -len(suffix)]
-            return f"{_expand_word(stem, '')}{expansion}"
+            return f"{_expand_word(stem, '', t)}{expansion}"
     return word
 
 
@@ -147,23 +118,23 @@ def _normalise_case(words: list[str]) -> list[str]:
     return [w.lower() if len(w) > 1 and w.isalpha() and w.isupper() else w for w in words]
 
 
-def _clean_sentence(sentence: str) -> str:
+def _clean_sentence(sentence: str, lex: Lexicon) -> str:
     """Words of one sentence, normalised, joined with spaces (punctuation tidied)."""
     words = _WORD.findall(sentence)
     words = _normalise_case(words)
     expanded: list[str] = []
     for i, w in enumerate(words):
         nxt = words[i + 1] if i + 1 < len(words) else ""
-        expanded.extend(_expand_word(w, nxt).split())
+        expanded.extend(_expand_word(w, nxt, lex).split())
     # hyphenated numbers: "twenty-two" -> "twenty two"; other hyphenated words stay ("coffee-cup")
     merged: list[str] = []
     for w in expanded:
         parts = w.split("-")
-        if len(parts) > 1 and all(word_value(p) is not None or ordinal_value(p) is not None for p in parts):
+        if len(parts) > 1 and all(word_value(p, lex) is not None or ordinal_value(p, lex) is not None for p in parts):
             merged.extend(parts)
         else:
             merged.append(w)
-    words = convert_number_words(merged)
+    words = convert_number_words(merged, lex)
     # stray and repeated punctuation
     out: list[str] = []
     for w in words:
@@ -179,9 +150,9 @@ def _clean_sentence(sentence: str) -> str:
         out.append(w)
     while out and out[-1] in (",", ":", "-"):
         out.pop()
-    # a trailing "please" confuses the tagger ("the left please" read as a noun group): drop it
+    # a trailing "please" (a polite word) confuses the tagger ("the left please" read as a noun group): drop it
     end = len(out) - 1 if out and out[-1] in (".", "!", "?") else len(out)
-    if end > 1 and out[end - 1].lower() == "please":
+    if end > 1 and out[end - 1].lower() in lex.polite_words:
         del out[end - 1]
         if end - 2 >= 0 and out[end - 2] == ",":
             del out[end - 2]
@@ -191,15 +162,15 @@ def _clean_sentence(sentence: str) -> str:
     return re.sub(r" ([,.!?;:])", r"\1", text).replace(" 's", "'s").replace(" '", "'")
 
 
-def preprocess(text: object) -> Preprocessed:
+def preprocess(text: object, lex: Lexicon) -> Preprocessed:
     """Clean ``text`` and split it into at most ``MAX_SENTENCES`` sentences."""
     raw = text if isinstance(text, str) else ("" if text is None else str(text))
     truncated = len(raw) > MAX_CHARS
     raw = raw[:MAX_CHARS]
-    pieces = split_sentences(_clean_chars(raw))
+    pieces = split_sentences(_clean_chars(raw, lex), lex)
     sentences = []
     for piece in pieces:
-        cleaned = _clean_sentence(piece)
+        cleaned = _clean_sentence(piece, lex)
         if any(ch.isalnum() for ch in cleaned):
             if len(cleaned.split()) >= MAX_WORDS:
                 truncated = True

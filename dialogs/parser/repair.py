@@ -14,16 +14,16 @@ Two kinds of repair:
   name "Tom"; "Juice." is tagged without its final stop, which makes any
   capitalised word a name), then putting the original words back on the surrogate's tree.
 
-The surrogate words live in ``data/lexicon.yaml`` (``surrogate_verbs``, ``surrogate_name``, ``name_links``).
+The surrogate words live in ``dialogs/language/data/parser.yaml`` (``surrogate_verbs``, ``surrogate_name``, ``name_links``).
 """
 
 from __future__ import annotations
 
 import re
-from functools import lru_cache
 from typing import Optional
 
-from dialogs.parser.lexicon import lexicon
+from dialogs.language.lexicon import Lexicon
+from dialogs.nlp import word_index
 
 # an identifier typed by the user: letters with an underscore or digits inside ("bottle_2", "OBJ002", "PR2")
 _ID = re.compile(r"^(?=.*[A-Za-z])(?=.*[\d_])[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*$")
@@ -50,24 +50,21 @@ _MAYBE_ID = re.compile(r"[\d_]|\w-\w")
 _WORDS = re.compile(r"\w+(?:-\w+)+|\w+")
 
 
-@lru_cache(maxsize=1)
-def _title():
+def _title(lex: Lexicon):
     """A capitalised title with lower-case links inside: "Lord of the Robots"."""
-    links = "|".join(re.escape(w) for w in lexicon().name_links)
+    links = "|".join(re.escape(w) for w in lex.name_links)
     return re.compile(rf"\b[A-Z][\w-]*(?: (?:{links}))+ [A-Z][\w-]*\b")
 
 
 def is_name_word(word: str) -> bool:
     """An id or a hyphenated name that spaCy must see as one proper noun ("bottle_2", "OBJ002", "jido-e")."""
-    from dialogs.parser.build import _word_index
-
     if _ORDINAL.match(word):
         return False
     if _ID.match(word):
         return True
     if _HYPHENATED.match(word):        # "coffee-cup" is English; "jido-e" is a name
         parts = word.lower().split("-")
-        known = lambda p: any(p in _word_index(None, pos) for pos in ("noun", "adj", "verb", "adv"))  # noqa: E731
+        known = lambda p: any(p in word_index(pos) for pos in ("noun", "adj", "verb", "adv"))  # noqa: E731
         return not all(known(p) and len(p) > 1 for p in parts)
     return False
 
@@ -77,12 +74,12 @@ def kept_whole(tok) -> bool:
     return tok.pos_ == "PROPN" and (" " in tok.text or is_name_word(tok.text))
 
 
-def _name_spans(text: str) -> list[tuple[int, int]]:
+def _name_spans(text: str, lex: Lexicon) -> list[tuple[int, int]]:
     """Character spans of the words to protect: ids, hyphenated names, "Lord of the Robots"-like titles."""
     spans = []
     if _MAYBE_ID.search(text):
         spans = [(m.start(), m.end()) for m in _WORDS.finditer(text) if is_name_word(m.group())]
-    for m in _title().finditer(text):
+    for m in _title(lex).finditer(text):
         spans.append((m.start(), m.end()))
     spans.sort()
     merged: list[tuple[int, int]] = []
@@ -94,10 +91,10 @@ def _name_spans(text: str) -> list[tuple[int, int]]:
     return merged
 
 
-def _protect_names(doc, nlp):
+def _protect_names(doc, nlp, lex: Lexicon):
     """Parse ids and multi-word names as the surrogate name, then put them back as single tokens."""
     text = doc.text
-    spans = _name_spans(text)
+    spans = _name_spans(text, lex)
     if not spans:
         return doc
     # nothing to do when each span is already one proper-noun token
@@ -105,7 +102,7 @@ def _protect_names(doc, nlp):
     if all(s in by_start and by_start[s].idx + len(by_start[s].text) == e and by_start[s].pos_ == "PROPN"
            for s, e in spans):
         return doc
-    name = lexicon().surrogate_name
+    name = lex.surrogate_name
     pieces, originals, last = [], [], 0
     for s, e in spans:
         pieces.append(text[last:s])
@@ -139,9 +136,8 @@ def _protect_names(doc, nlp):
 
 
 # ------------------------------------------------------------------ surrogate verbs
-def _surrogate_verbs(doc, nlp):
+def _surrogate_verbs(doc, nlp, lex: Lexicon):
     """ "does Tom like Jerry?", "Cats like milk": a verb read as a preposition; parse a synonym instead."""
-    lex = lexicon()
     words = [t for t in doc if not t.is_punct]
     targets = [t for t in words if t.lower_ in lex.surrogate_verbs and t.pos_ == "ADP" and t.i > 0]
     if not targets:
@@ -196,9 +192,8 @@ def _retag_one_word(doc, nlp):
 
 
 # ------------------------------------------------------------------ re-labelling
-def _relabel_copula_questions(doc):
+def _relabel_copula_questions(doc, lex: Lexicon):
     """ "Is the banana yellow?", "is Jerry a human?", "Is the blue bottle on the table?": subject and predicate."""
-    from dialogs.parser.build import _word_index
 
     words = [t for t in doc if not t.is_punct]
     if len(words) < 3:
@@ -219,8 +214,8 @@ def _relabel_copula_questions(doc):
     if (subj and not deps & {"acomp", "attr", "prep", "advmod", "oprd"}) or lone_attr:
         s = subj[0] if subj else attrs[0]
         compounds = [c for c in s.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")]
-        adjective = s.tag_ == "JJ" or s.lower_ in lexicon().compound_adjectives or (
-            s.lower_ in _word_index(doc, "adj") and s.lower_ not in _word_index(doc, "noun"))
+        adjective = s.tag_ == "JJ" or s.lower_ in lex.compound_adjectives or (
+            s.lower_ in word_index("adj") and s.lower_ not in word_index("noun"))
         if compounds and adjective and s.i == words[-1].i:
             # "Is the banana yellow?": "banana" is the subject, "yellow" the predicate
             noun = compounds[-1]
@@ -263,12 +258,10 @@ def _relabel_copula_questions(doc):
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
 
 
-def _relabel_progressive_questions(doc, nlp):
+def _relabel_progressive_questions(doc, nlp, lex: Lexicon):
     """ "What is Tom pointing at?", "Is the robot holding the cup?": the subject read as a compound of the
     "-ing" word (or the "-ing" word as a noun or a participle of the subject); it is the progressive verb."""
-    from dialogs.parser.build import _word_index
 
-    lex = lexicon()
     words = [t for t in doc if not t.is_punct]
     k = next((i for i, t in enumerate(words[:4]) if t.lemma_.lower() == "be" and t.pos_ == "AUX"), None)
     if k is None or len(words) < k + 3 or (k and (words[0].lower_ not in lex.wh_words or any(
@@ -327,19 +320,18 @@ def _relabel_progressive_questions(doc, nlp):
             new[g.i].lemma_ = nlp.get_pipe("lemmatizer").rule_lemmatize(new[g.i])[0]
         except Exception:  # noqa: BLE001
             return doc
-    if new[g.i].lemma_.lower() not in _word_index(doc, "verb"):
+    if new[g.i].lemma_.lower() not in word_index("verb"):
         return doc
     return new
 
 
-def _relabel_predicate_nouns(doc):
+def _relabel_predicate_nouns(doc, lex: Lexicon):
     """ "Mugs are tableware.": a predicate word tagged JJ that English knows only as a noun is a noun."""
-    from dialogs.parser.build import _word_index
 
     found = [t for t in doc if t.dep_ == "acomp" and t.tag_ == "JJ" and t.head.lemma_.lower() == "be"
              and t.is_alpha and not any(not c.is_punct for c in t.children)]
-    found = [t for t in found if t.lower_ in _word_index(doc, "noun") and t.lower_ not in _word_index(doc, "adj")
-             and t.lower_ not in lexicon().compound_adjectives]
+    found = [t for t in found if t.lower_ in word_index("noun") and t.lower_ not in word_index("adj")
+             and t.lower_ not in lex.compound_adjectives]
     if not found:
         return doc
     heads, labels, tags, pos, lemmas = _arrays(doc)
@@ -351,11 +343,11 @@ def _relabel_predicate_nouns(doc):
         return doc
 
 
-def repair(doc, nlp: Optional[object] = None):
+def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
-        doc = _protect_names(doc, nlp)
-        doc = _surrogate_verbs(doc, nlp)
+        doc = _protect_names(doc, nlp, lex)
+        doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
-    doc = _relabel_progressive_questions(doc, nlp)
-    return _relabel_predicate_nouns(_relabel_copula_questions(doc))
+    doc = _relabel_progressive_questions(doc, nlp, lex)
+    return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

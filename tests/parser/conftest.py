@@ -13,8 +13,15 @@ def nlp():
 
 
 @pytest.fixture(scope="session")
-def parse(nlp):
-    """``dialogs.parser.parse`` with the model already loaded."""
+def lexicon():
+    from dialogs.language import load_language
+
+    return load_language().lexicon
+
+
+@pytest.fixture(scope="session")
+def parse(nlp, lexicon):
+    """``dialogs.parser.parse`` with the model and the language data already loaded."""
     from dialogs.parser import parse as _parse
 
-    return _parse
+    return lambda text: _parse(text, lexicon)

@@ -69,22 +69,22 @@ EXPANSIONS = [
 
 
 @pytest.mark.parametrize("raw,expected", EXPANSIONS)
-def test_preprocess(raw, expected):
-    assert preprocess(raw).text == expected
+def test_preprocess(raw, expected, lexicon):
+    assert preprocess(raw, lexicon).text == expected
 
 
-def test_sentence_splitting():
-    assert split_sentences("Hello. Give me the cup! Is it red? yes; ok") == [
+def test_sentence_splitting(lexicon):
+    assert split_sentences("Hello. Give me the cup! Is it red? yes; ok", lexicon) == [
         "Hello.", "Give me the cup!", "Is it red?", "yes;", "ok"]
-    assert split_sentences("Mr. Smith is here. Yes.") == ["Mr. Smith is here.", "Yes."]
-    assert split_sentences("It costs 3.5 euros.") == ["It costs 3.5 euros."]
-    assert split_sentences("line one\nline two") == ["line one", "line two"]
+    assert split_sentences("Mr. Smith is here. Yes.", lexicon) == ["Mr. Smith is here.", "Yes."]
+    assert split_sentences("It costs 3.5 euros.", lexicon) == ["It costs 3.5 euros."]
+    assert split_sentences("line one\nline two", lexicon) == ["line one", "line two"]
 
 
-def test_preprocess_is_bounded():
-    p = preprocess("word " * 100_000)
+def test_preprocess_is_bounded(lexicon):
+    p = preprocess("word " * 100_000, lexicon)
     assert p.truncated and len(p.text) <= 5000
-    p = preprocess("Hi. " * 100)
+    p = preprocess("Hi. " * 100, lexicon)
     assert p.truncated and len(p.sentences) == 20
 
 
@@ -94,12 +94,12 @@ def test_preprocess_is_bounded():
     ("one two three", "one two three"), ("twenty twenty", "twenty twenty"),
     ("the hundredth", "the hundredth"), ("two hundredth", "200th"), ("five thousandth", "5000th"),
 ])
-def test_number_words(words, expected):
-    assert " ".join(convert_number_words(words.split())) == expected
+def test_number_words(words, expected, lexicon):
+    assert " ".join(convert_number_words(words.split(), lexicon)) == expected
 
 
-def test_ordinals():
-    assert ordinal_value("fourth") == 4 and ordinal_value("4th") == 4 and ordinal_value("22nd") == 22
-    assert ordinal_value("bottle") is None
+def test_ordinals(lexicon):
+    assert ordinal_value("fourth", lexicon) == 4 and ordinal_value("4th", lexicon) == 4 and ordinal_value("22nd", lexicon) == 22
+    assert ordinal_value("bottle", lexicon) is None
     assert [ordinal_suffix(n) for n in (1, 2, 3, 4, 11, 12, 13, 21, 22, 101, 111)] == \
         ["st", "nd", "rd", "th", "th", "th", "th", "st", "nd", "st", "th"]

@@ -34,17 +34,17 @@ def test_subject_name_is_not_a_vocative(parse):
 
 @pytest.mark.parametrize("text,verb", [("Point at the box.", "point"), ("Turn left.", "turn"),
                                        ("Clean the table.", "clean"), ("Jido, point at the box", "point")])
-def test_imperatives_tagged_as_nouns_are_reparsed(nlp, parse, text, verb):
+def test_imperatives_tagged_as_nouns_are_reparsed(nlp, parse, lexicon, text, verb):
     doc = nlp(text)
     start = 2 if text.startswith("Jido") else 0
-    assert _misread_imperative([t for t in doc[start:] if not t.is_punct])
+    assert _misread_imperative([t for t in doc[start:] if not t.is_punct], lexicon)
     s = parse(text).sentences[0]
     assert s.type == "imperative" and s.verbs[0].verb == verb and s.verbs[0].tense == "imperative"
 
 
-def test_well_parsed_imperatives_are_not_reparsed(nlp):
+def test_well_parsed_imperatives_are_not_reparsed(nlp, lexicon):
     for text in ("Give me the bottle", "look at this phone", "Stop", "Do you like tea?"):
-        assert not _misread_imperative([t for t in nlp(text) if not t.is_punct]), text
+        assert not _misread_imperative([t for t in nlp(text) if not t.is_punct], lexicon), text
 
 
 def test_dative_pronoun_read_as_direct_object(nlp, parse):
@@ -108,7 +108,7 @@ def test_render_tree_figure_5_3(parse):
     assert pos == sorted(pos)
 
 
-def test_generic_plural_tagged_as_proper_noun_at_start(nlp):
+def test_generic_plural_tagged_as_proper_noun_at_start(nlp, lexicon):
     # the small model sometimes tags a capitalised sentence-initial plural NNPS ("Bananas are fruits");
     # the rule must read it as the generic common noun. The tags are forced to reproduce that reading.
     from spacy.tokens import Doc
@@ -119,7 +119,7 @@ def test_generic_plural_tagged_as_proper_noun_at_start(nlp):
     doc = Doc(nlp.vocab, words=words, spaces=[True, True, False, False],
               tags=["NNPS", "VBP", "NNS", "."], pos=["PROPN", "AUX", "NOUN", "PUNCT"],
               lemmas=["Bananas", "be", "fruit", "."], heads=[1, 1, 1, 1], deps=["nsubj", "ROOT", "attr", "punct"])
-    s = analyse(doc)[0]
+    s = analyse(doc, lexicon)[0]
     assert s.type == "statement"
     assert (s.subject[0].noun, s.subject[0].proper, s.subject[0].quantifier) == ("banana", False, "all")
     assert s.verbs[0].direct_objects[0].noun == "fruit"

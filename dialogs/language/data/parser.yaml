@@ -1,4 +1,5 @@
-# Linguistic knowledge used by the rules of dialogs/parser/build.py.
+# Word lists of the parser's rules (dialogs/parser/). Closed-class words shared with the other stages
+# (wh-words, determiners, pronouns, modals) are in words.yaml.
 
 # Whole-utterance social turns (lower case, no punctuation). Matched after
 # removing a trailing addressee ("thanks Jido", "hello robot").
@@ -13,10 +14,10 @@ social:
   agreement: [yes, yeah, yep, yup, yea, ya, ok, okay, k, kk, sure, of course, right, alright, all right,
               fine, correct, exactly, indeed, absolutely, certainly, definitely, agreed, i agree, yes please,
               sure thing, good, great, perfect, that is right, that is correct, it is, i do, yes it is,
-              yes i do, sounds good, why not, ok then]
+              yes i do, sounds good, why not, ok then, affirmative, "true"]
   disagreement: [no, nope, nah, no way, not really, not at all, never, wrong, incorrect, no thanks,
                  no thank you, i do not agree, i disagree, that is wrong, not that one, no it is not,
-                 it is not, certainly not, of course not, no no]
+                 it is not, certainly not, of course not, no no, negative, "false", neither]
   apology: [sorry, i am sorry, so sorry, my bad, oops, excuse me, pardon, pardon me, i apologize,
             i apologise, sorry about that, my apologies, oops sorry, sorry sorry]
   exclamation: [wow, oh, ah, oh no, great job, well done, cool, awesome, nice, damn, ouch, hooray, yay,
@@ -83,9 +84,6 @@ aims:
     whence: place
     whither: place
 
-wh_words: [what, which, who, whom, whose, where, when, why, how, whatever, whichever]
-
-modals: [can, could, must, should, may, might, shall, would, ought]
 future_auxiliaries: [will]
 
 # Multi-word prepositions, longest first.
@@ -154,57 +152,9 @@ linking_verbs: [be, seem, look, become, get, stay, remain, feel, appear, sound, 
 # Adverb-like words that follow verbs of motion ("turn left", "go back").
 direction_words: [left, right, up, down, back, forward, forwards, backward, backwards, around, away, home, here, there, inside, outside, upstairs, downstairs, straight]
 
-# Indefinite pronouns and their quantifier.
-indefinite_pronouns:
-  everything: all
-  everybody: all
-  everyone: all
-  all: all
-  something: some
-  somebody: some
-  someone: some
-  anything: some
-  anybody: some
-  anyone: some
-  nothing: none
-  nobody: none
-  none: none
-  "no one": none
-
-# Determiners and their quantifier (anything else definite: "one").
-determiner_quantifiers:
-  a: some
-  an: some
-  some: some
-  any: some
-  several: some
-  few: some
-  many: some
-  more: some
-  much: some
-  most: all
-  all: all
-  every: all
-  each: all
-  both: all
-  no: none
-  another: some
-
-possessive_determiners: [my, your, his, her, its, our, their, whose]
-# Articles: never a group's noun; an article left alone ("give me the 🍌" once the emoji is dropped) is
-# the determiner of a group without noun.
-articles: [the, a, an]
-# Pronoun-like nouns.
-pronoun_nouns: [one, ones, this, that, these, those]
-
-possessive_pronouns: [mine, yours, his, hers, ours, theirs]
-
 # Verb + particle pairs: "switch on the light" (spaCy may read "on" as a preposition).
 phrasal_verbs: [switch on, switch off, turn on, turn off, pick up, put down, take off, put away,
                 throw away, clean up, give back, bring back, look up]
-
-# Possessive determiner -> its owner pronoun ("what is its colour?" asks the colour of "it").
-possessive_owners: {my: I, your: you, his: he, her: she, its: it, our: we, their: they}
 
 # Words that are adjectives when the tagger makes them noun compounds ("the red/NN cups").
 compound_adjectives: [red, green, blue, yellow, black, white, orange, purple, pink, brown, grey, gray,

@@ -52,8 +52,8 @@ numbers: [zero, one, two, three, four, five, six, seven, eight, nine, ten, eleve
 # Repeating the speaker's words from the robot's side ("my bottle" -> "your bottle")
 perspective_swap: {my: your, your: my, mine: yours, yours: mine, i: you, me: you, you: me, our: your,
                    myself: yourself, yourself: myself}
-# Determiners replaced by "the" when the robot repeats a group ("this bowl" -> "the bowl")
-neutral_determiners: [this, that, a, an, some, any, these, those, which, what]
+# (Determiners the robot replaces by "the" when it repeats a group, "this bowl" -> "the bowl": the
+# demonstratives, the indefinite determiners and the wh-words of words.yaml.)
 # Classes never used to name or tell things apart
 unspeakable_classes: [ActiveConcept]
 
@@ -64,3 +64,13 @@ list_cap: 10
 # pronoun objects seen from the robot's side ("Give you"); the plain form when there is no verb to echo.
 empty_group: "{order} what?"
 empty_group_plain: "What do you mean?"
+
+# Social turns (by parser sentence type) -> the robot's reply
+social_replies:
+  greeting: "Hello! What can I do for you?"
+  farewell: "Goodbye!"
+  gratitude: "You're welcome."
+  apology: "No problem."
+  agreement: "Alright."
+  disagreement: "Okay, never mind."
+  exclamation: "Alright."

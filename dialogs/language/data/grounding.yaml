@@ -1,15 +1,17 @@
-# Linguistic knowledge used by the resolution and interpretation stages.
+# Linguistic knowledge of the grounding stages (resolution and interpretation). Closed-class words shared
+# with the parser (determiners, pronouns, wh-words) are in words.yaml; the robot's English in phrases.yaml.
 # Data, not code: extend these lists rather than adding `if`s.
 
 pronouns:
   speaker: [i, me, myself]                  # -> the current speaker
   robot: [you, yourself]                    # -> the robot (`myself`)
   anaphoric: [it, itself, they, them, he, him, she, her, theirs]   # -> last concept spoken about
-  demonstrative: [this, that, these, those] # -> what the speaker focuses on / points at, else anaphoric
-  substitute: [one, ones]                   # "the green one" -> noun of the group it stands for
   place: [here, there]
-  interrogative: [what, which, who, whom, whose, where, when, how, why]
-  indefinite: [something, anything, everything, nothing, someone, somebody, anyone, anybody, everyone, everybody, thing, things, object, objects, stuff]
+# Also pronoun classes, from words.yaml: `demonstrative` (demonstratives: what the speaker focuses on /
+# points at, else anaphoric), `substitute` (substitutes: "the green one" -> the noun of the group it
+# stands for), `interrogative` (wh_words) and `indefinite` (indefinite_pronouns and generic_nouns).
+# Nouns that say nothing of their referent ("the things", "that object"): indefinite like "something".
+generic_nouns: [thing, things, object, objects, stuff]
 
 # Generic groups ("the things", "everything", "something"): their description says almost nothing, so they
 # stand for individuals only (never classes), minus the ontology's values and the agents; a word listed in
@@ -28,23 +30,6 @@ generic_referent_cap: 10
 # pronouns standing for several things at once ("give me all the red cups. put them on the table")
 plural_pronouns: [they, them, these, those, theirs]
 
-# determiners -> who owns the thing (belongsTo)
-possessive_determiners:
-  my: speaker
-  our: speaker
-  your: robot
-  its: anaphoric
-  their: anaphoric
-  his: anaphoric
-
-# possessive pronouns as attributes ("the tape is mine") -> belongsTo the owner
-possessive_pronouns:
-  mine: speaker
-  ours: speaker
-  yours: robot
-
-demonstrative_determiners: [this, that, these, those]
-indefinite_determiners: [a, an, some, any, another]
 relative_pronouns: [that, which, who, whom, where]
 
 # What the speaker attends to, strongest cue first (thesis 5.1.1: "this bowl")
@@ -162,22 +147,6 @@ speaker_request_verbs:
   get: give
   take: give
 
-# Words that make a verbless fragment an order ("juice please" = give me the juice)
-polite_words: [please, pls, plz]
-
 # Verbs that introduce new knowledge to learn ("learn that this is a banana").
 learning_verbs: [learn, remember, know, note, memorise, memorize]
 
-# Answers to a yes/no clarification ("Do you mean the green bottle?")
-yes_words: ["yes", yeah, yep, sure, right, correct, exactly, indeed, ok, okay, "of course", absolutely, affirmative, true]
-no_words: ["no", nope, nah, wrong, "not really", negative, false, neither]
-
-# Social turns (by parser sentence type) -> the robot's reply
-social_replies:
-  greeting: "Hello! What can I do for you?"
-  farewell: "Goodbye!"
-  gratitude: "You're welcome."
-  apology: "No problem."
-  agreement: "Alright."
-  disagreement: "Okay, never mind."
-  exclamation: "Alright."

@@ -1,0 +1,151 @@
+"""The shapes of the language data files, checked when they are loaded.
+
+One pydantic model per file of ``dialogs/language/data/``; unknown keys and
+wrong types are refused (``extra="forbid"``) with the file and the key, so a
+typo in a word list is an error at start-up, not a silently ignored entry.
+"""
+
+from __future__ import annotations
+
+from typing import Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Quantifier = Literal["one", "some", "all", "digit", "none"]
+Owner = Literal["speaker", "robot", "anaphoric"]
+SentenceType = Literal["greeting", "farewell", "gratitude", "agreement", "disagreement", "apology",
+                       "exclamation"]
+Words = list[str]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PossessiveDeterminer(_Strict):
+    pronoun: str                       # the personal pronoun it stands for ("its" → "it")
+    owner: Optional[Owner] = None      # who owns the thing (belongsTo); none for "whose"
+
+
+class WordsFile(_Strict):
+    """``words.yaml``: closed-class words shared by every stage."""
+
+    wh_words: Words
+    articles: Words
+    demonstratives: Words
+    substitutes: Words
+    possessive_determiners: dict[str, PossessiveDeterminer]
+    possessive_pronouns: dict[str, Owner]
+    indefinite_pronouns: dict[str, Quantifier]
+    determiner_quantifiers: dict[str, Quantifier]
+    modals: Words
+    polite_words: Words
+
+
+class Aims(_Strict):
+    phrases: dict[str, str]
+    attributes: dict[str, str]
+    words: dict[str, str]
+
+
+class ParserFile(_Strict):
+    """``parser.yaml``: the word lists of the parser's rules."""
+
+    social: dict[SentenceType, Words]
+    addressable_social: list[SentenceType]
+    starts: Words
+    initial_conjunctions: Words
+    addressees: Words
+    aims: Aims
+    future_auxiliaries: Words
+    multiword_prepositions: list[Words]
+    spatial_prepositions: Words
+    location_verbs: Words
+    imperative_verbs: Words
+    bare_infinitive_verbs: Words
+    linking_verbs: Words
+    direction_words: Words
+    phrasal_verbs: Words
+    compound_adjectives: Words
+    dative_verbs: Words
+    dative_pronouns: Words
+    tag_words: Words
+    surrogate_verbs: dict[str, str]
+    surrogate_name: str
+    name_links: Words
+
+
+class PreprocessFile(_Strict):
+    """``preprocess.yaml``: text normalisation before spaCy."""
+
+    contractions: dict[str, str]
+    suffixes: dict[str, str]
+    s_is_after: Words
+    s_has_after_next: Words
+    d_had_before: Words
+    typos: dict[str, str]
+    abbreviations: Words
+
+
+class NumbersFile(_Strict):
+    """``numbers.yaml``: number words."""
+
+    units: dict[str, int]
+    tens: dict[str, int]
+    scales: dict[str, int]
+    ordinals: dict[str, int]
+
+
+class Pronouns(_Strict):
+    speaker: Words
+    robot: Words
+    anaphoric: Words
+    place: Words
+
+
+class GroundingFile(_Strict):
+    """``grounding.yaml``: how words become KB descriptions, facts, desires and queries."""
+
+    pronouns: Pronouns
+    generic_nouns: Words
+    generic_excluded_classes: Words
+    generic_classes: dict[str, str]
+    generic_referent_cap: int = Field(gt=0)
+    plural_pronouns: Words
+    relative_pronouns: Words
+    focus_predicates: Words
+    visible_patterns: Words
+    hidden_patterns: Words
+    adjective_categories: dict[str, str]
+    default_adjective_predicate: str
+    adjective_statements: dict[str, str]
+    feature_aims: dict[str, str]
+    special_adjectives: dict[Literal["other", "ordinal"], Words]
+    prepositions: dict[str, str]
+    directions: Words
+    location_predicates: Words
+    location_root: str
+    capability_verbs: Words
+    relation_verbs: dict[str, str]
+    goal_verbs: dict[str, Literal["any", "conditional"]]
+    goal_object_action: str
+    request_modals: Words
+    speaker_request_modals: Words
+    speaker_request_verbs: dict[str, str]
+    learning_verbs: Words
+
+
+class PhrasesFile(_Strict):
+    """``phrases.yaml``: how the robot says things."""
+
+    locations: dict[str, str]
+    relations: dict[str, tuple[str, str]]
+    features: dict[str, str]
+    plurals: dict[str, str]
+    numbers: Words
+    perspective_swap: dict[str, str]
+    unspeakable_classes: Words
+    list_cap: int = Field(gt=0)
+    empty_group: str
+    empty_group_plain: str
+    social_replies: dict[SentenceType, str]

@@ -1,0 +1,126 @@
+"""The grounding stages' view of the language data (``words.yaml`` and ``grounding.yaml``).
+
+Pronoun classes, determiners, adjective categories, prepositions, relation and
+goal verbs: data that the resolution and interpretation stages consult instead
+of hard-coding word lists. Built by ``dialogs.language``; stages receive it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+from dialogs.language.schema import GroundingFile, ParserFile, WordsFile
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Word lists and word → predicate tables (see grounding.yaml and words.yaml for their meaning)."""
+
+    pronouns: dict
+    plural_pronouns: frozenset
+    generic_excluded_classes: tuple
+    generic_classes: dict
+    generic_referent_cap: int
+    possessive_determiners: dict
+    possessive_pronouns: dict
+    demonstrative_determiners: frozenset
+    indefinite_determiners: frozenset
+    articles: frozenset
+    wh_words: frozenset
+    relative_pronouns: frozenset
+    focus_predicates: tuple
+    visible_patterns: tuple
+    hidden_patterns: tuple
+    adjective_categories: dict
+    default_adjective_predicate: str
+    adjective_statements: dict
+    feature_aims: dict
+    special_adjectives: dict
+    prepositions: dict
+    location_predicates: tuple
+    location_root: str
+    directions: frozenset
+    relation_verbs: dict
+    goal_verbs: dict
+    goal_object_action: str
+    capability_verbs: frozenset
+    request_modals: frozenset
+    speaker_request_modals: frozenset
+    speaker_request_verbs: dict
+    learning_verbs: frozenset
+    polite_words: frozenset
+    yes_words: frozenset
+    no_words: frozenset
+    social_types: tuple                     # sentence types of social turns (greeting, gratitude, ...)
+
+    def pronoun_class(self, word: Optional[str]) -> Optional[str]:
+        """``speaker``, ``robot``, ``anaphoric``, ``demonstrative``, ``substitute``... or None."""
+        w = (word or "").lower()
+        for cls, words in self.pronouns.items():
+            if w in words:
+                return cls
+        return None
+
+    def is_other(self, adjective: str) -> bool:
+        """"other", "another", "different": the group excludes what was just mentioned."""
+        return adjective.lower() in self.special_adjectives.get("other", ())
+
+    def preposition_predicate(self, prep: Optional[str]) -> Optional[str]:
+        """The spatial predicate of a preposition ("next to" → isNextTo), or None."""
+        return self.prepositions.get((prep or "").lower().strip())
+
+
+def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserFile) -> Vocabulary:
+    """The grounding stages' vocabulary from the validated data files."""
+    g = grounding
+    lower = lambda xs: frozenset(str(x).lower() for x in xs)  # noqa: E731
+    indefinite_dets = [d for d, q in words.determiner_quantifiers.items() if q == "some"]
+    pronouns = {
+        "speaker": lower(g.pronouns.speaker),
+        "robot": lower(g.pronouns.robot),
+        "anaphoric": lower(g.pronouns.anaphoric),
+        "demonstrative": lower(words.demonstratives),
+        "substitute": lower(words.substitutes),
+        "place": lower(g.pronouns.place),
+        "interrogative": lower(words.wh_words),
+        "indefinite": lower(list(words.indefinite_pronouns) + g.generic_nouns),
+    }
+    return Vocabulary(
+        pronouns=pronouns,
+        plural_pronouns=lower(g.plural_pronouns),
+        generic_excluded_classes=tuple(g.generic_excluded_classes),
+        generic_classes={k.lower(): v for k, v in g.generic_classes.items()},
+        generic_referent_cap=g.generic_referent_cap,
+        possessive_determiners={d: p.owner for d, p in words.possessive_determiners.items() if p.owner},
+        possessive_pronouns=dict(words.possessive_pronouns),
+        demonstrative_determiners=lower(words.demonstratives),
+        indefinite_determiners=lower(indefinite_dets),
+        articles=lower(words.articles),
+        wh_words=lower(words.wh_words),
+        relative_pronouns=lower(g.relative_pronouns),
+        focus_predicates=tuple(g.focus_predicates),
+        visible_patterns=tuple(g.visible_patterns),
+        hidden_patterns=tuple(g.hidden_patterns),
+        adjective_categories=dict(g.adjective_categories),
+        default_adjective_predicate=g.default_adjective_predicate,
+        adjective_statements={k.lower(): tuple(v.split(" ", 1)) for k, v in g.adjective_statements.items()},
+        feature_aims={k.lower(): v for k, v in g.feature_aims.items()},
+        special_adjectives={k: lower(v) for k, v in g.special_adjectives.items()},
+        prepositions={k.lower(): v for k, v in g.prepositions.items()},
+        location_predicates=tuple(g.location_predicates),
+        location_root=g.location_root,
+        directions=lower(g.directions),
+        relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
+        goal_verbs=dict(g.goal_verbs),
+        goal_object_action=g.goal_object_action,
+        capability_verbs=lower(g.capability_verbs),
+        request_modals=lower(g.request_modals),
+        speaker_request_modals=lower(g.speaker_request_modals),
+        speaker_request_verbs={k.lower(): v for k, v in g.speaker_request_verbs.items()},
+        learning_verbs=lower(g.learning_verbs),
+        polite_words=lower(words.polite_words),
+        yes_words=lower(parser.social["agreement"]),
+        no_words=lower(parser.social["disagreement"]),
+        social_types=tuple(parser.social),
+    )

@@ -13,7 +13,9 @@ Usage: ``python bench/dialogue.py [CORPUS_PATH...] [--repeat N]`` (default ``cor
 * Start-up: wall time from launching ``dialogs chat`` (piped stdin) to its
   first reply, i.e. imports, spaCy model, ontology and scene included.
 
-Goals (issue 5): p50 ≤ 15 ms, p95 ≤ 50 ms, start-up ≤ 3 s on the 2-core machines.
+* Turn latency over ``RemoteKB``: the same corpus against a ``dialogs-kb`` server on loopback.
+
+Goals: p50 ≤ 15 ms, p95 ≤ 50 ms, over RemoteKB p50 ≤ 25 ms, start-up ≤ 3 s on the 2-core machines.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-GOALS = {"p50": 15.0, "p95": 50.0, "startup": 3.0}
+GOALS = {"p50": 15.0, "p95": 50.0, "startup": 3.0, "remote_p50": 25.0}
 
 
 class Meter:
@@ -79,11 +81,11 @@ def instrument() -> None:
     dialogs.nlp._nlp = TimedLanguage(real_nlp)
     real_parse_many = dialogs.parser.parse_many
 
-    def timed_parse_many(texts):
+    def timed_parse_many(texts, *args, **kwargs):
         start = time.perf_counter()
         Meter.in_parser = True
         try:
-            return real_parse_many(texts)
+            return real_parse_many(texts, *args, **kwargs)
         finally:
             Meter.in_parser = False
             Meter.parser += time.perf_counter() - start
@@ -97,13 +99,17 @@ def percentile(values, q):
     return p(values, q)
 
 
-def play_corpus(paths, repeat: int):
+def play_corpus(paths, repeat: int, kb_address: str = "embedded"):
     """Play every case; return (turn latencies and CPU times in ms, seconds in spaCy, parser rules, KB,
-    total, cases, the five slowest turns)."""
+    total, cases, the five slowest turns). ``kb_address``: the embedded KB, or a KB-API server."""
     from dialogs.evaluation.corpus import find_corpus_files, load_suite
     from dialogs.evaluation.instrument import RecordingKB
-    from dialogs.scenario import apply_kb, new_kb, prepare
+    from dialogs.language import load_language
+    from dialogs.scenario import apply_kb, new_kb, prepare, reset_kb
     from dialogs.session import Session
+
+    language = load_language()
+    remote = None if kb_address == "embedded" else new_kb("commonsense", kb_address)
 
     suites = [load_suite(f) for f in find_corpus_files(paths)]
     latencies: list[float] = []
@@ -116,7 +122,11 @@ def play_corpus(paths, repeat: int):
         for suite in suites:
             for case in suite.cases:
                 n_cases += 1
-                kb = new_kb(suite.scenario.ontology)
+                if remote is None:
+                    kb = new_kb(suite.scenario.ontology)
+                else:
+                    kb = remote
+                    reset_kb(kb, suite.scenario.ontology, case.agents)
                 prepare(kb, [suite.scenario.kb, case.kb], suite.scenario.robot, case.agents)
                 proxy = RecordingKB(kb, record=False)
                 sessions = {}
@@ -125,7 +135,7 @@ def play_corpus(paths, repeat: int):
                         if action in turn.before:
                             apply_kb(kb, turn.before[action], suite.scenario.robot, case.agents, action)
                     if turn.speaker not in sessions:
-                        sessions[turn.speaker] = Session(proxy, turn.speaker, suite.scenario.robot)
+                        sessions[turn.speaker] = Session(proxy, turn.speaker, suite.scenario.robot, language=language)
                     session = sessions[turn.speaker]
                     proxy.reset_timing()
                     answers = [c.answer for c in turn.clarify]
@@ -139,11 +149,39 @@ def play_corpus(paths, repeat: int):
                     slowest.append((spent * 1000, f"{suite.name}/{case.id}: {turn.say[:50]!r}"))
                     total += spent
                     kb_seconds += proxy.seconds
-                kb.close()
+                if remote is None:
+                    kb.close()
+    if remote is not None:
+        remote.close()
     spacy = Meter.spacy - spacy0
     rules = (Meter.parser - parser0) - (Meter.spacy_in_parser - spacy_parser0)
     slowest.sort(reverse=True)
     return latencies, cpu, spacy, rules, kb_seconds, total, n_cases, slowest[:5]
+
+
+def remote_latency(paths) -> tuple[float, float, int]:
+    """Turn latency p50/p95 over ``RemoteKB``: a ``dialogs-kb`` server on a free loopback port."""
+    import socket
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    exe = Path(sys.executable).with_name("dialogs-kb")
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "kb_client.server"]
+    server = subprocess.Popen(cmd + ["--host", "127.0.0.1", "--port", str(port)], stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=1).close()
+                break
+            except OSError:
+                time.sleep(0.2)
+        latencies = play_corpus(paths, 1, f"127.0.0.1:{port}")[0]
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+    return percentile(latencies, 50), percentile(latencies, 95), len(latencies)
 
 
 def startup_seconds() -> float:
@@ -170,6 +208,7 @@ def main() -> int:
     parser.add_argument("paths", nargs="*", default=[str(ROOT / "corpus")])
     parser.add_argument("--repeat", type=int, default=1, help="play the corpus N times (default 1)")
     parser.add_argument("--no-startup", action="store_true", help="skip the start-up measurement")
+    parser.add_argument("--no-remote", action="store_true", help="skip the run over RemoteKB")
     args = parser.parse_args()
 
     start = time.perf_counter()
@@ -198,6 +237,10 @@ def main() -> int:
     print("slowest turns:")
     for ms, where in slowest:
         print(f"  {ms:6.1f} ms  {where}")
+    if not args.no_remote:
+        rp50, rp95, n = remote_latency(args.paths)
+        print(f"turn latency over RemoteKB (dialogs-kb on loopback, {n} turns): p50 {rp50:.1f} ms "
+              f"(goal ≤ {GOALS['remote_p50']:.0f}), p95 {rp95:.1f} ms")
     if not args.no_startup:
         s = startup_seconds()
         print(f"start-up to first reply (dialogs chat): {s:.2f} s (goal ≤ {GOALS['startup']:.0f} s)")

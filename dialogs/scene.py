@@ -29,15 +29,19 @@ class Scene:
     speaker: str                     # the scenario's default speaker
     shared: tuple[str, ...] = ()     # the scenario's ``all`` statements, for speakers it does not name
     scenario: Any = None             # the dialogs.scenario.Scenario it was built from
+    language: Any = None             # the dialogs.language.Language every session shares (loaded once)
     _models_lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def new_session(self, speaker: Optional[str] = None) -> Any:
         """A fresh Session for ``speaker`` (default: the scenario's speaker)."""
+        from dialogs.language import load_language
         from dialogs.session import Session
 
         speaker = speaker or self.speaker
         self.ensure_agent(speaker)
-        return Session(self.kb, speaker, self.robot)
+        if self.language is None:
+            self.language = load_language()
+        return Session(self.kb, speaker, self.robot, language=self.language)
 
     def ensure_agent(self, speaker: str) -> None:
         """Give a speaker the scenario does not name a model holding what everybody knows (``all``)."""
@@ -80,8 +84,8 @@ def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str =
 def warm_up() -> None:
     """Load the parser's spaCy model now, so the first turn is not several seconds slow."""
     try:
-        from dialogs.parser import parse
-        parse("Hello.")
+        from dialogs.nlp import load_nlp
+        load_nlp()("Hello.")
     except Exception:
         log.exception("parser warm-up failed (the first turn will tell more)")
 

@@ -37,12 +37,13 @@ class TurnResult:
     answer: Union[list, str, None]
     latency_ms: float
     failures: tuple[str, ...] = ()
+    kb_calls: int = 0           # KB requests the turn made (utterance and clarification answers)
 
     def to_json(self) -> dict[str, Any]:
         return {"speaker": self.speaker, "say": self.say, "reply": self.reply,
                 "clarifications": [{"question": q, "answer": a} for q, a in self.clarifications],
                 "added": list(self.added), "removed": list(self.removed),
-                "answer": self.answer, "latency_ms": round(self.latency_ms, 3)}
+                "answer": self.answer, "latency_ms": round(self.latency_ms, 3), "kb_calls": self.kb_calls}
 
 
 @dataclass(frozen=True)
@@ -107,7 +108,9 @@ class Player:
     """Plays one case: sessions per speaker over one KB, turn by turn."""
 
     def __init__(self, suite: Suite, case: Case, kb: Any, session_factory: Callable[..., Any]):
-        self.suite, self.case, self.kb = suite, case, kb
+        from dialogs.evaluation.instrument import RecordingKB
+        self.suite, self.case = suite, case
+        self.kb = RecordingKB(kb, record=False)      # counts the requests each turn makes
         self.robot = suite.scenario.robot
         self._new_session = session_factory
         self._sessions: dict[str, Any] = {}
@@ -134,6 +137,7 @@ class Player:
         asked: list[tuple[str, Optional[str]]] = []
         failures: list[str] = []
         elapsed = 0.0
+        calls = self.kb.count
 
         def say(text: str) -> Any:
             nonlocal elapsed
@@ -169,16 +173,16 @@ class Player:
                                 f"and replied {_quote(reply.text)}")
         if not failures:
             failures.extend(self.check(where, turn.expect, reply, list(added), list(removed)))
-        return self._result(turn, reply.text, reply.kind, asked, list(added), list(removed),
-                            getattr(reply, "answer", None), elapsed * 1000, failures)
+        return self._result(turn, reply.text, str(reply.kind), asked, list(added), list(removed),
+                            getattr(reply, "answer", None), elapsed * 1000, failures, self.kb.count - calls)
 
     def _result(self, turn: Turn, text: str, kind: str, asked: list, added: list, removed: list, answer: Any,
-                ms: float, failures: list[str]) -> TurnResult:
+                ms: float, failures: list[str], kb_calls: int = 0) -> TurnResult:
         """Freeze what a turn did into a TurnResult."""
         if isinstance(answer, (tuple, set, frozenset)):
             answer = sorted(map(str, answer))
         return TurnResult(turn.speaker, turn.say, text, kind, tuple(asked), tuple(added), tuple(removed),
-                          answer, ms, tuple(failures))
+                          answer, ms, tuple(failures), kb_calls)
 
     # ------------------------------------------------------------ expectations
     def check(self, where: str, expect: Expect, reply: Any, added: list[str], removed: list[str]) -> list[str]:
@@ -291,8 +295,12 @@ class Harness:
         self.kb_address = kb_address
         self._remote: Any = None
         if session_factory is None:
+            from dialogs.language import load_language
             from dialogs.session import Session
-            session_factory = Session
+            language = load_language()      # once for every case: sessions share it
+
+            def session_factory(kb: Any, speaker: str, robot: str) -> Any:
+                return Session(kb, speaker, robot, language=language)
         self._session_factory = session_factory
 
     def fresh_kb(self, suite: Suite, agents: tuple[str, ...] = ()) -> Any:

@@ -4,120 +4,165 @@
 table" → ``isOn``; "Toto is a robot" → ``rdf:type``; "bananas are fruits" →
 ``rdfs:subClassOf``; "there is a cup on the table" → a new cup; "I see the
 bottle" → ``sees``; negations retract. Facts go to the speaker's model, and to
-the robot's when consistent.
+the robot's when consistent; a fact the speaker's model refuses is refused.
 """
 
 from __future__ import annotations
 
-from dialogs.parser.model import Sentence, VerbalGroup
-from dialogs.interpretation.outcome import Outcome, failure
-from dialogs.interpretation.turn import Turn
+from dialogs import forms
+from dialogs.document import NoContent, Outcome, Refused, Speech, UnknownConcept, failed
+from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
+from dialogs.parser.model import VerbalGroup
+from dialogs.statements import Statement, new_id
 
 
-def interpret_information(sentence: Sentence, turn: Turn) -> Outcome:
-    """Turn a statement into facts and commit them."""
-    stmts: list[str] = []
+def interpret_information(r: Reading, i: Interpreter) -> Outcome:
+    """Turn a statement into facts (to commit) or retractions."""
+    stmts: list[Statement] = []
     negative = False
-    topic_class = None
-    topic_noun = None
-    for vg in sentence.verbs:
+    topic_class = topic_noun = None
+    for j, vg in enumerate(r.sentence.verbs):
         negative = negative or vg.negative
-        verb = (vg.verb or "").lower()
-        if verb == "be":
-            new, cls, noun = _copula(sentence, vg, turn)
-        elif verb in turn.vocab.relation_verbs:
-            new, cls, noun = _relation(sentence, vg, turn), None, None
+        key = f"verbs.{j}"
+        if is_copula(vg):
+            new = copula(r, i, vg, key)
+            if isinstance(new, tuple):
+                new, noun = new
+                topic_noun = topic_noun or noun
+        elif (vg.verb or "").lower() in i.vocab.relation_verbs:
+            new = relation(r, i, vg, key)
         else:
-            new, cls, noun = _event(sentence, vg, turn), None, None
+            new = event(r, i, vg, key)
+        if isinstance(new, Outcome):
+            return new                     # a group the facts need could not be grounded
         stmts += new
-        topic_class = topic_class or cls
-        topic_noun = topic_noun or noun
     if not stmts:
-        return failure("I understood the sentence, but I don't see what it tells me.")
-    stmts = [f"{c} rdf:type owl:Class" for c in dict.fromkeys(turn.new_classes)] + stmts
-    active = tuple(turn.mentions)
+        return failed(NoContent())
+    stmts = list(dict.fromkeys(i.created_classes(r) + stmts))
+    mentions = tuple(dict.fromkeys(tuple(r.unit.created) + r.mentions))
     if negative:
-        gone = turn.k.remove(stmts, models=turn.k.speaker_model) + turn.k.remove(stmts, models=[turn.k.robot])
-        text = "Alright, I won't believe that any more." if gone else "Alright, I didn't think so either."
-        return Outcome("ack", text, mentions=active, topic_class=topic_class, topic_noun=topic_noun, active=active)
-    ok, clash = turn.commit(stmts)
-    if not ok:
-        return failure(f"I can't accept that: {clash}.")
-    text = "Alright." if not clash else f"Alright, I'll remember that you think so, but {clash}."
-    return Outcome("ack", text, mentions=active, topic_class=topic_class, topic_noun=topic_noun, active=active)
+        models = [i.k.speaker, i.k.robot]
+        held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
+        return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
+                       mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
+    return commit_facts(i, stmts, mentions, topic_noun)
 
 
-def _copula(sentence: Sentence, vg: VerbalGroup, turn: Turn):
+def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_noun=None) -> Outcome:
+    """Facts for the speaker's model, and the robot's when consistent (a clash there is remarked upon)."""
+    clash = i.first_clash(stmts, [i.k.speaker])
+    if clash is not None:
+        return failed(Refused(clash))
+    remark = i.first_clash(stmts, [i.k.robot]) if i.k.robot != i.k.speaker else None
+    models = ((i.k.speaker, tuple(stmts)),) + (((i.k.robot, tuple(stmts)),) if i.k.robot != i.k.speaker else ())
+    return Outcome("ack", Speech("fact", clash=remark), safe_add=models, mentions=mentions,
+                   topic_noun=topic_noun, active=mentions)
+
+
+def _failure_among(r: Reading, keys) -> object:
+    """The first group the facts need that could not be grounded."""
+    for key in keys:
+        g = r.g(key)
+        if g is not None and not g.ok and not g.features:
+            return g.cause
+    return None
+
+
+def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
     """"X is Y": features, class membership, location; generic subjects give subclass axioms."""
-    out: list[str] = []
-    subjects = sentence.subject
-    if not subjects:
-        return out, None, None
-    first = subjects[0]
-    # "bananas are fruits", "a cat is an animal": a statement about the class itself
-    generic = turn.is_generic(first) or (
-        turn.is_indefinite(first) and first.noun and not vg.indirect and vg.direct_objects
-        and all(o.noun and turn.is_indefinite(o) for o in vg.direct_objects))
-    if generic:
-        vg = turn.nouns_for_class_adjectives(vg)     # "mugs are tableware": tableware is a class
-    if generic and any(o.noun for o in vg.direct_objects):
-        for g in subjects:
-            cls = turn.class_of_noun(g, create=True)
-            out += turn.attribute_facts(cls, vg, generic=True)
-        return out, None, None
-    if turn.is_indefinite(first) and first.noun and not any(o.noun for o in vg.direct_objects):
-        return _existential(sentence, vg, turn)
-    exclude = turn.predicates_in(vg)
-    for g in subjects:
-        ref = turn.resolve(g, exclude)
-        out += list(ref.facts)
-        for ident in ref.ids:
-            out += turn.attribute_facts(ident, vg, exclude)
-    return out, None, first.noun
-
-
-def _existential(sentence: Sentence, vg: VerbalGroup, turn: Turn):
-    """"There is a cup on the table" / "a cup is on the table": a new individual, unless it is already known."""
-    out: list[str] = []
-    for g in sentence.subject:
-        resolver = turn.resolver()
-        desc = resolver.describe(g, "?obj")
-        location = turn.attribute_facts("?obj", vg)
-        wanted = g.number if g.quantifier == "digit" and g.number else 1    # "there are two cups ..."
-        known = turn.k.find(desc.patterns + location, "?obj")
-        turn.mentions.extend(known[:wanted])
-        cls = desc.cls or turn.class_of_noun(g, create=turn.learn)
-        for _ in range(max(0, wanted - len(known))):
-            new = turn.k.new_id(cls)
-            out.append(f"{new} rdf:type {cls}")
-            out += [p.replace("?obj", new) for p in desc.patterns if "rdf:type" not in p]
-            out += [p.replace("?obj", new) for p in location]
-            turn.mentions.insert(0, new)
-    return out, None, sentence.subject[0].noun
-
-
-def _relation(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> list[str]:
-    """"I see the bottle", "Tom looks at the box": a relation between subject and object."""
-    pred = turn.vocab.relation_verbs[(vg.verb or "").lower()]
-    objects = list(vg.direct_objects) + [g for ic in vg.indirect for g in ic.groups]
+    sentence, vocab = r.sentence, i.vocab
+    if not sentence.subject:
+        return [], None
+    first = sentence.subject[0]
+    keys = [f"subject.{n}" for n in range(len(sentence.subject))]
+    object_keys = [f"{key}.direct_objects.{n}" for n in range(len(vg.direct_objects))]
+    place_keys = [f"{key}.indirect.{j}.groups.{n}" for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    classes = [r.g(k) for k in keys]
+    if forms.generic_copula(sentence, vg, vocab) and classes and all(g is not None and g.cls and not g.ids
+                                                                      for g in classes):
+        # "bananas are fruits", "a cat is an animal": statements about the class itself
+        bad = _class_failure(r, object_keys) or _failure_among(r, place_keys)
+        if bad:
+            return failed(bad)
+        out = []
+        for g in classes:
+            out += i.attribute_facts(r, g.cls, vg, key, generic=True)
+        return out, None
+    if forms.existential(sentence, vg, vocab):
+        return existential(r, i, vg, key)
+    bad = _failure_among(r, keys) or _class_failure(r, object_keys) or _failure_among(r, place_keys)
+    if bad:
+        return failed(bad)
     out = []
-    for s in sentence.subject:
-        sref = turn.resolve(s)
+    for k in keys:
+        g = r.g(k)
+        out += list(g.facts)
+        for ident in g.ids:
+            out += i.attribute_facts(r, ident, vg, key)
+    return out, first.noun
+
+
+def _class_failure(r: Reading, keys):
+    """An object noun that names no class ("the cup is a zorglub")."""
+    for key in keys:
+        g = r.g(key)
+        if g is not None and isinstance(g.cause, UnknownConcept):
+            return g.cause
+    return None
+
+
+def existential(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """"There is a cup on the table" / "a cup is on the table": a new individual, unless it is already known."""
+    out: list[Statement] = []
+    for n, group in enumerate(r.sentence.subject):
+        g = r.g(f"subject.{n}")
+        if g is None or g.description is None:
+            return failed(g.cause if g is not None and g.cause else NoContent())
+        desc = g.description
+        location = i.attribute_facts(r, desc.var, vg, key)
+        wanted = group.number if group.quantifier == "digit" and group.number else 1    # "there are two cups ..."
+        known = i.k.find(list(desc.patterns) + location, desc.var)
+        cls = desc.cls
+        if cls is None:
+            return failed(UnknownConcept(group.noun or "thing"))
+        for _ in range(max(0, wanted - len(known))):
+            new = new_id(cls)
+            out.append(Statement(new, "rdf:type", cls))
+            out += [p.bind(desc.var, new) for p in desc.patterns if p.p != "rdf:type"]
+            out += [p.bind(desc.var, new) for p in location]
+            r.unit.created.insert(0, new)           # "there is a cup on the table. give it to me"
+        r.unit.created[len(r.unit.created):] = [x for x in known[:wanted] if x not in r.unit.created]
+    return out, r.sentence.subject[0].noun
+
+
+def relation(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """"I see the bottle", "Tom looks at the box": a relation between subject and object."""
+    pred = i.vocab.relation_verbs[(vg.verb or "").lower()]
+    subjects = [r.g(f"subject.{n}") for n in range(len(r.sentence.subject))]
+    objects = [r.g(f"{key}.direct_objects.{n}") for n in range(len(vg.direct_objects))]
+    objects += [r.g(f"{key}.indirect.{j}.groups.{n}") for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    bad = next((g.cause for g in subjects + objects if g is not None and not g.ok), None)
+    if bad:
+        return failed(bad)
+    out = []
+    for s in subjects:
         for o in objects:
-            oref = turn.resolve(o)
-            out += list(oref.facts)
-            out += [f"{a} {pred} {b}" for a in sref.ids for b in oref.ids]
+            out += list(o.facts)
+            out += [Statement(a, pred, b) for a in s.ids for b in o.ids]
     return out
 
 
-def _event(sentence: Sentence, vg: VerbalGroup, turn: Turn) -> list[str]:
+def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
     """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
-    from dialogs.resolution.verbal import ground_action
-
     out = []
-    for s in sentence.subject or ():
-        performer = turn.resolve(s).id
-        action = ground_action(vg, performer, turn.resolver(), library=turn.library)
-        sit = turn.k.new_id(action.action.concept)
-        out += action.facts() + action.statements(sit)
+    for n, _ in enumerate(r.sentence.subject):
+        g = r.g(f"subject.{n}")
+        if g is None or not g.ok:
+            return failed(g.cause if g is not None else NoContent())
+        action = r.action(f"{key}.{n}")
+        if action is None:
+            continue
+        if action.cause is not None:
+            return failed(action.cause)
+        out += action.facts() + action.statements(new_id(action.concept))
     return out

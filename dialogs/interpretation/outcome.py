@@ -1,25 +1,149 @@
-"""What interpreting one sentence produced, before the session turns it into a Reply."""
+"""What every interpretation step shares: the unit's groundings, the KB (reads only), the language.
+
+``Reading`` is an interpretation's view of one sentence of the turn document
+(with a key prefix for the subordinates of "learn that ..."); ``Interpreter``
+bundles the gateway and the language data, and answers the few questions all
+kinds of sentence ask: the statements a copula's complements make, and why a
+statement would clash with a model (as data, for the verbaliser).
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Union
+from typing import Optional, Sequence
+
+from dialogs import forms
+from dialogs.document import Clash, Grounding, Unit, UnknownConcept
+from dialogs.gateway import Gateway
+from dialogs.language import Language
+from dialogs.parser.model import Sentence, VerbalGroup
+from dialogs.statements import Statement, literal
 
 
-@dataclass(frozen=True)
-class Outcome:
-    """The result of one sentence: what to say, its kind, the grounded answer, what it talked about."""
+@dataclass
+class Reading:
+    """One sentence of a unit and the prefix of its keys."""
 
-    kind: str                                   # ack | answer | failure | social
-    text: str
-    answer: Union[list, str, None] = None
-    mentions: tuple[str, ...] = ()              # ids spoken about, topic first (for anaphora)
-    topic_class: Optional[str] = None           # class of the topic ("the green one" → its noun)
-    topic_noun: Optional[str] = None
-    active: tuple[str, ...] = ()                # ids to mark as ActiveConcept
-    closing: bool = False                       # a farewell: the dialogue ends here
+    unit: Unit
+    sentence: Sentence
+    prefix: str = ""
+
+    def g(self, key: str) -> Optional[Grounding]:
+        """The grounding resolution kept for the group at ``prefix + key`` (None when it grounded none)."""
+        return self.unit.groundings.get(self.prefix + key)
+
+    def action(self, key: str):
+        return self.unit.actions.get(self.prefix + key)
+
+    def sub(self, prefix: str, sentence: Sentence) -> "Reading":
+        return Reading(self.unit, sentence, self.prefix + prefix)
+
+    @property
+    def mentions(self) -> tuple[str, ...]:
+        """Every id the unit's groundings denote, in reading order."""
+        return tuple(dict.fromkeys(i for g in self.unit.groundings.values() for i in g.ids))
 
 
-def failure(text: str) -> Outcome:
-    """An outcome saying the sentence could not be understood or grounded."""
-    return Outcome(kind="failure", text=text)
+class Interpreter:
+    """The KB (for reading) and the language, for interpreting one unit."""
+
+    def __init__(self, k: Gateway, language: Language):
+        self.k = k
+        self.language = language
+        self.vocab = language.vocab
+
+    # ------------------------------------------------------------ copula complements
+    def attribute_facts(self, r: Reading, subject: str, vg: VerbalGroup, key: str,
+                        generic: bool = False) -> list[Statement]:
+        """What "X is ..." says about X: features, classes, owner, identity, location (thesis 5.3.1)."""
+        out: list[Statement] = []
+        for i, obj in enumerate(vg.direct_objects):
+            noun = (obj.noun or "").lower()
+            if noun in self.vocab.possessive_pronouns:
+                owner = {"speaker": self.k.speaker, "robot": self.k.robot}.get(self.vocab.possessive_pronouns[noun])
+                if owner:
+                    out.append(Statement(subject, "belongsTo", owner))
+                continue
+            g = r.g(f"{key}.direct_objects.{i}")
+            if g is None:
+                continue
+            out += self.object_facts(subject, obj, g, generic)
+        for _, pred, g in self.places(r, vg, key):
+            if g.ok:
+                out.extend(g.facts)
+                out += [Statement(subject, pred, x) for x in g.ids]
+        return out
+
+    def places(self, r: Reading, vg: VerbalGroup, key: str):
+        """(preposition, location predicate, grounding) of each group of the verb's place complements."""
+        for j, ic in enumerate(vg.indirect):
+            pred = self.vocab.preposition_predicate(ic.prep)
+            if not pred:
+                continue
+            for n, _ in enumerate(ic.groups):
+                g = r.g(f"{key}.indirect.{j}.groups.{n}")
+                if g is not None:
+                    yield ic.prep, pred, g
+
+    def object_facts(self, subject: str, obj, g: Grounding, generic: bool) -> list[Statement]:
+        """The statements one direct object of a copula makes about the subject."""
+        if g.ids:
+            return [Statement(subject, "owl:sameAs", g.id)] if g.id != subject else []
+        if g.cls:
+            typed = Statement(subject, "rdfs:subClassOf" if generic else "rdf:type", g.cls)
+            return [typed] + ([] if generic else [Statement(subject, p, v) for p, v in g.features])
+        if g.features:
+            return [Statement(subject, p, v) for p, v in g.features]
+        if obj.noun and g.cause is not None and not isinstance(g.cause, UnknownConcept):
+            return [Statement(subject, "rdfs:label", literal(obj.noun))]    # "this is Toto": a name
+        return []
+
+    def created_classes(self, r: Reading) -> list[Statement]:
+        """Classes this sentence teaches ("cats are animals"), declared before they are used."""
+        return [Statement(g.cls, "rdf:type", "owl:Class") for g in r.unit.groundings.values()
+                if g.by == "new class" and g.cls]
+
+    # ------------------------------------------------------------ clashes
+    def clash(self, stmt: Statement, models: Sequence[str]) -> Clash:
+        """Why a statement cannot hold in a model: "the banana is already yellow", "a table can't be a fruit"."""
+        s, p, o = stmt
+        if p == "rdf:type":
+            for c in self.k.classes_of(s, direct=True, models=models) or self.k.classes_of(s, models=models):
+                if c != o and not self.k.check([Statement(s, "rdf:type", o)], models=models):
+                    return Clash(stmt, "type", c)
+            return Clash(stmt, "type")
+        current = [v for v in self.k.find([Statement(s, p, "?v")], "?v", models=models) if v != o]
+        if current:
+            return Clash(stmt, "already", current[0])
+        known = self.k.label(s) or self.k.classes_of(s, models=models)
+        return Clash(stmt, "known" if known else "plain")
+
+    def first_clash(self, stmts: Sequence[Statement], models: Sequence[str]) -> Optional[Clash]:
+        """The clash of the first statement that cannot hold in the model, or None when all can together."""
+        if self.k.check(list(stmts), models=models):
+            return None
+        bad = next((s for s in stmts if not self.k.check([s], models=models)), stmts[0])
+        return self.clash(bad, models)
+
+
+def copula_subjects(r: Reading, vocab) -> list[tuple[int, Grounding]]:
+    """The grounded subjects of a sentence, with their position."""
+    out = []
+    for i, _ in enumerate(r.sentence.subject):
+        g = r.g(f"subject.{i}")
+        if g is not None:
+            out.append((i, g))
+    return out
+
+
+def first_failure(r: Reading, keys: Sequence[str]):
+    """The cause of the first of these groups that could not be grounded, or None."""
+    for key in keys:
+        g = r.g(key)
+        if g is not None and g.cause is not None:
+            return g.cause
+    return None
+
+
+def is_copula(vg: VerbalGroup) -> bool:
+    return (vg.verb or "").lower() == forms.COPULA

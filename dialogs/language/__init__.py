@@ -61,6 +61,9 @@ class Phrases:
     list_cap: int
     empty_group: str
     empty_group_plain: str
+    truncated_input: str
+    answer_not_understood: str
+    internal_error: str
     social_replies: dict
     neutral_determiners: frozenset      # "this bowl" is repeated "the bowl"
 
@@ -108,7 +111,8 @@ def load_language(data_dir: Union[str, Path, None] = None,
                       plurals=dict(p.plurals), numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,
-                      social_replies=dict(p.social_replies), neutral_determiners=neutral)
+                      truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
+                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral)
     if not isinstance(actions, ActionLibrary):
         try:
             actions = load_actions(actions or DEFAULT_ACTIONS)

@@ -148,4 +148,7 @@ class PhrasesFile(_Strict):
     list_cap: int = Field(gt=0)
     empty_group: str
     empty_group_plain: str
+    truncated_input: str
+    answer_not_understood: str
+    internal_error: str
     social_replies: dict[SentenceType, str]

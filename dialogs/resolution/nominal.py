@@ -3,8 +3,10 @@
 A group becomes a description (partial statements about ``?obj``), which is
 looked up in the speaker's model. Several matches are narrowed down without
 asking (what the speaker sees, focuses on, just mentioned); what remains
-ambiguous raises :class:`Ambiguous`, which the session turns into a
-clarification question.
+ambiguous raises :class:`AmbiguousGroup`, and a group that cannot be grounded
+raises :class:`Ungrounded` with its cause. Both stay inside this package: the
+resolution stage turns them into data on the turn document. Nothing here
+writes anything, to the KB or to the dialogue context.
 """
 
 from __future__ import annotations
@@ -13,65 +15,29 @@ import logging
 from dataclasses import dataclass, field, replace
 from typing import Optional
 
+from dialogs.document import (Description, EmptyGroup, Grounding, NotFound, TooFew, TooVague, UnclearReference,
+                              UnknownConcept, UnknownName)
+from dialogs.gateway import Gateway
+from dialogs.language.vocabulary import Vocabulary
 from dialogs.parser.model import NominalGroup, Sentence
 from dialogs.resolution.context import RECENT_SENTENCES, DialogueContext
-from dialogs.resolution.knowledge import Knowledge, is_safe_term
-from dialogs.resolution.vocabulary import Vocabulary, vocabulary
+from dialogs.statements import Statement, camel_case, is_name, is_word_name, literal, new_id
 
 log = logging.getLogger(__name__)
 
-# ---------------------------------------------------------------- results and failures
-@dataclass(frozen=True)
-class Referent:
-    """A nominal group grounded in the KB: the ids it denotes and how it was understood."""
-
-    ids: tuple[str, ...]
-    group: NominalGroup
-    cls: Optional[str] = None
-    plural: bool = False
-    facts: tuple[str, ...] = ()     # statements describing newly created individuals ("learn that")
-
-    @property
-    def id(self) -> str:
-        """The (first) id of the referent."""
-        return self.ids[0]
+OBJ = "?obj"
+SMALL = 8            # candidates few enough to read what is known about each rather than to query the scene
 
 
-class ResolutionError(Exception):
-    """A group could not be grounded; the message is said to the speaker."""
+class Ungrounded(Exception):
+    """A group could not be grounded; ``cause`` says why (as data)."""
+
+    def __init__(self, cause):
+        self.cause = cause
+        super().__init__(repr(cause))
 
 
-class UnknownConcept(ResolutionError):
-    """The noun names no class the robot knows ("I don't know what a X is.")."""
-
-    def __init__(self, noun: str):
-        self.noun = noun
-        super().__init__(f"I don't know what {_indefinite(noun)} is.")
-
-
-class TooVague(ResolutionError):
-    """A generic group ("the things", "everything") matches too many things to list: ask for more."""
-
-    def __init__(self, group: NominalGroup, count: int):
-        from dialogs.verbalisation.phrases import number_word, plural
-        self.group, self.count = group, count
-        noun = (group.noun or "thing").lower()
-        noun = noun if noun.endswith("s") or noun.startswith(("some", "any", "every", "no")) else plural(noun)
-        noun = "things" if noun.startswith(("some", "any", "every", "no")) else noun
-        super().__init__(f"That makes {number_word(count)} {noun}, too many to go through. "
-                         "Which ones do you mean? Give me more information.")
-
-
-class EmptyGroup(ResolutionError):
-    """A group that constrains nothing ("give me the": a determiner alone): ask what the speaker means."""
-
-    def __init__(self, group: NominalGroup):
-        from dialogs.verbalisation.phrases import phrases
-        self.group = group
-        super().__init__(phrases()["empty_group_plain"])
-
-
-class Ambiguous(Exception):
+class AmbiguousGroup(Exception):
     """Several referents remain: a clarification question is needed."""
 
     def __init__(self, group: NominalGroup, candidates: list[str], cls: Optional[str], exclude: tuple[str, ...]):
@@ -85,11 +51,6 @@ def _constrains_nothing(group: NominalGroup) -> bool:
         not group.complements and not group.relatives and group.number is None and group.ordinal is None
 
 
-def _indefinite(noun: str) -> str:
-    """"a banana", "an apple"."""
-    return ("an " if noun[:1].lower() in "aeiou" else "a ") + noun
-
-
 @dataclass(frozen=True)
 class Choice:
     """What a clarification settled for a group: the remaining ids and the group as the answer completed it."""
@@ -98,122 +59,135 @@ class Choice:
     group: Optional[NominalGroup] = None
 
 
-# ---------------------------------------------------------------- descriptions
 @dataclass
-class Description:
-    """Partial statements about a variable (algorithm 5.2.2) and SPARQL filters."""
+class _Desc:
+    """A description under construction."""
 
     var: str
-    patterns: list[str] = field(default_factory=list)
+    patterns: list[Statement] = field(default_factory=list)
     constraints: list[str] = field(default_factory=list)
     cls: Optional[str] = None
     other: bool = False
     demonstrative: bool = False
     possessor: Optional[str] = None
-    features: list[str] = field(default_factory=list)    # the adjective patterns among ``patterns``
-    generic: bool = False                                 # "the things", "everything": individuals only
+    generic: bool = False
+
+    def frozen(self) -> Description:
+        return Description(self.var, tuple(self.patterns), tuple(self.constraints), self.cls, self.generic)
 
 
 class Resolver:
-    """Grounds nominal groups from the speaker's perspective."""
+    """Grounds nominal groups from the speaker's perspective (reads only)."""
 
-    def __init__(self, knowledge: Knowledge, context: DialogueContext, *,
+    def __init__(self, k: Gateway, context: DialogueContext, vocab: Vocabulary, *,
                  choices: Optional[dict] = None, exclude: tuple[str, ...] = (), learn: bool = False,
-                 vocab: Optional[Vocabulary] = None, current: Optional[list] = None):
-        self.k = knowledge
+                 current: Optional[list] = None):
+        self.k = k
         self.context = context
+        self.vocab = vocab
         self.current = current if current is not None else []   # ids resolved so far in this sentence
-        self.choices = choices if choices is not None else {}   # group -> ids chosen by clarification
+        self.choices = choices if choices is not None else {}   # group -> Choice settled by clarification
         self.exclude = exclude                                   # features the question asks about
         self.learn = learn
-        self.vocab = vocab or vocabulary()
-        self._adjective_cache: dict[str, tuple[str, str]] = {}
+        self.by: Optional[str] = None                            # how the last referent was chosen
+
+    def with_exclude(self, exclude: tuple[str, ...]) -> "Resolver":
+        """The same resolver, with features the discrimination may not use."""
+        return Resolver(self.k, self.context, self.vocab, choices=self.choices, exclude=tuple(exclude),
+                        learn=self.learn, current=self.current)
 
     # ---------------------------------------------------------- entry point
-    def resolve(self, group: NominalGroup, extra: tuple = ()) -> Referent:
-        """The referent(s) of a nominal group; raises ResolutionError or Ambiguous.
+    def ground(self, group: NominalGroup, extra: tuple = ()) -> Grounding:
+        """The referent(s) of a group; raises Ungrounded or AmbiguousGroup.
 
         ``extra``: patterns on ``?obj`` to try first (the context of the verb, "from the box")."""
-        ref = self._resolve(group, tuple(extra))
-        self.current.extend(i for i in ref.ids if i not in self.current)
-        if len(ref.ids) > 1:
-            self.context.last_plural = ref.ids
-        return ref
+        self.by = None
+        g = self._resolve(group, tuple(extra))
+        if self.by and not g.by:
+            g = replace(g, by=self.by)
+        self.current.extend(i for i in g.ids if i not in self.current)
+        return g
 
-    def _resolve(self, group: NominalGroup, extra: tuple = ()) -> Referent:
+    def _ref(self, group: NominalGroup, ids, cls=None, plural=False, facts=()) -> Grounding:
+        return Grounding(group=group, ids=tuple(ids), cls=cls, plural=plural, facts=tuple(facts))
+
+    def _resolve(self, group: NominalGroup, extra: tuple = ()) -> Grounding:
         """Resolution proper: choices, pronouns and names, then description and find."""
         if group in self.choices:
             choice = self.choices[group]
             if len(choice.ids) == 1 or group.quantifier == "all":
-                return Referent(ids=choice.ids, group=choice.group or group,
-                                cls=self._noun_class(group, required=False))
+                return Grounding(group=choice.group or group, ids=choice.ids, by="clarified",
+                                 cls=self._noun_class(group, required=False))
         if _constrains_nothing(group):
-            raise EmptyGroup(group)
+            raise Ungrounded(EmptyGroup())
         typed = self._typed_name(group)
         if len(typed) == 1:
-            return Referent(ids=(typed[0],), group=group, cls=self._class_of(typed[0]))
+            return self._ref(group, typed, self._class_of(typed[0]))
         if typed:
-            return self._select(group, Description("?obj"), typed)
+            return self._select(group, _Desc(OBJ), typed)
         direct = self._direct(group)
         if direct is not None:
             return direct
         named = self._instances_named_by_noun(group)
         if named:
-            return self._select(group, Description("?obj"), named)
-        desc = self.describe(group, "?obj")
+            return self._select(group, _Desc(OBJ), named)
+        desc = self._describe(group, OBJ)
         if self.learn and desc.cls is None and group.noun and not self.vocab.pronoun_class(group.noun):
             return self._create(group, desc)      # "learn that the zorglub ...": a new kind of thing
         candidates = self._find(desc)
         if extra and len(candidates) > 1:
-            located = self._find(Description(desc.var, desc.patterns + list(extra), list(desc.constraints)))
+            located = self._find(_Desc(desc.var, desc.patterns + list(extra), list(desc.constraints)))
             candidates = located or candidates
         if desc.demonstrative and not desc.cls:
             # "that thing": what the speaker focuses on
-            candidates = [c for c in self._focus(None) if c in candidates] or candidates
+            focus = [c for c in self._focus(None) if c in candidates]
+            if focus:
+                self.by = "pointed at"
+            candidates = focus or candidates
         if not candidates and not group.adjectives and not group.relatives and not group.complements:
             # "the table" where `table` is an individual the speaker's model does not type (table 6.3)
             candidates = self._restrict_to_choices(group, self._named(group.noun or ""))
         candidates = self._restrict_to_choices(group, candidates)
         if not candidates and desc.possessor:
             # open world: the speaker may own it without the robot knowing; drop the possessive
-            desc.patterns = [p for p in desc.patterns if "belongsTo" not in p]
+            desc.patterns = [p for p in desc.patterns if p.p != "belongsTo"]
             candidates = self._restrict_to_choices(group, self._find(desc))
         if desc.other:
             candidates = self._other(desc, candidates, group)
         if not candidates:
             if self.learn:
                 return self._create(group, desc)
-            raise ResolutionError(self._not_found(group, desc))
+            raise Ungrounded(self._not_found(group, desc))
         return self._select(group, desc, candidates)
 
     # ---------------------------------------------------------- pronouns and names
-    def _direct(self, group: NominalGroup) -> Optional[Referent]:
+    def _direct(self, group: NominalGroup) -> Optional[Grounding]:
         """Pronouns and proper nouns: grounded without a description query."""
         noun = (group.noun or "").strip()
         kind = self.vocab.pronoun_class(noun) if (group.pronoun or not group.proper) else None
         if kind == "speaker":
-            return Referent(ids=(self.k.speaker,), group=group)
+            return self._ref(group, (self.k.speaker,))
         if kind == "robot":
-            return Referent(ids=(self.k.robot,), group=group)
+            return self._ref(group, (self.k.robot,))
         if kind == "anaphoric":
             return self._anaphora(group)
         if kind == "demonstrative" and (group.pronoun or not group.adjectives):
             focus = self._focus(None)
             if len(focus) == 1:
-                return Referent(ids=(focus[0],), group=group, cls=self._class_of(focus[0]))
+                return replace(self._ref(group, focus, self._class_of(focus[0])), by="pointed at")
             if len(focus) > 1:
-                return self._select(group, Description("?obj", demonstrative=True), focus)
+                return self._select(group, _Desc(OBJ, demonstrative=True), focus)
             return self._anaphora(group)
         if group.proper and noun:
             named = self._named(noun)
             if len(named) == 1:
-                return Referent(ids=(named[0],), group=group, cls=self._class_of(named[0]))
+                return self._ref(group, named, self._class_of(named[0]))
             if len(named) > 1:
-                return self._select(group, Description("?obj"), named)
+                return self._select(group, _Desc(OBJ), named)
             if self.learn:
-                new = noun.replace(" ", "_") if is_safe_term(noun.replace(" ", "_")) else self.k.new_id("thing")
-                return Referent(ids=(new,), group=group, facts=(f'{new} rdfs:label "{_escape(noun)}"',))
-            raise ResolutionError(f"I don't know who or what {noun} is.")
+                new = noun.replace(" ", "_") if is_word_name(noun.replace(" ", "_")) else new_id("thing")
+                return self._ref(group, (new,), facts=(Statement(new, "rdfs:label", literal(noun)),))
+            raise Ungrounded(UnknownName(noun))
         return None
 
     def _typed_name(self, group: NominalGroup) -> list[str]:
@@ -232,31 +206,34 @@ class Resolver:
         return self._restrict_to_choices(group, self._named(noun))
 
     def _named(self, noun: str) -> list[str]:
-        """Individuals whose id or label is the proper noun (also with underscores)."""
+        """Individuals whose id or label is the name (also with underscores, hyphens, or run together)."""
         bare = noun.strip().rstrip(".!?,;")
         for text in dict.fromkeys([noun, bare, bare.replace(" ", "_"), bare.replace(" ", "-"), bare.replace(" ", "")]):
-            ids = self.k.find_instances_named(text)
+            ids = self.k.find_instances_named(text) if text else []
             if ids:
                 return ids
         return []
 
-    def _anaphora(self, group: NominalGroup) -> Referent:
+    def _anaphora(self, group: NominalGroup) -> Grounding:
         """"it", "them", "that": the last concept spoken about (not the speaker or the robot)."""
         agents = (self.k.speaker, self.k.robot)
         if (group.noun or "").lower() in self.vocab.plural_pronouns and self.context.last_plural:
             ids = self.context.last_plural
-            return Referent(ids=ids, group=group, cls=self._class_of(ids[0]), plural=True)
+            return Grounding(group=group, ids=ids, cls=self._class_of(ids[0]), plural=True, by="last mentioned")
         # "take the tape and throw it": the topic of this sentence first, then the dialogue history
         last = next((i for i in self.current if i not in agents), None) or \
             self.context.last_mentioned(exclude=agents)
         if last is None:
-            raise ResolutionError(f"I'm not sure what \"{group.noun or group.det}\" refers to.")
-        return Referent(ids=(last,), group=group, cls=self._class_of(last))
+            raise Ungrounded(UnclearReference(group.noun or group.det or "it"))
+        return Grounding(group=group, ids=(last,), cls=self._class_of(last), by="last mentioned")
 
     # ---------------------------------------------------------- description (algorithm 5.2.2)
     def describe(self, group: NominalGroup, var: str) -> Description:
-        """Partial statements describing what the group refers to."""
-        desc = Description(var)
+        """Partial statements describing what the group refers to (raises Ungrounded for an unknown noun)."""
+        return self._describe(group, var).frozen()
+
+    def _describe(self, group: NominalGroup, var: str) -> _Desc:
+        desc = _Desc(var)
         cls = self._noun_class(group, required=True)
         adjectives = list(group.adjectives)
         if group.noun and adjectives:
@@ -270,13 +247,13 @@ class Resolver:
                     break
         desc.cls = cls
         if cls:
-            desc.patterns.append(f"{var} rdf:type {cls}")
+            desc.patterns.append(Statement(var, "rdf:type", cls))
         det = (group.det or "").lower()
         owner = self.vocab.possessive_determiners.get(det)
         if owner:
             who = self._owner(owner)
             if who:
-                desc.patterns.append(f"{var} belongsTo {who}")
+                desc.patterns.append(Statement(var, "belongsTo", who))
                 desc.possessor = who
         desc.demonstrative = det in self.vocab.demonstrative_determiners
         for adj, _adverbs in adjectives:
@@ -286,17 +263,16 @@ class Resolver:
             if adj.lower() in self.vocab.special_adjectives.get("ordinal", ()):
                 continue
             pred, value = self.adjective(adj)
-            desc.patterns.append(f"{var} {pred} {value}")
-            desc.features.append(f"{var} {pred} {value}")
+            desc.patterns.append(Statement(var, pred, value))
         for cmplt in group.complements:
-            desc.patterns.append(f"{var} belongsTo {self._term(cmplt, desc)}")
+            desc.patterns.append(Statement(var, "belongsTo", self._term(cmplt)))
         for rel in group.relatives:
             self._relative(rel, var, desc)
         desc.generic = cls is None and self.is_generic(group)
         if desc.generic or not desc.patterns:
             # an individual of some class: never a class, a property or the ontology itself
             kind = f"?{var.lstrip('?')}_class"
-            desc.patterns += [f"{var} rdf:type {kind}", f"{kind} rdf:type owl:Class"]
+            desc.patterns += [Statement(var, "rdf:type", kind), Statement(kind, "rdf:type", "owl:Class")]
         return desc
 
     def is_generic(self, group: NominalGroup) -> bool:
@@ -307,14 +283,14 @@ class Resolver:
             return self.context.last_class is None
         return not noun or (kind == "indefinite" and noun not in self.vocab.generic_classes)
 
-    def keep_individuals(self, desc: Description, found: list) -> list:
+    def keep_individuals(self, desc, found: list) -> list:
         """A generic description's matches minus the ontology's values and the agents (colours are no things)."""
         if not desc.generic or not found:
             return list(found)
         excluded: set = set()
         for cls in self.vocab.generic_excluded_classes:
-            excluded.update(self.k.find([f"?x rdf:type {cls}"], "?x"))
-        return [f for f in found if f not in excluded and is_safe_term(str(f))]
+            excluded.update(self.k.find([Statement("?x", "rdf:type", cls)], "?x"))
+        return [f for f in found if f not in excluded and is_name(str(f))]
 
     def _noun_class(self, group: NominalGroup, required: bool) -> Optional[str]:
         """The class the head noun names; "one" stands for the noun of the group spoken about last."""
@@ -328,11 +304,11 @@ class Resolver:
             return self.context.last_class
         cls = self.k.find_class(noun)
         if cls is None and required:
-            if self.learn and is_safe_term(noun.replace(" ", "_")):
+            if self.learn and is_word_name(noun.replace(" ", "_")):
                 return None
             if self.k.find_instances_named(noun):
                 return None
-            raise UnknownConcept(noun)
+            raise Ungrounded(UnknownConcept(noun))
         return cls
 
     def adjective(self, adj: str) -> tuple[str, str]:
@@ -340,22 +316,20 @@ class Resolver:
         key = adj.lower()
         if key in self.vocab.adjective_statements:
             return self.vocab.adjective_statements[key]          # "visible" → isVisible true
-        if key not in self._adjective_cache:
-            pred, value = self.vocab.default_adjective_predicate, None
-            for ident, kind in self.k.lookup_any(key):
-                if kind != "instance":
-                    continue
-                classes = set(self.k.classes_of(ident)) | set(self.k.classes_of(ident, models=[self.k.robot]))
-                for category, predicate in self.vocab.adjective_categories.items():
-                    if category in classes:
-                        pred, value = predicate, ident
-                        break
-                if value:
+        pred, value = self.vocab.default_adjective_predicate, None
+        for ident, kind in self.k.lookup_any(key):
+            if kind != "instance":
+                continue
+            classes = set(self.k.classes_of(ident)) | set(self.k.classes_of(ident, models=[self.k.robot]))
+            for category, predicate in self.vocab.adjective_categories.items():
+                if category in classes:
+                    pred, value = predicate, ident
                     break
-            if value is None:
-                value = key if is_safe_term(key) else f'"{_escape(adj)}"'
-            self._adjective_cache[key] = (pred, value)
-        return self._adjective_cache[key]
+            if value:
+                break
+        if value is None:
+            value = key if is_name(key) else literal(adj)
+        return pred, value
 
     def _owner(self, who: str) -> Optional[str]:
         """Who a possessive determiner points to: the speaker, the robot or the last thing spoken about."""
@@ -365,11 +339,11 @@ class Resolver:
             return self.k.robot
         return self.context.last_mentioned(exclude=(self.k.speaker, self.k.robot))
 
-    def _term(self, group: NominalGroup, desc: Description) -> str:
+    def _term(self, group: NominalGroup) -> str:
         """A nested group as a term: its id, resolved recursively."""
-        return self.resolve(group).id
+        return self._resolve(group).id
 
-    def _relative(self, rel: Sentence, var: str, desc: Description) -> None:
+    def _relative(self, rel: Sentence, var: str, desc: _Desc) -> None:
         """Relative clauses: "the tape that is on the table", "the bottle I see", "the one on the left"."""
         for vg in rel.verbs:
             verb = (vg.verb or "").lower()
@@ -383,32 +357,32 @@ class Resolver:
                     for g in ic.groups:
                         if (g.noun or "").lower() in self.vocab.directions:
                             continue          # "the one on the left": no reference frame to ground it
-                        desc.patterns.append(f"{var} {pred} {self._term(g, desc)}")
+                        desc.patterns.append(Statement(var, pred, self._term(g)))
                 elif pred and verb in self.vocab.relation_verbs:
                     # "the bottle I look at"
                     rel_pred = self.vocab.relation_verbs[verb]
                     for s in rel.subject:
                         if not subject_is_antecedent:
-                            desc.patterns.append(f"{self._term(s, desc)} {rel_pred} {var}")
+                            desc.patterns.append(Statement(self._term(s), rel_pred, var))
             if verb == "be":
                 for obj in vg.direct_objects:
                     if obj.noun is None:
                         for adj, _ in obj.adjectives:
                             pred, value = self.adjective(adj)
-                            desc.patterns.append(f"{var} {pred} {value}")
+                            desc.patterns.append(Statement(var, pred, value))
                     elif self.k.find_class(obj.noun):
-                        desc.patterns.append(f"{var} rdf:type {self.k.find_class(obj.noun)}")
+                        desc.patterns.append(Statement(var, "rdf:type", self.k.find_class(obj.noun)))
             elif verb in self.vocab.relation_verbs:
                 pred = self.vocab.relation_verbs[verb]
                 if subject_is_antecedent:
                     for obj in vg.direct_objects:
-                        desc.patterns.append(f"{var} {pred} {self._term(obj, desc)}")
+                        desc.patterns.append(Statement(var, pred, self._term(obj)))
                 else:
                     for s in rel.subject:
-                        desc.patterns.append(f"{self._term(s, desc)} {pred} {var}")
+                        desc.patterns.append(Statement(self._term(s), pred, var))
 
     # ---------------------------------------------------------- finding and narrowing
-    def _find(self, desc: Description) -> list[str]:
+    def _find(self, desc: _Desc) -> list[str]:
         """Candidates of a description in the speaker's model, sorted (deterministic)."""
         found = self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None)
         return sorted(self.keep_individuals(desc, found), key=str)
@@ -420,132 +394,137 @@ class Resolver:
             return candidates
         return [c for c in candidates if c in chosen.ids]
 
-    def _other(self, desc: Description, candidates: list[str], group: NominalGroup) -> list[str]:
+    def _other(self, desc: _Desc, candidates: list[str], group: NominalGroup) -> list[str]:
         """Algorithm 5.2.3: "the other tape" is a tape different from the one just mentioned."""
         mentioned = self.context.last_mentioned(among=candidates)
         if mentioned is None:
             return candidates
-        desc.constraints.append(f"?obj != :{mentioned}" if is_safe_term(mentioned) else "")
-        desc.constraints = [c for c in desc.constraints if c]
-        others = [c for c in self._find(desc) if c in candidates] if desc.constraints else \
-            [c for c in candidates if c != mentioned]
+        others = [c for c in candidates if c != mentioned]
         if not others:
-            raise ResolutionError(f"I don't know any other {group.noun or 'one'}.")
+            raise Ungrounded(NotFound(group.noun or "one", other=True))
         return others
 
     def _focus(self, candidates: Optional[list[str]]) -> list[str]:
         """What the speaker focuses on / points at / looks at, among the candidates."""
         for pred in self.vocab.focus_predicates:
-            found = self.k.find([f"{self.k.speaker} {pred} ?x"], "?x")
+            found = self.k.values(self.k.speaker, pred)
             if candidates is not None:
                 found = [f for f in found if f in candidates]
             if found:
                 return sorted(found)
         return []
 
-    def _select(self, group: NominalGroup, desc: Description, candidates: list[str]) -> Referent:
+    def _select(self, group: NominalGroup, desc: _Desc, candidates: list[str]) -> Grounding:
         """Several matches: plural groups take them all; singular ones are narrowed down or asked about."""
         cls = desc.cls
         q = group.quantifier
         if desc.generic and len(candidates) > 1:
             candidates = self._generic_candidates(group, desc, candidates)
         if q == "all" or (q == "none" and len(candidates) > 1):
-            return Referent(ids=tuple(candidates), group=group, cls=cls, plural=True)
+            return self._ref(group, candidates, cls, plural=True)
         if q == "digit" and group.number and group.number > 1:
             narrowed = self._narrow(group, desc, candidates, keep=group.number)
             if len(narrowed) < group.number:
-                from dialogs.verbalisation.phrases import number_word, plural
-                n, noun = len(candidates), group.noun or "thing"   # "two" alone has no noun
-                raise ResolutionError(f"I only know {number_word(n)} {noun if n == 1 else plural(noun)}.")
-            return Referent(ids=tuple(narrowed[:group.number]), group=group, cls=cls, plural=True)
+                raise Ungrounded(TooFew(group.noun or "thing", len(candidates)))
+            return self._ref(group, narrowed[:group.number], cls, plural=True)
         if len(candidates) == 1:
-            return Referent(ids=(candidates[0],), group=group, cls=cls)
+            return self._ref(group, candidates, cls)
         if group.ordinal and group.ordinal <= len(candidates):
-            return Referent(ids=(candidates[group.ordinal - 1],), group=group, cls=cls)
+            return self._ref(group, (candidates[group.ordinal - 1],), cls)
         if desc.demonstrative:
             focus = self._focus(candidates)
             mentioned = self.context.last_mentioned(among=candidates, limit=RECENT_SENTENCES)
             if len(focus) == 1 or (not focus and mentioned):
-                return Referent(ids=(focus[0] if focus else mentioned,), group=group, cls=cls)
+                self.by = "pointed at" if focus else "last mentioned"
+                return self._ref(group, (focus[0] if focus else mentioned,), cls)
             candidates = focus or candidates
         narrowed = self._narrow(group, desc, candidates)
         if len(narrowed) == 1:
-            return Referent(ids=(narrowed[0],), group=group, cls=cls)
+            return self._ref(group, narrowed, cls)
         if q == "some" or (group.det or "").lower() in self.vocab.indefinite_determiners:
-            return Referent(ids=(narrowed[0],), group=group, cls=cls)
-        raise Ambiguous(group, narrowed, cls, self.exclude)
+            return self._ref(group, narrowed[:1], cls)
+        raise AmbiguousGroup(group, narrowed, cls, self.exclude)
 
-    def _generic_candidates(self, group: NominalGroup, desc: Description, candidates: list[str]) -> list[str]:
+    def _generic_candidates(self, group: NominalGroup, desc: _Desc, candidates: list[str]) -> list[str]:
         """A generic group keeps what the speaker can see; too many left and it asks for more (``TooVague``)."""
         cands = self._visible_among(candidates) or candidates
         indefinite = group.quantifier == "some" or (group.det or "").lower() in self.vocab.indefinite_determiners
         if len(cands) > self.vocab.generic_referent_cap:
             if not indefinite:
-                raise TooVague(group, len(cands))
+                raise Ungrounded(TooVague(group.noun or "thing", len(cands)))
             cands = cands[:self.vocab.generic_referent_cap]      # "something": any of them will do
         return cands
 
+    def _perceived(self, patterns: tuple, candidates: list[str]) -> set:
+        """The candidates one of the perception patterns holds for: from what is known about each of a few
+        candidates, else one query per pattern (large scenes)."""
+        if len(candidates) <= SMALL:
+            return {c for c in candidates if is_name(c) and any(
+                self.k.holds(Statement.parse(p.format(x=c, speaker=self.k.speaker)), about=c) for p in patterns)}
+        seen: set = set()
+        for p in patterns:
+            seen.update(self.k.find([Statement.parse(p.format(x="?x", speaker=self.k.speaker))], "?x"))
+        return seen & set(candidates)
+
     def _visible_among(self, candidates: list[str]) -> list[str]:
-        """The candidates the speaker can see, in one query per visibility pattern (fast on large scenes)."""
-        wanted, seen = set(candidates), set()
-        for p in self.vocab.visible_patterns:
-            seen.update(f for f in self.k.find([p.format(x="?x", speaker=self.k.speaker)], "?x") if f in wanted)
+        """The candidates the speaker can see (fast on large scenes)."""
+        seen = self._perceived(self.vocab.visible_patterns, candidates)
         return [c for c in candidates if c in seen]
 
-    def _narrow(self, group: NominalGroup, desc: Description, candidates: list[str], keep: int = 1) -> list[str]:
+    def _narrow(self, group: NominalGroup, desc: _Desc, candidates: list[str], keep: int = 1) -> list[str]:
         """Reduce ambiguity without asking: visible to the speaker, focused on, just mentioned (5.3.3)."""
         cands = list(candidates)
-        speaker = self.k.speaker
-        def holds(c, patterns):
-            """Does one of the patterns hold for this candidate in the speaker's model?"""
-            return any(self.k.exist([p.format(x=c, speaker=speaker)]) for p in patterns)
-        hidden = [c for c in cands if holds(c, self.vocab.hidden_patterns)]
-        if hidden and len(hidden) < len(cands):
+        hidden = self._perceived(self.vocab.hidden_patterns, cands)
+        if hidden and not set(cands) <= hidden:
             cands = [c for c in cands if c not in hidden]
         if len(cands) <= keep:
             return cands
-        visible = [c for c in cands if holds(c, self.vocab.visible_patterns)]
+        visible = self._perceived(self.vocab.visible_patterns, cands)
         if visible and len(visible) < len(cands) and len(visible) >= keep:
-            cands = visible
+            cands = [c for c in cands if c in visible]
+            self.by = "visible"
         if len(cands) <= keep:
             return cands
         focus = self._focus(cands)
         if focus and len(focus) >= keep:
             cands = focus
+            self.by = "pointed at"
         if len(cands) <= keep or desc.demonstrative and focus:
             return cands
         if keep == 1:
             mentioned = self.context.last_mentioned(among=cands, limit=RECENT_SENTENCES)
             if mentioned and not desc.other:
+                self.by = "last mentioned"
                 return [mentioned]
         return cands
 
     # ---------------------------------------------------------- failures and learning
-    def _not_found(self, group: NominalGroup, desc: Description) -> str:
-        """The reply when nothing matches ("I don't know any red bottle.")."""
+    def _not_found(self, group: NominalGroup, desc: _Desc) -> NotFound:
+        """Why nothing matches ("I don't know any red bottle.")."""
         noun = group.noun or "thing"
         if self.vocab.pronoun_class(noun) == "substitute":
             noun = self.context.last_noun or "one"
-        described = " ".join([a for a, _ in group.adjectives if not self.vocab.is_other(a)] + [noun])
-        return f"I don't know any {described}." if not desc.other else f"I don't know any other {noun}."
+        adjectives = tuple(a for a, _ in group.adjectives if not self.vocab.is_other(a))
+        return NotFound(noun, adjectives, other=desc.other)
 
-    def _create(self, group: NominalGroup, desc: Description) -> Referent:
+    def _create(self, group: NominalGroup, desc: _Desc) -> Grounding:
         """"Learn that ...": an unknown group becomes a new individual with its description."""
         noun = (group.noun or "thing").lower()
         cls = desc.cls
-        facts = []
-        if cls is None and noun and self.vocab.pronoun_class(noun) is None and is_safe_term(noun.replace(" ", "_")):
-            from dialogs.resolution.knowledge import camel_case
+        facts: list[Statement] = []
+        if cls is None and noun and self.vocab.pronoun_class(noun) is None and is_word_name(noun.replace(" ", "_")):
             cls = camel_case(noun)
-            facts.append(f"{cls} rdf:type owl:Class")
-        new = self.k.new_id(noun.replace(" ", "_"))
+            facts.append(Statement(cls, "rdf:type", "owl:Class"))
+        new = new_id(noun.replace(" ", "_"))
         for p in desc.patterns:
-            if p.endswith("rdf:type owl:Thing"):
+            if p.o == "owl:Thing" or p.variables[1:]:
                 continue
-            facts.append(p.replace(desc.var, new))
-        if cls and f"{new} rdf:type {cls}" not in facts:
-            facts.insert(0, f"{new} rdf:type {cls}")
-        return Referent(ids=(new,), group=group, cls=cls, facts=tuple(facts))
+            facts.append(p.bind(desc.var, new))
+        typed = Statement(new, "rdf:type", cls) if cls else None
+        if typed and typed not in facts:
+            facts.insert(0, typed)
+        facts = [f for f in facts if not f.variables]
+        return self._ref(group, (new,), cls, facts=facts)
 
     def _class_of(self, ident: str) -> Optional[str]:
         """The most specific class of an individual (for "one")."""
@@ -553,14 +532,8 @@ class Resolver:
         return sorted(classes)[0] if classes else None
 
 
-def _escape(text: str) -> str:
-    """Escape a string for a KB literal."""
-    return text.replace("\\", "\\\\").replace('"', '\\"')
-
-
-def merge_answer(original: NominalGroup, answer: NominalGroup, vocab: Optional[Vocabulary] = None) -> NominalGroup:
+def merge_answer(original: NominalGroup, answer: NominalGroup, vocab: Vocabulary) -> NominalGroup:
     """Merge a clarification answer into the group it clarifies ("the banana" + "the green one")."""
-    vocab = vocab or vocabulary()
     noun = original.noun
     kind = vocab.pronoun_class(answer.noun)
     proper = original.proper

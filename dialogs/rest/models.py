@@ -10,6 +10,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 
+from dialogs.dialogue.reply import ReplyKind
 from dialogs.scene import ID_PATTERN
 
 MAX_STATEMENTS = 1000        # per request
@@ -65,7 +66,7 @@ class ReplyOut(BaseModel):
     """The robot's reply to one message, with what the turn changed in the KB (model → statements)."""
 
     text: str
-    kind: Literal["ack", "answer", "clarification", "failure", "social"]
+    kind: ReplyKind
     added: dict[str, list[str]]
     removed: dict[str, list[str]]
     answer: Union[list[str], str, None] = Field(

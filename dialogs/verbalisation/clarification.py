@@ -9,55 +9,32 @@ discriminant, an open question: "Which bottle? Give me more information."
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Optional, Sequence
 
-from dialogs.verbalisation.phrases import Describer, capitalise, join, location_phrase
-
-from dialogs.verbalisation.phrases import phrases
-
-FEATURE_PREDICATES = tuple(phrases()["features"])          # hasColor, hasSize, hasShape, hasFeature
-UNSPEAKABLE_TYPES = tuple(phrases()["unspeakable_classes"])
+from dialogs.document import Ambiguity, Option, Question
+from dialogs.verbalisation.describer import Describer
+from dialogs.verbalisation.english import capitalise, join
 
 
-@dataclass(frozen=True)
-class Option:
-    """One answer to a closed question and the candidates it selects."""
-
-    text: str
-    ids: tuple[str, ...]
-
-
-@dataclass(frozen=True)
-class Question:
-    """A clarification question: its text, the options (empty for an open question)."""
-
-    text: str
-    options: tuple[Option, ...]
-    candidates: tuple[str, ...]
-    property: Optional[str] = None
-
-
-def ask(describer: Describer, noun: str, candidates: Sequence[str], discriminants: Sequence[dict],
-        exclude: Sequence[str] = (), cls: Optional[str] = None) -> Question:
+def ask(w: Describer, noun: str, amb: Ambiguity, location_predicates: Sequence[str]) -> Question:
     """Choose the first discriminant that can be said, and phrase the question.
 
     The KB's ranked discriminants come first; then the candidates' names and locations, which the KB
     ranks as partial discriminants only (each candidate may have its own location predicate).
     """
-    synthetic = [{"property": "rdfs:label", "values": _labels(describer, candidates)},
-                 {"property": "location", "values": _locations(describer, candidates)}]
-    synthetic += [{"property": p, "values": _values(describer, p, candidates)}
-                  for p in FEATURE_PREDICATES if p not in exclude]
+    candidates, exclude, cls = list(amb.candidates), amb.exclude, amb.cls
+    synthetic = [{"property": "rdfs:label", "values": _labels(w, candidates)},
+                 {"property": "location", "values": _locations(w, candidates, location_predicates)}]
+    synthetic += [{"property": p, "values": _values(w, p, candidates)} for p in w.en.features if p not in exclude]
     single = None
-    for d in list(discriminants) + synthetic:
-        prop = d.get("property")
+    for disc in list(amb.discriminants) + synthetic:
+        prop = disc.get("property")
         if not prop or prop in exclude:
             continue
-        values = d.get("values") or {}
+        values = disc.get("values") or {}
         if prop == "rdf:type" and cls and any(cls in (values.get(c) or []) for c in candidates):
             continue          # "the cup" does not tell one cup from another
-        options = _options(describer, prop, candidates, values)
+        options = _options(w, prop, candidates, values)
         if options and len(options) > 1:
             texts = [o.text for o in options]
             if prop in ("rdf:type", "rdfs:label"):
@@ -76,67 +53,74 @@ def ask(describer: Describer, noun: str, candidates: Sequence[str], discriminant
     return Question(f"Which {noun}? Give me more information.", (), tuple(candidates), None)
 
 
-def _values(describer: Describer, prop: str, candidates: Sequence[str]) -> dict:
+def _values(w: Describer, prop: str, candidates: Sequence[str]) -> dict:
     """The candidates' values for one feature predicate (for partial discriminants)."""
     out = {}
     for c in candidates:
-        vals = describer.k.find([f"{c} {prop} ?v"], "?v")
+        vals = w.k.values(c, prop)
         if vals:
             out[c] = sorted(vals, key=str)
     return out
 
 
-def _labels(describer: Describer, candidates: Sequence[str]) -> dict:
+def _labels(w: Describer, candidates: Sequence[str]) -> dict:
     """Each candidate's label, when every candidate has its own."""
     out = {}
     for c in candidates:
-        lab = describer.k.label(c)
+        lab = w.k.label(c)
         if lab:
             out[c] = [lab]
     return out if len(set(v[0] for v in out.values())) == len(candidates) else {}
 
 
-def _locations(describer: Describer, candidates: Sequence[str]) -> dict:
+def _locations(w: Describer, candidates: Sequence[str], predicates: Sequence[str]) -> dict:
     """Each candidate's location as (predicate, place), most specific predicate first."""
-    from dialogs.resolution.vocabulary import vocabulary
-    preds = vocabulary().location_predicates
     out = {}
     for c in candidates:
-        for p in preds:
-            places = describer.k.find([f"{c} {p} ?o"], "?o")
+        for p in predicates:
+            places = w.k.values(c, p)
             if places:
                 out[c] = [(p, sorted(places)[0])]
                 break
     return out
 
 
-def _options(describer: Describer, prop: str, candidates: Sequence[str], values: dict) -> list[Option]:
+def _options(w: Describer, prop: str, candidates: Sequence[str], values: dict) -> list[Option]:
     """Group the candidates by how the value of ``prop`` lets the speaker name them."""
+    hidden = w.en.phrases.unspeakable_classes
     by_text: dict[str, list[str]] = {}
     for c in candidates:
-        vals = [v for v in values.get(c, []) if not (prop == "rdf:type" and v in UNSPEAKABLE_TYPES)]
+        vals = [v for v in values.get(c, []) if not (prop == "rdf:type" and v in hidden)]
         if not vals:
             continue
         others = [v for o in candidates if o != c for v in values.get(o, [])]
         vals = sorted(vals, key=lambda v: (v in others, str(v)))    # a value of its own first
-        phrase = _phrase(describer, prop, vals[0])
+        phrase = _phrase(w, prop, vals[0])
         if phrase is None:
             return []
         by_text.setdefault(phrase, []).append(c)
     return [Option(t, tuple(ids)) for t, ids in by_text.items()]
 
 
-def _phrase(describer: Describer, prop: str, value) -> Optional[str]:
+def _phrase(w: Describer, prop: str, value) -> Optional[str]:
     """How to name a candidate by one value: "the toolbox", "the yellow one", "the one on the table"."""
     if prop == "rdf:type":
-        return f"the {describer.class_name(value)}"
+        return f"the {w.class_name(value)}"
     if prop == "rdfs:label":
         return str(value)
-    if prop in FEATURE_PREDICATES:
-        return f"the {describer.value(value)} one"
+    if prop in w.en.features:
+        return f"the {w.value(value)} one"
     if prop == "location":
         prop, value = value
-    where = location_phrase(prop)
+    where = w.en.location(prop)
     if where:
-        return f"the one {where} {describer.name(value)}"
+        return f"the one {where} {w.name(value)}"
     return None
+
+
+def question_noun(amb: Ambiguity, w: Describer, is_pronoun) -> str:
+    """The noun to ask about ("Which box, ...?"): the group's own, else its class, else "one"."""
+    noun = amb.group.noun
+    if not noun or is_pronoun(noun):
+        return w.class_name(amb.cls) if amb.cls else "one"
+    return noun

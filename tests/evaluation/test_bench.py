@@ -26,3 +26,4 @@ def test_dialogue_bench_prints_latency_and_shares(tmp_path):
     assert "turn latency: p50 " in out and "p95 " in out
     for share in ("spaCy", "parser rules", "KB calls", "rest"):
         assert share in out
+    assert "turn latency over RemoteKB (dialogs-kb on loopback, 2 turns): p50 " in out

@@ -271,7 +271,9 @@ def test_report_shape(run):
     for c in suite["cases"]:
         assert set(c) == {"id", "passed", "failures", "turns"}
         for t in c["turns"]:
-            assert set(t) == {"speaker", "say", "reply", "clarifications", "added", "removed", "answer", "latency_ms"}
+            assert set(t) == {"speaker", "say", "reply", "clarifications", "added", "removed", "answer", "latency_ms",
+                              "kb_calls"}
+            assert isinstance(t["kb_calls"], int) and t["kb_calls"] >= 0
             assert t["speaker"] == "human" and isinstance(t["added"], list) and t["latency_ms"] >= 0
     clarified = case(run, "pass-clarify")["turns"][0]
     assert clarified["clarifications"][0]["answer"] == "The green one."

@@ -18,11 +18,19 @@ def kb(module_kb):
     return module_kb
 
 
+@pytest.fixture(scope="session")
+def language():
+    """The shipped language data, loaded once for the test session."""
+    from dialogs.language import load_language
+
+    return load_language()
+
+
 @pytest.fixture
-def session_for(kb):
+def session_for(kb, language):
     """``session_for("human")`` → a Session on the fresh KB."""
     from dialogs.session import Session
 
     def make(speaker="human", robot="myself"):
-        return Session(kb, speaker, robot=robot)
+        return Session(kb, speaker, robot=robot, language=language)
     return make

@@ -9,12 +9,20 @@ more information instead of a list.
 
 import pytest
 
-from dialogs.interpretation.pipeline import MAX_ACTIVE, Pipeline
-from dialogs.interpretation.questions import interpret_polar, interpret_question
-from dialogs.interpretation.turn import Turn
+from dialogs import forms
+from dialogs.dialogue.commit import MAX_ACTIVE
+from dialogs.document import TooVague, Unit
+from dialogs.gateway import Gateway
+from dialogs.interpretation import Interpreter, interpret
+from dialogs.language import load_language
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
-from dialogs.resolution.nominal import ResolutionError, Resolver, TooVague
-from dialogs.resolution.vocabulary import vocabulary
+from dialogs.resolution import resolve
+from dialogs.resolution.context import DialogueContext
+from dialogs.resolution.nominal import Resolver, Ungrounded
+from dialogs.statements import Statement as S
+from dialogs.verbalisation import Describer, English, verbalise
+
+LANGUAGE = load_language()
 
 SCENE = ["table_1 rdf:type Table", "toolbox_1 rdf:type Toolbox", "toolbox_1 isOn table_1",
          "tape_1 rdf:type VideoTape", 'tape_1 rdfs:label "Jido-E"', "tape_1 isNextTo toolbox_1",
@@ -29,12 +37,22 @@ def scene(kb):
     return kb
 
 
-def _pipeline(kb, speaker="human"):
-    return Pipeline(kb, speaker=speaker)
+def _resolver(kb, speaker="human"):
+    return Resolver(Gateway(kb, speaker), DialogueContext(), LANGUAGE.vocab)
 
 
-def _turn(p: Pipeline) -> Turn:
-    return Turn(p.k, p.context, p.describer, p.vocab, p.library)
+def _describer(k):
+    return Describer(k, English(LANGUAGE.phrases), substitutes=LANGUAGE.vocab.pronouns["substitute"],
+                     demonstratives=LANGUAGE.vocab.demonstrative_determiners)
+
+
+def _run(kb, sentence, speaker="human"):
+    """The stages resolve ▸ interpret ▸ verbalise on one hand-made sentence: (outcome, text)."""
+    k = Gateway(kb, speaker)
+    unit = resolve(Unit(sentence), k, DialogueContext(), LANGUAGE)
+    unit.outcome = interpret(unit, Interpreter(k, LANGUAGE))
+    verbalise(unit, _describer(k), LANGUAGE.vocab.location_predicates, LANGUAGE.vocab.pronoun_class)
+    return unit.outcome, unit.text
 
 
 def _group(noun, det="the", quantifier="one", **kw):
@@ -52,37 +70,32 @@ def _active(reply) -> list[str]:
 
 
 def test_verb_attached_place_goes_into_the_subject_description(scene):
-    p = _pipeline(scene)
-    turn = _turn(p)
-    things = turn.located(_group("thing", quantifier="all"), _be(("next to", "toolbox")))
-    desc = turn.resolver().describe(things, "?x")
-    assert "?x isNextTo toolbox_1" in desc.patterns
+    things = forms.located(_group("thing", quantifier="all"), _be(("next to", "toolbox")), LANGUAGE.vocab)
+    desc = _resolver(scene).describe(things, "?x")
+    assert S("?x", "isNextTo", "toolbox_1") in desc.patterns
 
 
 def test_feature_question_with_verb_attached_place(scene):
-    p = _pipeline(scene)
     sentence = Sentence(text="what colour are the things next to the toolbox?", type="w_question", aim="color",
                         subject=(_group("thing", quantifier="all"),), verbs=(_be(("next to", "toolbox")),))
-    out = interpret_question(sentence, _turn(p))
+    out, _ = _run(scene, sentence)
     assert out.kind == "answer" and out.answer == ["black"]
     assert set(out.active) == {"tape_1"}
 
 
 def test_identity_question_with_verb_attached_place(scene):
-    p = _pipeline(scene)
     sentence = Sentence(text="what is the thing next to the toolbox?", type="w_question", aim="thing",
                         subject=(_group("thing"),), verbs=(_be(("next to", "toolbox")),))
-    out = interpret_question(sentence, _turn(p))
-    assert out.answer == ["VideoTape"] and "Jido-E" in out.text
+    out, text = _run(scene, sentence)
+    assert out.answer == ["VideoTape"] and "Jido-E" in text
 
 
 def test_polar_question_with_verb_attached_place_describes_the_subject(scene):
     """"are the cups on the table red?": the place says which cups (cup_2 is blue but not on the table)."""
-    p = _pipeline(scene)
     red = NominalGroup(adjectives=(("red", ()),))
     sentence = Sentence(text="are the cups on the table red?", type="yes_no_question",
                         subject=(_group("cup", quantifier="all"),), verbs=(_be(("on", "table"), objects=(red,)),))
-    assert interpret_polar(sentence, _turn(p)).answer == "yes"
+    assert _run(scene, sentence)[0].answer == "yes"
 
 
 @pytest.mark.parametrize("text,answer", [
@@ -96,28 +109,24 @@ def test_located_subject_questions_end_to_end(session_for, scene, text, answer):
 
 
 def test_generic_noun_stands_for_individuals_only(scene):
-    p = _pipeline(scene)
-    ref = Resolver(p.k, p.context).resolve(_group("thing", quantifier="all"))
+    ref = _resolver(scene).ground(_group("thing", quantifier="all"))
     assert set(ref.ids) == {"table_1", "toolbox_1", "tape_1", "cup_1", "cup_2"}   # no class, colour, agent
 
 
 def test_generic_noun_prefers_what_the_speaker_sees(scene):
     scene.add(["cup_1 isVisible true", "tape_1 isVisible true", "cup_2 isVisible false"], models=["human"])
-    p = _pipeline(scene)
-    ref = Resolver(p.k, p.context).resolve(_group("object", quantifier="all"))
+    ref = _resolver(scene).ground(_group("object", quantifier="all"))
     assert set(ref.ids) == {"cup_1", "tape_1"}
 
 
 def test_someone_stands_for_agents(scene):
-    p = _pipeline(scene)
-    ref = Resolver(p.k, p.context).resolve(NominalGroup(noun="someone", pronoun=True, quantifier="some"))
+    ref = _resolver(scene).ground(NominalGroup(noun="someone", pronoun=True, quantifier="some"))
     assert ref.ids == ("human",)
 
 
 def test_it_without_antecedent_is_not_everything(scene):
-    p = _pipeline(scene)
-    with pytest.raises(ResolutionError):
-        Resolver(p.k, p.context).resolve(NominalGroup(noun="it", pronoun=True))
+    with pytest.raises(Ungrounded):
+        _resolver(scene).ground(NominalGroup(noun="it", pronoun=True))
 
 
 def _crowd(kb, n):
@@ -129,11 +138,10 @@ def _crowd(kb, n):
 
 
 def test_too_many_generic_referents_ask_for_more(scene):
-    _crowd(scene, vocabulary().generic_referent_cap + 5)
-    p = _pipeline(scene)
-    with pytest.raises(TooVague) as err:
-        Resolver(p.k, p.context).resolve(_group("thing", quantifier="all"))
-    assert err.value.count > vocabulary().generic_referent_cap
+    _crowd(scene, LANGUAGE.vocab.generic_referent_cap + 5)
+    with pytest.raises(Ungrounded) as err:
+        _resolver(scene).ground(_group("thing", quantifier="all"))
+    assert isinstance(err.value.cause, TooVague) and err.value.cause.count > LANGUAGE.vocab.generic_referent_cap
 
 
 def test_too_many_things_reply_counts_and_marks_nothing(session_for, scene):
@@ -178,10 +186,10 @@ def test_how_many_things_counts_individuals_only(session_for, scene):
 
 
 def test_long_lists_are_counted_not_listed(scene):
-    from dialogs.verbalisation.phrases import phrases
     _crowd(scene, 20)
-    p = _pipeline(scene)
+    describer = _describer(Gateway(scene, "human"))
     ids = [f"ball_{i}" for i in range(20)]
-    said = p.describer.names(ids)
+    said = describer.names(ids)
     assert said.startswith("20 things, among them") and said.count("ball") <= 3
-    assert p.describer.names(ids[:phrases()["list_cap"]]).count("ball") == phrases()["list_cap"]
+    cap = LANGUAGE.phrases.list_cap
+    assert describer.names(ids[:cap]).count("ball") == cap

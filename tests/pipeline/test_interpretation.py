@@ -2,7 +2,7 @@
 
 import pytest
 
-from dialogs.interpretation.analysis import analyse
+from dialogs.forms import intent
 from dialogs.parser import parse
 
 CASES = [
@@ -25,11 +25,11 @@ CASES = [
 
 
 @pytest.mark.parametrize("text,kind", CASES)
-def test_content_analysis(text, kind):
-    assert analyse(parse(text).sentences[0]) == kind
+def test_content_analysis(text, kind, language):
+    assert intent(parse(text, language.lexicon).sentences[0], language.vocab) == kind
 
 
 @pytest.mark.parametrize("text,kind", [("Can I have the wine?", "desire"), ("thanks jido", "social"),
                                        ("jido can you give me the video tape", "desire")])
-def test_sloppy_content_analysis(text, kind):
-    assert analyse(parse(text).sentences[0]) == kind
+def test_sloppy_content_analysis(text, kind, language):
+    assert intent(parse(text, language.lexicon).sentences[0], language.vocab) == kind

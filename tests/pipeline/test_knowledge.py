@@ -1,17 +1,18 @@
-"""The pipeline's KB view: speaker-model queries, class lookup by label/plural/compound, recorded writes."""
+"""The pipeline's KB gateway: speaker-model queries, class lookup by label/plural/compound, counted requests."""
 
-from dialogs.resolution.knowledge import Knowledge
+from dialogs.gateway import Gateway
+from dialogs.statements import Statement as S
 
 
 def test_queries_default_to_the_speakers_model(kb):
     kb.add(["cup_1 rdf:type Cup"], models=["tom"])
-    k = Knowledge(kb, "tom")
-    assert k.find(["?x rdf:type Cup"], "?x") == ["cup_1"]
-    assert k.find(["?x rdf:type Cup"], "?x", models=[k.robot]) == []
+    k = Gateway(kb, "tom")
+    assert k.find([S("?x", "rdf:type", "Cup")], "?x") == ["cup_1"]
+    assert k.find([S("?x", "rdf:type", "Cup")], "?x", models=[k.robot]) == []
 
 
 def test_find_class_by_label_plural_and_compound(kb):
-    k = Knowledge(kb, "human")
+    k = Gateway(kb, "human")
     assert k.find_class("video tapes") == "VideoTape"
     assert k.find_class("Boxes") == "Box"
     assert k.find_class("cardboard box") == "CardBoardBox"
@@ -20,25 +21,36 @@ def test_find_class_by_label_plural_and_compound(kb):
 
 def test_class_used_only_in_axioms_is_found_by_id(kb):
     kb.add(["Teacup rdfs:subClassOf Tableware"], models=["human"])
-    assert Knowledge(kb, "human").find_class("teacups") == "Teacup"
+    assert Gateway(kb, "human").find_class("teacups") == "Teacup"
 
 
-def test_writes_are_recorded_per_model(kb):
-    k = Knowledge(kb, "human")
-    k.add(["cup_1 rdf:type Cup"], models=["human", "myself"])
-    assert k.safe_add(["cup_1 hasColor red"], models=["human"]) == []
-    rejected = k.safe_add(["cup_1 hasColor blue"], models=["human"])
+def test_writes_and_the_turn_memory(kb):
+    k = Gateway(kb, "human")
+    cup = S("cup_1", "rdf:type", "Cup")
+    assert not k.exist([cup])
+    k.add([cup], models=["human", "myself"])
+    assert k.exist([cup]), "a write forgets what the turn read"
+    assert k.safe_add([S("cup_1", "hasColor", "red")], models=["human"]) == []
+    rejected = k.safe_add([S("cup_1", "hasColor", "blue")], models=["human"])
     assert rejected and rejected[0][0] == "cup_1 hasColor blue"
-    assert k.remove(["cup_1 hasColor red", "cup_1 hasColor green"], models=["human"]) == ["cup_1 hasColor red"]
-    added, removed = k.drain()
-    assert added == {"human": ["cup_1 rdf:type Cup", "cup_1 hasColor red"], "myself": ["cup_1 rdf:type Cup"]}
-    assert removed == {"human": ["cup_1 hasColor red"]}
-    assert k.drain() == ({}, {})
+    red, green = S("cup_1", "hasColor", "red"), S("cup_1", "hasColor", "green")
+    assert k.remove([red, green], models=["human"]) == [red]
+
+
+def test_requests_are_counted_and_repeated_reads_cost_nothing(kb):
+    kb.add(["t1 rdf:type Table"], models=["human"])
+    k = Gateway(kb, "human")
+    k.find_class("table")
+    before = k.calls
+    assert k.find_class("table") == "Table" and k.calls == before
+    k.new_turn()
+    k.find_class("table")
+    assert k.calls > before
 
 
 def test_labels_and_disjointness(kb):
     kb.add(["t1 rdf:type Table", 't2 rdfs:label "Jido-E"'], models=["human"])
-    k = Knowledge(kb, "human")
+    k = Gateway(kb, "human")
     assert k.label("t2") == "Jido-E" and k.label("t1") is None
     assert "Furniture" in k.disjoint_classes("t1", "GraspableObject")
     assert k.disjoint_classes("t2", "GraspableObject") == []

@@ -65,6 +65,13 @@ list_cap: 10
 empty_group: "{order} what?"
 empty_group_plain: "What do you mean?"
 
+# Said after the reply when the input was longer than the parser reads (the rest was dropped)
+truncated_input: "(Your message was long: I only read its beginning.)"
+# Said when a clarification answer is not understood, before the question is asked again
+answer_not_understood: "Sorry, I didn't understand."
+# When something went wrong inside the robot (a bug, or the KB cannot be reached); nothing was written
+internal_error: "Sorry, something went wrong while I was processing that. Could you say it differently?"
+
 # Social turns (by parser sentence type) -> the robot's reply
 social_replies:
   greeting: "Hello! What can I do for you?"

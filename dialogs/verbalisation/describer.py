@@ -1,0 +1,161 @@
+"""Naming KB individuals and classes for the speaker (never an internal id when a name exists).
+
+``Describer`` names things from the speaker's point of view: the speaker is
+"you", the robot is "I"/"me", a labelled individual is its label ("Jido-E"),
+anything else "the" + the label of its most specific class ("the video tape").
+What it knows of a thing comes through the narrow ``Lexical`` protocol (labels,
+classes, feature values), which the KB gateway implements and tests can fill
+from a dict, so verbalisation is tested without a KB.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Optional, Protocol, Sequence
+
+from dialogs.parser.model import NominalGroup
+from dialogs.statements import is_generated
+from dialogs.verbalisation.english import English, indefinite, join, words_of
+
+
+class Lexical(Protocol):
+    """What the verbaliser may ask about KB terms (answers come from the speaker's model, then the robot's)."""
+
+    speaker: str
+    robot: str
+
+    def label(self, term: str) -> Optional[str]: ...
+    def direct_classes(self, term: str) -> list[str]: ...
+    def superclasses(self, cls: str) -> list[str]: ...
+    def find_class(self, noun: str) -> Optional[str]: ...
+    def values(self, term: str, predicate: str) -> list: ...
+
+
+class Describer:
+    """Names KB individuals and classes for the speaker."""
+
+    def __init__(self, lexical: Lexical, english: English, substitutes: frozenset = frozenset(),
+                 demonstratives: frozenset = frozenset()):
+        self.k = lexical
+        self.en = english
+        self.substitutes = substitutes          # nouns that say nothing of the thing ("one", "thing")
+        self.demonstratives = demonstratives    # "this", "that": a gesture made it clear
+
+    def class_name(self, cls: Optional[str]) -> str:
+        """A class as a common noun: its label, or its id split into words."""
+        if not cls:
+            return "thing"
+        name = self.k.label(cls) or words_of(cls.split(":")[-1])
+        return name if name.isupper() else name.lower()
+
+    def most_specific_class(self, ident: str) -> Optional[str]:
+        """The most specific speakable class of an individual."""
+        hidden = self.en.phrases.unspeakable_classes
+        classes = [c for c in self.k.direct_classes(ident) if c not in hidden]
+        return sorted(classes)[0] if classes else None
+
+    def name(self, ident, role: str = "object", definite: bool = True) -> str:
+        """"you", "me"/"I", "Jido-E", "the video tape" (role: subject|object|possessive)."""
+        if ident == self.k.speaker:
+            return {"subject": "you", "object": "you", "possessive": "your"}[role]
+        if ident == self.k.robot:
+            return {"subject": "I", "object": "me", "possessive": "my"}[role]
+        if isinstance(ident, bool):
+            return "yes" if ident else "no"
+        if not isinstance(ident, str):
+            return str(ident)
+        lab = self.k.label(ident)
+        if lab:
+            # "Jido-E" is a name; a lower-case label ("cardboard box") is a common noun and takes "the"
+            return lab if not lab[:1].islower() else (f"the {lab}" if definite else indefinite(lab))
+        named_after = self.k.find_class(re.sub(r"[\d_ ]+$", "", words_of(ident)).strip() or ident) \
+            if not is_generated(ident) else None
+        specific = self.most_specific_class(ident)
+        cls = specific if specific and (not named_after or specific == named_after
+                                         or named_after in self.k.superclasses(specific)) else named_after
+        if cls:
+            noun = self.class_name(cls)
+            return f"the {noun}" if definite else indefinite(noun)
+        return "something" if is_generated(ident) else (words_of(ident) or ident)
+
+    def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object") -> str:
+        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle").
+
+        More than ``list_cap`` of them are counted, with a few examples, instead of listed."""
+        cap = self.en.phrases.list_cap
+        ids = list(ids)
+        if len(ids) > cap:
+            examples = self.names(ids[:3], "and", role)
+            return f"{self.en.number(len(ids))} things, among them {examples}"
+        plain = [self.name(i, role) for i in ids]
+        said = list(plain)
+        for i, text in enumerate(plain):
+            namesakes = [ids[j] for j, t in enumerate(plain) if t == text]
+            if len(namesakes) > 1 and text.startswith("the "):
+                feature = self.own_feature(ids[i], namesakes)
+                if feature:
+                    said[i] = f"the {feature} {text[4:]}"
+        return join(said, conjunction)
+
+    def own_feature(self, ident: str, namesakes: Sequence[str]) -> Optional[str]:
+        """A feature value of ``ident`` that none of its namesakes has ("blue")."""
+        for pred in self.en.features:
+            mine = self.k.values(ident, pred)
+            theirs = {v for o in namesakes if o != ident for v in self.k.values(o, pred)}
+            own = [v for v in mine if v not in theirs]
+            if own:
+                return self.value(sorted(own, key=str)[0])
+        return None
+
+    def value(self, value) -> str:
+        """A feature value or literal ("yellow", 3, true)."""
+        if isinstance(value, bool):
+            return "yes" if value else "no"
+        if isinstance(value, (int, float)):
+            return str(value)
+        if not isinstance(value, str):
+            return str(value)
+        lab = self.k.label(value) if re.fullmatch(r"[\w\-]+", value) else None
+        return lab or words_of(value)
+
+    def group(self, group: NominalGroup, ident: Optional[str] = None, role: str = "object") -> str:
+        """Repeat the speaker's own words for a group, from the robot's side ("my bottle" → "your bottle")."""
+        if ident is not None and (ident in (self.k.speaker, self.k.robot) or group.pronoun or group.proper):
+            return self.name(ident, role)
+        noun = (group.noun or "").strip()
+        if not noun or noun.lower() in self.substitutes and ident is not None:
+            return self.name(ident, role) if ident is not None else "it"     # "the one", "the things"
+        if ident is not None and not group.adjectives and not self.k.find_class(noun):
+            # "jerry", "toto": a name typed in lower case; its label, else the name as a name
+            if self.k.label(ident):
+                return self.name(ident, role)
+            return " ".join(w[:1].upper() + w[1:] for w in noun.split())
+        det = (group.det or "the").lower()
+        if ident is not None and det in self.demonstratives:
+            return self.name(ident, role)       # "this box" was made clear by a gesture: say which
+        det = self.en.swap(det)
+        if det in self.en.phrases.neutral_determiners:
+            det = "the"
+        words = [det] + [a for a, _ in group.adjectives] + [noun]
+        return " ".join(w for w in words if w)
+
+    def fact(self, stmt, negative: bool = False) -> Optional[str]:
+        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable)."""
+        s, p, o = stmt
+        subject = self.name(s, "subject")
+        be = "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
+        be = be + " not" if negative else be
+        if p == "rdf:type":
+            return f"{subject} {be} {indefinite(self.class_name(o))}"
+        where = self.en.location(p)
+        if where:
+            return f"{subject} {be} {where} {self.name(o)}"
+        if p in self.en.features:
+            return f"{subject} {be} {self.value(o)}"
+        if self.en.is_relation(p):
+            third = s not in (self.k.speaker, self.k.robot)
+            verb = self.en.relation(p, third_person=third)
+            if negative:
+                verb = f"{'doesn' if third else 'don'}'t {self.en.relation(p, third_person=False)}"
+            return f"{subject} {verb} {self.name(o)}"
+        return None

@@ -1,0 +1,384 @@
+"""Outcomes in English: acknowledgements, answers, failures and social replies.
+
+``say(outcome, describer)`` turns the speech act of an outcome (``Speech.act``)
+into the robot's sentence, naming things with the ``Describer`` (labels and
+class names, never internal ids). One function per act; the table ``ACTS`` at
+the bottom is the closed list of what the robot can say.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Optional
+
+from dialogs import document as d
+from dialogs.verbalisation.describer import Describer
+from dialogs.verbalisation.english import capitalise, indefinite, inner, join
+
+
+def say(outcome: d.Outcome, describer: Describer) -> str:
+    """The sentence for one outcome."""
+    return ACTS[outcome.speech.act](outcome.speech, describer)
+
+
+# ------------------------------------------------------------------ shared phrases
+def _who(s: d.Speech, w: Describer) -> str:
+    """The thing spoken about as a subject, capitalised: the speaker's words when one thing, else names."""
+    if len(s.ids) == 1 and s.group is not None:
+        return capitalise(w.group(s.group, s.ids[0], role="subject"))
+    return capitalise(w.names(list(s.ids), role="subject"))
+
+
+def _be(s: d.Speech, w: Describer) -> str:
+    if len(s.ids) == 1 and s.ids[0] == w.k.speaker:
+        return "are"
+    if len(s.ids) == 1 and s.ids[0] == w.k.robot:
+        return "am"
+    return "are" if len(s.ids) > 1 else "is"
+
+
+def _places(places, w: Describer) -> str:
+    """"on the table and next to the toolbox"."""
+    return join([f"{w.en.location(p) or 'at'} {w.name(o)}" for p, o in places])
+
+
+# ------------------------------------------------------------------ acknowledgements
+def _actions(s: d.Speech, w: Describer) -> str:
+    """"Alright, I'll give you the banana." / "I won't ..." / "Tom will go to the kitchen"."""
+    parts = [_action(a, w) for a in s.actions]
+    return "Alright, " + join(parts) + "." if parts else "Alright."
+
+
+def _action(a: d.SaidAction, w: Describer) -> str:
+    who = a.performer
+    if who == w.k.robot:
+        subject = "I'll" if a.will else "I won't"
+    else:
+        subject = f"{w.name(who, 'subject')} {'will' if a.will else 'won' + chr(39) + 't'}"
+    words = [subject, a.verb]
+
+    def said(ids, group) -> str:
+        if len(ids) > 1:
+            return join([w.name(i) for i in ids])
+        return w.group(group, ids[0]) if ids else w.group(group)
+    datives = [p for p in a.parts if p[0] == "bare_indirect"]
+    objects = [p for p in a.parts if p[0] == "direct_object"]
+    others = [p for p in a.parts if p[0] == "indirect"]
+    words += [said(ids, g) for _, _, ids, g in datives]
+    if objects:
+        words.append(join([said(ids, g) for _, _, ids, g in objects]))
+    for _, prep, ids, g in others:
+        words.append(f"{prep} {said(ids, g)}" if prep else said(ids, g))
+    return " ".join(x for x in words if x)
+
+
+def _fact(s: d.Speech, w: Describer) -> str:
+    return "Alright." if s.clash is None else f"Alright, I'll remember that you think so, but {clash(s.clash, w)}."
+
+
+def _retract(s: d.Speech, w: Describer) -> str:
+    return "Alright, I won't believe that any more." if s.count else "Alright, I didn't think so either."
+
+
+def clash(c: d.Clash, w: Describer) -> str:
+    """Why a statement cannot hold, in words: "the banana is already yellow", "a table can't be a fruit"."""
+    subj, p, o = c.statement
+    if c.kind == "type":
+        if c.other:
+            return f"{w.name(subj)} is {indefinite(w.class_name(c.other))}, so it can't be {indefinite(w.class_name(o))}"
+        return f"{w.name(subj)} can't be {indefinite(w.class_name(o))}"
+    if c.kind == "already":
+        where = w.en.location(p)
+        value = f"{where} {w.name(c.other)}" if where else w.value(c.other)
+        return f"{w.name(subj)} is already {value}"
+    if c.kind == "known":
+        return f"that contradicts what I know about {w.name(subj)}"
+    return "that contradicts what I know"
+
+
+# ------------------------------------------------------------------ answers
+def _where(s: d.Speech, w: Describer) -> str:
+    if len(s.ids) == 1:
+        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w)}."
+    known = [f"{w.name(x, 'subject')} is {_places(places, w)}" for x, places in s.each if places]
+    unknown = [x for x, places in s.each if not places]
+    text = capitalise(join(known)) + "."
+    if unknown:
+        text += f" I don't know where {w.names(unknown)} {'is' if len(unknown) == 1 else 'are'}."
+    return text
+
+
+def _where_unknown(s: d.Speech, w: Describer) -> str:
+    who = _who(s, w)
+    return f"I don't know where {inner(who)} {_be(s, w) if s.group is not None else 'are'}."
+
+
+def _owner(s: d.Speech, w: Describer) -> str:
+    verb = "belong" if len(s.ids) > 1 or s.ids[0] in (w.k.speaker, w.k.robot) else "belongs"
+    return f"{_who(s, w)} {verb} to {w.names(list(s.values))}."
+
+
+def _owner_unknown(s: d.Speech, w: Describer) -> str:
+    return f"I don't know whose {inner(_who(s, w))} is."
+
+
+def _feature(s: d.Speech, w: Describer) -> str:
+    return f"{_who(s, w)} {_be(s, w)} {join([w.value(v) for v in s.values])}."
+
+
+def _feature_unknown(s: d.Speech, w: Describer) -> str:
+    who = _who(s, w)
+    return f"I don't know what {w.en.feature(s.predicate)} {inner(who)} {_be(s, w)}."
+
+
+def _features(s: d.Speech, w: Describer) -> str:
+    """"The toolbox is red and Lord of the Robots is blue." (each thing)."""
+    known = [f"{w.name(x, 'subject')} is {join([w.value(v) for v in vs])}" for x, vs in s.each if vs]
+    unknown = [x for x, vs in s.each if not vs]
+    text = capitalise(join(known)) + "." if known else ""
+    if unknown:
+        be = "is" if len(unknown) == 1 else "are"
+        text += (" " if text else "") + f"I don't know what {w.en.feature(s.predicate)} {w.names(unknown)} {be}."
+    return capitalise(text)
+
+
+def _place_phrase(said, w: Describer) -> str:
+    return join([f"{prep} {w.group(group, ident)}" for prep, group, ident in said])
+
+
+def _there(s: d.Speech, w: Describer) -> str:
+    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
+
+
+def _there_none(s: d.Speech, w: Describer) -> str:
+    return f"I don't know of anything {_place_phrase(s.values, w)}."
+
+
+def _stranded(s: d.Speech, w: Describer) -> str:
+    where = join([f"{prep} {w.names(list(found))}" for prep, found in s.each])
+    return f"{_who(s, w)} {_be(s, w)} {where}."
+
+
+def _stranded_none(s: d.Speech, w: Describer) -> str:
+    asked = f"which {s.values[0]}" if s.values else "what"
+    return f"I don't know {asked} {inner(_who(s, w))} {_be(s, w)} {' and '.join(s.words)}."
+
+
+def _which(s: d.Speech, w: Describer) -> str:
+    said = [indefinite(text) if article else text for text, article in zip(s.words, s.values)]
+    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {join(said)}."
+
+
+def _which_none(s: d.Speech, w: Describer) -> str:
+    return f"I don't know any {s.words[0]} like that."
+
+
+def _relation_of(s: d.Speech, w: Describer) -> str:
+    who = s.ids[0]
+    third = who not in (w.k.speaker, w.k.robot)
+    return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {w.names(list(s.values))}."
+
+
+def _relation_of_none(s: d.Speech, w: Describer) -> str:
+    who = s.ids[0]
+    if who == w.k.robot:
+        return f"I don't {w.en.relation(s.predicate, False)} anything."
+    third = who not in (w.k.speaker, w.k.robot)
+    return f"I don't know what {w.name(who, 'subject')} {w.en.relation(s.predicate, third)}."
+
+
+def _relation_of_none_kind(s: d.Speech, w: Describer) -> str:
+    who = s.ids[0]
+    third = who not in (w.k.speaker, w.k.robot)
+    noun = w.class_name(s.words[0]) if s.words and s.words[0] else "thing"
+    return f"As far as I know, {w.name(who, 'subject')} {w.en.relation(s.predicate, third)} no {w.en.plural(noun)}."
+
+
+def _relation_to(s: d.Speech, w: Describer) -> str:
+    found = list(s.values)
+    third = len(found) == 1 and found[0] not in (w.k.speaker, w.k.robot)
+    return f"{capitalise(w.names(found, role='subject'))} {w.en.relation(s.predicate, third)} " \
+           f"{w.group(s.group, s.ids[0])}."
+
+
+def _relation_to_none(s: d.Speech, w: Describer) -> str:
+    return f"I don't know who {w.en.relation(s.predicate)} {w.group(s.group, s.ids[0])}."
+
+
+def _identity(s: d.Speech, w: Describer) -> str:
+    """"It is a banana.", "Tom is a human.", "You are Tom, a human."."""
+    ident, group, classes = s.ids[0], s.group, list(s.values)
+    name = s.words[0] if s.words else None
+    pronoun = group.pronoun or not group.noun
+    who = "It" if pronoun else capitalise(w.group(group, ident, role="subject"))
+    if group.proper and not name and group.noun:
+        who = group.noun                # "what is OBJ002?": the id as typed, not "the computer is a computer"
+    if ident == w.k.speaker:
+        who = "You"
+    elif ident == w.k.robot:
+        who = "I"
+    be = "are" if who == "You" else "am" if who == "I" else "is"
+    kinds = join([indefinite(w.class_name(c)) for c in classes])
+    kind_names = {w.class_name(c).lower() for c in classes}
+    said = " ".join([a for a, _ in group.adjectives] + [group.noun or ""]).strip().lower()
+    if name and (name.lower() in kind_names or name.lower() in (said, who.lower())):
+        name = None                     # "the cardboard box" labelled "cardboard box": nothing to add
+    if name and not group.proper:
+        return f"{who} {be} {name}" + (f", {kinds}." if kinds else ".")
+    if kinds:
+        return f"{who} {be} {kinds}."
+    return f"I don't know what {who.lower() if pronoun else who} {be}."
+
+
+def _kind(s: d.Speech, w: Describer) -> str:
+    """"A teacup is a tableware." (the direct super-classes)."""
+    cls, supers = s.values[0], s.values[1:]
+    if not supers:
+        return f"I don't know what {indefinite(w.class_name(cls))} is."
+    return f"{capitalise(indefinite(w.class_name(cls)))} is {join([indefinite(w.class_name(c)) for c in supers])}."
+
+
+def _count(s: d.Speech, w: Describer) -> str:
+    """"There are two bottles on the table.", "I see two video tapes."."""
+    cls, who = s.values
+    noun = w.class_name(cls) if cls else s.words[0]
+    n = s.count
+    things = f"{w.en.number(n)} {w.en.plural(noun) if n != 1 else noun}" if n else f"no {w.en.plural(noun)}"
+    if who is not None:
+        third = who not in (w.k.speaker, w.k.robot)
+        return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {things}."
+    place = (" " + _place_phrase(s.each, w)) if s.each else ""
+    if n:
+        return f"There {'is' if n == 1 else 'are'} {things}{place}."
+    return f"As far as I know, there are {things}{place}."
+
+
+def _capability(s: d.Speech, w: Describer) -> str:
+    return f"I can {join(list(s.words))}. For instance, tell me \"give me the bottle\"."
+
+
+def _polar(s: d.Speech, w: Describer) -> str:
+    value = s.values[0]
+    text = {"yes": "Yes.", "no": "No.", "unknown": "I don't know."}[value]
+    clauses = [w.fact(stmt, negative) for stmt, negative in s.facts]
+    if clauses and all(clauses) and value != "unknown":
+        text = f"{text[:-1]}, {join(clauses)}."
+    return text
+
+
+# ------------------------------------------------------------------ social
+def _social(s: d.Speech, w: Describer) -> str:
+    return w.en.phrases.social_replies.get(s.words[0] if s.words else "", "Alright.")
+
+
+def _silent(s: d.Speech, w: Describer) -> str:
+    return ""
+
+
+def _learnt(s: d.Speech, w: Describer) -> str:
+    return "Alright, I've learnt it."
+
+
+# ------------------------------------------------------------------ failures
+def _failure(s: d.Speech, w: Describer) -> str:
+    return failure(s.cause, w)
+
+
+def failure(cause, w: Describer) -> str:
+    """Why the robot could not understand or ground a sentence, in words."""
+    say = FAILURES.get(type(cause))
+    return say(cause, w) if say else "Sorry, I didn't understand."
+
+
+def _unknown_concept(c: d.UnknownConcept, w: Describer) -> str:
+    return f"I don't know what {indefinite(c.noun)} is."
+
+
+def _not_found(c: d.NotFound, w: Describer) -> str:
+    if c.other:
+        return f"I don't know any other {c.noun}."
+    return f"I don't know any {' '.join(list(c.adjectives) + [c.noun])}."
+
+
+def _too_vague(c: d.TooVague, w: Describer) -> str:
+    noun = c.noun.lower()
+    noun = "things" if noun.startswith(("some", "any", "every", "no")) else \
+        noun if noun.endswith("s") else w.en.plural(noun)
+    return f"That makes {w.en.number(c.count)} {noun}, too many to go through. " \
+           "Which ones do you mean? Give me more information."
+
+
+def _empty_group(c: d.EmptyGroup, w: Describer) -> str:
+    if not c.verb:
+        return w.en.phrases.empty_group_plain
+    order = " ".join([c.verb.capitalize(), *[w.en.swap(o) for o in c.objects]])
+    return w.en.phrases.empty_group.format(order=order)
+
+
+def _too_few(c: d.TooFew, w: Describer) -> str:
+    return f"I only know {w.en.number(c.known)} {c.noun if c.known == 1 else w.en.plural(c.noun)}."
+
+
+def _cannot_act(c: d.CannotAct, w: Describer) -> str:
+    """"I can't give you the table: tables are furniture, not graspable objects."."""
+    kind = c.kind or c.clash
+    return (f"I can't {c.verb} {'you ' if c.dative else ''}{w.name(c.thing)}: "
+            f"{w.en.plural(w.class_name(kind))} are {w.class_name(c.clash)}, not {w.en.plural(w.class_name(c.range))}.")
+
+
+def _not_understood(c: d.NotUnderstood, w: Describer) -> str:
+    return "Sorry, I didn't understand what you mean" + (f" by \"{c.text}\"." if c.text else ".")
+
+
+UNANSWERABLE = {
+    "vague": "I'm not sure what you are asking.",
+    "where": "Where is what?",
+    "whose": "Whose what?",
+    "feature": "The {feature} of what?",
+    "about": "What do you want to know about?",
+    "count": "How many what?",
+    "preposition": "Sorry, I only know where things are, not what they are {word}.",
+    "stranded": "What do you want to know is {word} something?",
+    "kind": "Sorry, I don't know how to answer that kind of question yet.",
+    "polar_verb": "Sorry, I can only answer yes/no questions about what I know, not about '{word}'.",
+}
+
+
+def _unanswerable(c: d.Unanswerable, w: Describer) -> str:
+    text = UNANSWERABLE.get(c.what, UNANSWERABLE["vague"])
+    return text.format(word=c.word, feature=w.en.feature(c.word) if c.what == "feature" else c.word)
+
+
+FAILURES: dict[type, Callable] = {
+    d.UnknownConcept: _unknown_concept,
+    d.UnknownName: lambda c, w: f"I don't know who or what {c.name} is.",
+    d.NotFound: _not_found,
+    d.TooVague: _too_vague,
+    d.EmptyGroup: _empty_group,
+    d.UnclearReference: lambda c, w: f"I'm not sure what \"{c.word}\" refers to.",
+    d.TooFew: _too_few,
+    d.MissingObject: lambda c, w: f"What do you want me to {c.verb}?",
+    d.CannotAct: _cannot_act,
+    d.Refused: lambda c, w: f"I can't accept that: {clash(c.clash, w)}.",
+    d.NotUnderstood: _not_understood,
+    d.NoContent: lambda c, w: "I understood the sentence, but I don't see what it tells me.",
+    d.Unanswerable: _unanswerable,
+    d.GaveUp: lambda c, w: f"Sorry, I still don't know which {c.noun} you mean, so I'll leave it.",
+    d.Unavailable: lambda c, w: "Sorry, I can't reach my knowledge base right now, so I did nothing.",
+}
+
+ACTS: dict[str, Callable[[d.Speech, Describer], str]] = {
+    "actions": _actions, "fact": _fact, "retract": _retract, "learnt": _learnt,
+    "where": _where, "where_unknown": _where_unknown, "owner": _owner, "owner_unknown": _owner_unknown,
+    "feature": _feature, "feature_unknown": _feature_unknown, "features": _features,
+    "there": _there, "there_none": _there_none, "stranded": _stranded, "stranded_none": _stranded_none,
+    "which": _which, "which_none": _which_none,
+    "relation_of": _relation_of, "relation_of_none": _relation_of_none,
+    "relation_of_none_kind": _relation_of_none_kind,
+    "relation_to": _relation_to, "relation_to_none": _relation_to_none,
+    "identity": _identity, "kind": _kind, "count": _count, "capability": _capability, "polar": _polar,
+    "social": _social, "silent": _silent, "failure": _failure,
+}
+
+
+def failure_text(cause: Optional[object], w: Describer) -> str:
+    return failure(cause, w) if cause is not None else "Sorry, I didn't understand."

@@ -27,6 +27,7 @@ class Lexicon:
     wh_words: frozenset[str]
     modals: frozenset[str]
     future_auxiliaries: frozenset[str]
+    conditional_modals: frozenset[str]      # the modals whose verb has the tense "conditional"
     multiword_prepositions: tuple[tuple[str, ...], ...]
     multiword_by_first: dict[str, tuple[tuple[str, ...], ...]]   # first word -> sequences, longest first
     spatial_prepositions: frozenset[str]
@@ -43,6 +44,8 @@ class Lexicon:
     substitutes: frozenset[str]              # "one", "ones"
     possessive_pronouns: frozenset[str]
     phrasal_verbs: frozenset[str]
+    particles: frozenset[str]                # adverbial particles a phrasal verb keeps ("come back")
+    activity_verbs: frozenset[str]           # verbs joined by the gerund of an activity ("go hiking")
     possessive_owners: dict[str, str]        # possessive determiner -> the pronoun it stands for
     compound_adjectives: frozenset[str]
     dative_verbs: frozenset[str]
@@ -84,6 +87,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         wh_words=s(words.wh_words),
         modals=s(words.modals),
         future_auxiliaries=s(parser.future_auxiliaries),
+        conditional_modals=s(parser.conditional_modals),
         multiword_prepositions=tuple(mwp),
         multiword_by_first={w: tuple(p for p in mwp if p[0] == w) for w in {p[0] for p in mwp}},
         spatial_prepositions=s(parser.spatial_prepositions),
@@ -100,6 +104,8 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         substitutes=s(words.substitutes),
         possessive_pronouns=s(words.possessive_pronouns),
         phrasal_verbs=s(parser.phrasal_verbs),
+        particles=s(parser.particles),
+        activity_verbs=s(parser.activity_verbs),
         possessive_owners={d: p.pronoun for d, p in words.possessive_determiners.items() if d != "whose"},
         compound_adjectives=s(parser.compound_adjectives),
         dative_verbs=s(parser.dative_verbs),

@@ -58,6 +58,7 @@ class ParserFile(_Strict):
     addressees: Words
     aims: Aims
     future_auxiliaries: Words
+    conditional_modals: Words
     multiword_prepositions: list[Words]
     spatial_prepositions: Words
     location_verbs: Words
@@ -66,6 +67,8 @@ class ParserFile(_Strict):
     linking_verbs: Words
     direction_words: Words
     phrasal_verbs: Words
+    particles: Words
+    activity_verbs: Words
     compound_adjectives: Words
     dative_verbs: Words
     dative_pronouns: Words

@@ -16,7 +16,7 @@ from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder
 from dialogs.language.lexicon import Lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
 from dialogs.parser.numbers import ordinal_value
-from dialogs.parser.repair import kept_whole
+from dialogs.parser.repair import kept_whole, noun_singular
 
 Reparse = Optional[Callable[[str], object]]
 
@@ -450,15 +450,6 @@ def _adjective_word(tok, lex: Lexicon) -> bool:
     return tok.tag_ == "JJ" or tok.lower_ in lex.compound_adjectives
 
 
-def _singular(word: str) -> Optional[str]:
-    """The singular of a regular English plural ("teacups" -> "teacup"), None if ``word`` is no plural noun."""
-    nouns = word_index("noun")
-    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
-        if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
-            return word[: -len(suffix)] + repl
-    return None
-
-
 def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[Sentence]:
     """A sloppy statement without "is/are": "toolbox red", "the bottle blue?", "teacups tableware".
 
@@ -481,7 +472,7 @@ def _verbless_copula(b: _Builder, root, rest, text: str, kind: str) -> Optional[
         subject_tok, predicate = root, last                # "toolbox red", "the bottle very big"
     elif root.pos_ in ("NOUN", "PROPN") and len(rest) == 2 and rest[0].head.i == root.i \
             and rest[0].dep_ == "compound" and rest[0].is_alpha and root.is_alpha:
-        singular = _singular(rest[0].lower_)
+        singular = noun_singular(rest[0].lower_)
         # "sports car" (a plural modifier tagged NNS before a singular) stays a compound
         if singular and rest[0].lower_ not in word_index("noun") and (
                 root.tag_ == "NNS" or rest[0].tag_ != "NNS"):

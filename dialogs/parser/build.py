@@ -25,7 +25,7 @@ from dialogs.language.lexicon import Lexicon
 from dialogs.nlp import word_index
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
 from dialogs.parser.numbers import ordinal_value, word_value
-from dialogs.parser.repair import kept_whole
+from dialogs.parser.repair import kept_whole, noun_singular
 
 Reparse = Callable[[str], object]   # text -> spaCy Doc
 
@@ -119,7 +119,7 @@ class _Builder:
     def ng_list(self, tok) -> list[NominalGroup]:
         """The group headed by ``tok`` and its coordinated groups, each with its conjunction."""
         first = self.ng(tok)
-        groups = [first] if first else []
+        groups = self.shared_head(tok, first) if first else []
         # a verb "coordinated" with a noun ("I like tea but hate coffee") is handled with the verbs
         conjuncts = [c for c in tok.conjuncts if c.i > tok.i and c.i not in self.skip and c.pos_ not in VERB_POS]
         ccs = [c for c in self.tokens[tok.i: (conjuncts[-1].i if conjuncts else tok.i) + 1] if c.dep_ == "cc"]
@@ -132,6 +132,65 @@ class _Builder:
                 groups.append(replace(g, conjunction=between[-1].lower_ if between else default))
             prev = c
         return groups
+
+    def _modifier_kind(self, tok) -> Optional[str]:
+        """ "ordinal", "number" or "adjective" for a pre-nominal modifier, else None."""
+        if ordinal_value(tok.text, self.lex) is not None:
+            return "ordinal"
+        if tok.like_num or tok.pos_ == "NUM":
+            return "number" if (word_value(tok.text, self.lex) is not None or _to_int(tok.text) is not None) else None
+        if tok.pos_ == "ADJ" or tok.dep_ == "amod" or tok.lower_ in self.lex.compound_adjectives:
+            return "adjective"
+        return None
+
+    def shared_head(self, n, group: NominalGroup) -> list[NominalGroup]:
+        """ "the green or blue mug", "the second and fifth box", "three or four chairs": coordinated
+        modifiers before one noun stand for one group each, with that noun.
+
+        Numbers, ordinals and alternatives ("or") are exclusive, so they split; adjectives joined by
+        "and" describe one thing ("a big and heavy box") and stay one group."""
+        mods = [c for c in n.children if c.i < n.i and c.i not in self.skip
+                and c.dep_ in ("amod", "nummod", "compound", "quantmod") and self._modifier_kind(c)]
+        for m in mods:
+            chain = [m] + [c for c in m.conjuncts if c.i > m.i and c.i < n.i and c.i not in self.skip]
+            if len(chain) == 1:
+                continue
+            kind = self._modifier_kind(m)
+            # comma-separated modifiers of the same kind before the chain: "the first, second and fourth"
+            for o in sorted((x for x in mods if x.i < m.i and self._modifier_kind(x) == kind), key=lambda t: -t.i):
+                if self.words[o.i + 1] == ",":
+                    chain.insert(0, o)
+            ccs = [t for t in self.tokens[chain[0].i:chain[-1].i + 1] if t.dep_ == "cc"]
+            kinds = {self._modifier_kind(c) for c in chain}
+            if len(kinds) != 1 or (kind == "adjective" and not any(c.lower_ in ("or", "nor") for c in ccs)):
+                continue
+            inside = {t.i for t in self.tokens[chain[0].i:chain[-1].i + 1]}
+            out, prev = [], None
+            for k, c in enumerate(chain):
+                g = self._with_modifier(group, chain[0], c, kind)
+                text = " ".join(t.text for t in n.subtree if not t.is_punct and (t.i not in inside or t.i == c.i)
+                                and t.i not in self.detached)
+                conj = None
+                if k:
+                    between = [t for t in ccs if prev.i < t.i < c.i]
+                    conj = between[-1].lower_ if between else ccs[-1].lower_ if ccs else "and"
+                out.append(replace(g, conjunction=conj if k else group.conjunction, text=text))
+                prev = c
+            return out
+        return [group]
+
+    def _with_modifier(self, group: NominalGroup, first, tok, kind: str) -> NominalGroup:
+        """``group`` (built with the modifier ``first``) with ``tok`` in its place."""
+        if kind == "ordinal":
+            return replace(group, ordinal=ordinal_value(tok.text, self.lex))
+        if kind == "number":
+            v = word_value(tok.text, self.lex)
+            v = v if v is not None else _to_int(tok.text)
+            det = tok.lower_ if group.det == first.lower_ else group.det
+            return replace(group, number=v, det=det, quantifier="digit")
+        adjs = [a for a in group.adjectives if a[0] not in {c.lower_ for c in first.conjuncts}]
+        adjs = [self.adjective(tok) if a[0] == first.lower_ else a for a in adjs]
+        return replace(group, adjectives=tuple(adjs))
 
     def adjective(self, tok) -> tuple[str, tuple[str, ...]]:
         advs = tuple(c.lower_ for c in tok.children if c.dep_ in ("advmod", "npadvmod") and c.i not in self.skip)
@@ -303,14 +362,9 @@ class _Builder:
     def _generic_plural_at_start(self, n) -> Optional[str]:
         """ "Bananas are fruits" with "Bananas" tagged NNPS: a capitalised plural of an English noun
         at the start of the sentence is a generic common noun, not a name; its singular, else None."""
-        if n.tag_ != "NNPS" or not self._sentence_initial(n):
-            return None
-        index = word_index("noun")
-        low = n.lower_
-        for suf, rep in (("ies", "y"), ("es", ""), ("s", "")):
-            if low.endswith(suf) and low[: len(low) - len(suf)] + rep in index:
-                return low[: len(low) - len(suf)] + rep
-        return None
+        if n.tag_ != "NNPS" or n.dep_ in ("conj", "appos") or not self._sentence_initial(n):
+            return None             # "Teo, Ines and Paolo": a name in a list is no sentence start
+        return noun_singular(n.lower_)
 
     def _common_at_start(self, n) -> bool:
         """A capitalised first word of a fragment that is an English noun ("Mug", "Bottle.")."""
@@ -320,16 +374,25 @@ class _Builder:
         return n.lower_ in index
 
     def adjective_groups(self, tok) -> list[NominalGroup]:
-        """Noun-less groups for a predicative adjective and its coordinated ones ("blue or yellow")."""
+        """Noun-less groups for a predicative adjective and its coordinated ones.
+
+        A list joined by "and" is one group with all the adjectives ("red, big and heavy"); an
+        alternative is one group per adjective, each with its conjunction ("blue or yellow")."""
         negative = any(c.dep_ == "neg" and c.i not in self.skip for c in tok.children)   # "not red"
+        others = [a for a in tok.conjuncts if a.i > tok.i and a.i not in self.skip]
+        ccs = [t for t in self.tokens[tok.i:(others[-1].i if others else tok.i) + 1] if t.dep_ == "cc"]
+        if others and all(c.lower_ == "and" for c in ccs):
+            chain = [tok] + others
+            text = self.doc[tok.i:chain[-1].i + 1].text
+            return [NominalGroup(adjectives=tuple(self.adjective(a) for a in chain), negative=negative, text=text)]
         groups = [NominalGroup(adjectives=(self.adjective(tok),), negative=negative, text=self._adjective_text(tok))]
-        ccs = [c for c in tok.children if c.dep_ == "cc"]
-        for a in tok.conjuncts:
-            if a.i > tok.i and a.i not in self.skip:
-                conj = next((c.lower_ for c in ccs if c.i < a.i), None) or next(
-                    (c.lower_ for c in a.children if c.dep_ == "cc"), "and")
-                groups.append(NominalGroup(adjectives=(self.adjective(a),), conjunction=conj,
-                                           text=self._adjective_text(a)))
+        prev = tok
+        for a in others:
+            between = [c for c in ccs if prev.i < c.i < a.i]
+            conj = between[-1].lower_ if between else (ccs[-1].lower_ if ccs else "and")
+            groups.append(NominalGroup(adjectives=(self.adjective(a),), conjunction=conj,
+                                       text=self._adjective_text(a)))
+            prev = a
         return groups
 
     def _adjective_text(self, tok) -> str:
@@ -383,6 +446,8 @@ class _Builder:
         if not objs:
             return
         obj = objs[-1]
+        last = [c for c in obj.conjuncts if c.i > obj.i]
+        obj = last[-1] if last else obj          # "put a fork, a spoon and a knife on the tray"
         obj_preps = [c for c in obj.children if c.i not in self.skip and c.dep_ in ("prep", "advmod", "amod") and self.is_spatial(c)]
         if (lemma in lex.location_verbs or existential) and not verb_preps and obj_preps:
             p = obj_preps[0]
@@ -401,8 +466,8 @@ class _Builder:
         tag = v.tag_
         if any(w in lex.future_auxiliaries or w == "'ll" for w in words):
             return "future progressive" if tag == "VBG" else "future simple"
-        if "would" in words:
-            return "conditional"
+        if any(w in lex.conditional_modals for w in words):
+            return "conditional"      # should, could, would, might (the spec), whatever follows them
         passive_be = [a for a in auxes if a.dep_ == "auxpass"]
         have = [a for a in auxes if a.lemma_.lower() == "have" and a.dep_ == "aux"]
         be = [a for a in auxes if a.lemma_.lower() == "be" and a.dep_ == "aux"]
@@ -452,21 +517,53 @@ class _Builder:
             tense = self.tense_of(v, auxes)
         particles, particle_objects = self.phrasal(v, lemma, children)
         children = [c for c in children if c.i not in self.skip] + particle_objects
+        children.extend(self.activity(v, lemma, children, particles))
+        children.sort(key=lambda t: t.i)
         vg, extra = self.complements(v, lemma, children, particle_objects)
-        return replace(vg, tense=tense, negative=negative, modal=modal, passive=passive,
-                       adverbs=tuple(particles) + vg.adverbs), extra
+        verb = " ".join([lemma] + particles)
+        return replace(vg, verb=verb, tense=tense, negative=negative, modal=modal, passive=passive), extra
 
     def phrasal(self, v, lemma: str, children: list) -> tuple[list[str], list]:
-        """Particles of a phrasal verb ("pick *up*", kept as adverbs so that the verb stays its lemma)
-        and the objects of a particle that spaCy read as a preposition ("switch on the light")."""
+        """Particles of a phrasal verb, which the verb keeps ("pick up", "turn the music down", "come back"),
+        and the words that hang on them: the object of a particle that spaCy read as a preposition
+        ("switch on the light") and a complement of the particle ("go back to the kitchen")."""
+        lex = self.lex
+        if v.pos_ == "AUX":
+            return [], []               # a copula has no particle: "the robot is up"
         prt = [c for c in children if c.dep_ == "prt"]
         particle_objects = []
         for c in children:
-            if c.dep_ == "prep" and c.i == v.i + 1 and f"{lemma} {c.lower_}" in self.lex.phrasal_verbs:
+            if c.dep_ == "prep" and c.i == v.i + 1 and f"{lemma} {c.lower_}" in lex.phrasal_verbs:
                 prt.append(c)
                 particle_objects = [o for o in c.children if o.dep_ == "pobj"]
+            elif c.dep_ == "advmod" and c.lower_ in lex.particles and c.i > v.i and self._after_verb(v, c):
+                prt.append(c)           # "come back", "put the bottle back": spaCy reads the particle as an adverb
+        for p in prt:
+            particle_objects.extend(k for k in p.children if k.dep_ == "prep" and k.i not in self.skip)
         self.skip.update(p.i for p in prt)
         return [p.lower_ for p in sorted(prt, key=lambda t: t.i)], particle_objects
+
+    def _after_verb(self, v, tok) -> bool:
+        """Is ``tok`` right after verb ``v``, or right after its direct object?"""
+        if tok.i == v.i + 1:
+            return True
+        return any(o.dep_ == "dobj" and o.left_edge.i == v.i + 1 and o.right_edge.i + 1 == tok.i for o in v.children)
+
+    def activity(self, v, lemma: str, children: list, particles: list) -> list:
+        """ "go hiking", "went skiing in March": the gerund of an activity joins the verb (it becomes
+        "go hiking", added to ``particles``); its complements, returned, are the verb's."""
+        if lemma not in self.lex.activity_verbs or particles:
+            return []
+        gerund = next((c for c in children if c.i > v.i and (
+            (c.dep_ in ("xcomp", "advcl") and c.tag_ == "VBG"
+             and not any(k.dep_ in SUBJECT_DEPS | {"aux", "mark", "dobj"} for k in c.children))
+            or (c.dep_ in ("dobj", "xcomp", "npadvmod") and c.tag_ == "NN" and c.lower_.endswith("ing")
+                and not list(c.children)))), None)      # "went skiing/NN": the tagger's noun reading
+        if gerund is None or any(t.i not in self.skip and t.pos_ not in ("ADV", "PART") for t in self.tokens[v.i + 1:gerund.i]):
+            return []
+        particles.append(gerund.lower_)
+        self.skip.add(gerund.i)
+        return [k for k in gerund.children if k.i not in self.skip and k.i not in self.detached]
 
     def complements(self, v, lemma: str, children: list, particle_objects: list) -> tuple[VerbalGroup, list[Sentence]]:
         """Objects, indirect complements, secondary verbs, adverbs and subordinates of verb ``v``."""

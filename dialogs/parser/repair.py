@@ -343,6 +343,81 @@ def _relabel_predicate_nouns(doc, lex: Lexicon):
         return doc
 
 
+# ------------------------------------------------------------------ lists and compounds
+_NOUN_TAGS = ("NN", "NNS")
+
+
+def _relabel_split_lists(doc):
+    """ "Put a fork, a spoon and a knife on the tray": spaCy hangs "a spoon" on the verb (npadvmod) with
+    "a knife" its conjunct; after an object and a comma, such a group is the next item of the object list."""
+    found = []
+    for t in doc:
+        if t.dep_ not in ("npadvmod", "appos") or t.pos_ not in ("NOUN", "PROPN") or t.i < 2:
+            continue
+        comma = doc[t.left_edge.i - 1] if t.left_edge.i > 0 else None
+        if comma is None or comma.text != ",":
+            continue
+        if t.dep_ == "npadvmod" and t.head.pos_ not in ("VERB", "AUX"):
+            continue
+        prev = doc[comma.i - 1]
+        obj = next((o for o in t.head.children if o.dep_ in ("dobj", "pobj") and o.right_edge.i == prev.i
+                    and o.i < t.i), None) if t.dep_ == "npadvmod" else (t.head if t.head.dep_ in ("dobj", "pobj") else None)
+        if obj is None or not any(c.dep_ == "cc" for c in t.children) or not any(c.dep_ == "conj" for c in t.children):
+            continue
+        found.append((t, obj, comma))
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t, obj, comma in found:
+        heads[t.i], deps[t.i] = obj.i, "conj"
+        heads[comma.i] = obj.i
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
+def _relabel_split_compounds(doc):
+    """ "Move the shoe rack", "Leave the car key": two nouns read as two objects (the second maybe tagged
+    as a verb) are one compound noun headed by the last one: "the shoe rack"."""
+    found = []
+    for t in doc[:-1]:
+        n = doc[t.i + 1]
+        if t.dep_ not in ("dobj", "attr", "nsubj") or t.tag_ != "NN" or n.head.i != t.head.i or not n.is_lower:
+            continue
+        if n.dep_ not in ("dobj", "oprd", "attr", "npadvmod") or n.pos_ not in ("NOUN", "VERB"):
+            continue
+        if any(c.dep_ in ("det", "poss", "amod", "nummod") for c in n.children) or t.right_edge.i != t.i:
+            continue
+        noun = n.lower_ in word_index("noun") or (n.tag_ == "VBZ" and noun_singular(n.lower_))
+        if noun and n.tag_ in _NOUN_TAGS + ("VB", "VBP", "VBZ"):
+            found.append((t, n))
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t, n in found:
+        for c in t.children:
+            heads[c.i] = n.i
+        heads[t.i], deps[n.i], deps[t.i] = n.i, deps[t.i], "compound"
+        if n.pos_ == "VERB":
+            plural = n.tag_ == "VBZ"
+            tags[n.i], pos[n.i] = ("NNS" if plural else "NN"), "NOUN"
+            lemmas[n.i] = (noun_singular(n.lower_) if plural else None) or n.lower_
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
+def noun_singular(word: str) -> Optional[str]:
+    """The singular of a regular plural that English knows as a noun ("racks" -> "rack"), else None."""
+    nouns = word_index("noun")
+    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
+        if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
+            return word[: -len(suffix)] + repl
+    return None
+
+
 def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
@@ -350,4 +425,5 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
     doc = _relabel_progressive_questions(doc, nlp, lex)
+    doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -85,6 +85,8 @@ aims:
     whither: place
 
 future_auxiliaries: [will]
+# Modals whose verb has the tense `conditional` (parse format): "you should call", "could have been".
+conditional_modals: [should, could, would, might]
 
 # Multi-word prepositions, longest first.
 multiword_prepositions:
@@ -152,9 +154,16 @@ linking_verbs: [be, seem, look, become, get, stay, remain, feel, appear, sound, 
 # Adverb-like words that follow verbs of motion ("turn left", "go back").
 direction_words: [left, right, up, down, back, forward, forwards, backward, backwards, around, away, home, here, there, inside, outside, upstairs, downstairs, straight]
 
-# Verb + particle pairs: "switch on the light" (spaCy may read "on" as a preposition).
+# A phrasal verb keeps its particle (parse format): "pick up", "turn the music down". spaCy labels most
+# particles `prt`; these verb + particle pairs are those it may read as a preposition with an object
+# ("switch on the light").
 phrasal_verbs: [switch on, switch off, turn on, turn off, pick up, put down, take off, put away,
                 throw away, clean up, give back, bring back, look up]
+# Adverbial particles: one of these that spaCy reads as an adverb right after the verb (or its object)
+# is the verb's particle ("come back", "put the bottle back").
+particles: [up, down, off, out, away, back, over, around, about, along, apart, aside]
+# Verbs of an activity named by a gerund, which the verb keeps (parse format): "go swimming".
+activity_verbs: [go]
 
 # Words that are adjectives when the tagger makes them noun compounds ("the red/NN cups").
 compound_adjectives: [red, green, blue, yellow, black, white, orange, purple, pink, brown, grey, gray,

@@ -68,7 +68,7 @@
 - {text: "Pass me the salt.", s: [{type: imperative, verbs: [{verb: pass, direct_objects: ["the salt"], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "Hand me the bottle.", s: [{type: imperative, verbs: [{verb: hand, direct_objects: ["the bottle"], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "Move the box to the kitchen.", s: [{type: imperative, verbs: [{verb: move, direct_objects: ["the box"], indirect: [{prep: to, groups: ["the kitchen"]}]}]}]}
-- {text: "Pick up the bottle.", why: "particles are adverbs: the verb stays the lemma of the action library", s: [{type: imperative, verbs: [{verb: pick, adverbs: [up], direct_objects: ["the bottle"]}]}]}
+- {text: "Pick up the bottle.", why: "a phrasal verb keeps its particle (parse format, issue 11)", s: [{type: imperative, verbs: [{verb: pick up, adverbs: [], direct_objects: ["the bottle"]}]}]}
 - {text: "Point at the box.", why: "tagged NN by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: point, tense: imperative, indirect: [{prep: at, groups: ["the box"]}]}]}]}
 - {text: "Turn left.", why: "tagged NN/VBD by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: turn, adverbs: [left]}]}]}
 - {text: "Clean the table.", why: "tagged JJ by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: clean, direct_objects: ["the table"]}]}]}

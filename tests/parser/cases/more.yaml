@@ -5,7 +5,7 @@
 - {text: "Can you please give me the bottle?", s: [{type: yes_no_question, subject: ["you"], verbs: [{verb: give, modal: can, adverbs: [], direct_objects: ["the bottle"], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "Jido, please give me the bottle", s: [{type: imperative, vocative: {noun: Jido}, verbs: [{verb: give, adverbs: [], direct_objects: ["the bottle"]}]}]}
 - {text: "give it to me", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["it"], indirect: [{prep: to, groups: ["me"]}]}]}]}
-- {text: "put the bottle back on the table", s: [{type: imperative, verbs: [{verb: put, adverbs: [back], direct_objects: ["the bottle"], indirect: [{prep: on, groups: ["the table"]}]}]}]}
+- {text: "put the bottle back on the table", s: [{type: imperative, verbs: [{verb: put back, adverbs: [], direct_objects: ["the bottle"], indirect: [{prep: on, groups: ["the table"]}]}]}]}
 - {text: "take the bottle from the table", s: [{type: imperative, verbs: [{verb: take, direct_objects: ["the bottle"], indirect: [{prep: from, groups: ["the table"]}]}]}]}
 - {text: "the bottle is red, isn't it?", s: [{type: yes_no_question, subject: ["the bottle"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
 - {text: "The cup on the table is mine, right?", s: [{type: yes_no_question, subject: [{noun: cup, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}], verbs: [{verb: be, direct_objects: [{noun: mine, pronoun: true}]}]}]}
@@ -46,8 +46,8 @@
 - {text: "I am looking at the phone.", s: [{type: statement, verbs: [{verb: look, tense: present progressive, indirect: [{prep: at, groups: ["the phone"]}]}]}]}
 - {text: "The phone is red.", s: [{type: statement, subject: ["the phone"], verbs: [{verb: be, direct_objects: ["red"]}]}]}
 - {text: "Xavier Brossard is an actor.", s: [{type: statement, subject: [{noun: Xavier Brossard, proper: true}], verbs: [{verb: be, direct_objects: ["an actor"]}]}]}
-- {text: "Can you switch on the light?", s: [{type: yes_no_question, verbs: [{verb: switch, adverbs: ["on"], direct_objects: ["the light"]}]}]}
-- {text: "Turn off the TV.", s: [{type: imperative, verbs: [{verb: turn, adverbs: ["off"], direct_objects: [{noun: tv}]}]}]}
+- {text: "Can you switch on the light?", s: [{type: yes_no_question, verbs: [{verb: switch on, adverbs: [], direct_objects: ["the light"]}]}]}
+- {text: "Turn off the TV.", s: [{type: imperative, verbs: [{verb: turn off, adverbs: [], direct_objects: [{noun: tv}]}]}]}
 - {text: "Is the door open or closed?", s: [{type: yes_no_question, subject: ["the door"], verbs: [{verb: be, direct_objects: ["open", {conjunction: or}]}]}]}
 - {text: "Learn that cats are animals.", s: [{type: imperative, verbs: [{verb: learn, subordinates: [{conjunction: that, subject: [{noun: cat, quantifier: all}], verbs: [{verb: be, direct_objects: [{noun: animal}]}]}]}]}]}
 - {text: "Remember that the keys are in the drawer.", s: [{type: imperative, verbs: [{verb: remember, subordinates: [{conjunction: that, subject: [{noun: key}], verbs: [{verb: be, indirect: [{prep: in}]}]}]}]}]}
@@ -77,7 +77,7 @@
 - {text: "Hello. The banana is on the table. Give it to me please.", s: [{type: greeting}, {type: statement, subject: ["the banana"]}, {type: imperative, verbs: [{verb: give, indirect: [{prep: to, groups: ["me"]}]}]}]}
 - {text: "the bottle lying on the table is mine", s: [{type: statement, subject: [{noun: bottle, relatives: [{verbs: [{verb: lie, tense: present progressive, indirect: [{prep: on}]}]}]}], verbs: [{verb: be, direct_objects: [{noun: mine}]}]}]}
 - {text: "Give me the book given to you by Tom.", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: book, relatives: [{verbs: [{verb: give, passive: true, indirect: [{prep: to, groups: ["you"]}, {prep: by, groups: ["Tom"]}]}]}]}]}]}]}
-- {text: "Wait until I come back.", s: [{type: imperative, verbs: [{verb: wait, subordinates: [{conjunction: until, subject: ["I"], verbs: [{verb: come, adverbs: [back]}]}]}]}]}
+- {text: "Wait until I come back.", s: [{type: imperative, verbs: [{verb: wait, subordinates: [{conjunction: until, subject: ["I"], verbs: [{verb: come back, adverbs: []}]}]}]}]}
 - {text: "Call me as soon as you see Tom.", s: [{type: imperative, verbs: [{verb: call, direct_objects: ["me"], adverbs: [], subordinates: [{conjunction: as soon as, subject: ["you"], verbs: [{verb: see, direct_objects: ["Tom"]}]}]}]}]}
 - {text: "Close the door before you leave.", s: [{type: imperative, verbs: [{verb: close, subordinates: [{conjunction: before, verbs: [{verb: leave}]}]}]}]}
 - {text: "I think it's red.", s: [{type: statement, verbs: [{verb: think, subordinates: [{subject: ["it"], verbs: [{verb: be, direct_objects: ["red"]}]}]}]}]}

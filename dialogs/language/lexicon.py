@@ -24,6 +24,10 @@ class Lexicon:
     aim_phrases: dict[str, str]
     aim_attributes: dict[str, str]
     aim_words: dict[str, str]
+    opinion_wh: frozenset[str]               # "what/how do you think of X": aim opinion
+    opinion_verbs: frozenset[str]
+    opinion_prepositions: frozenset[str]
+    exclamative_wh: frozenset[str]           # "what a mess!": an exclamation
     wh_words: frozenset[str]
     modals: frozenset[str]
     future_auxiliaries: frozenset[str]
@@ -31,6 +35,7 @@ class Lexicon:
     multiword_prepositions: tuple[tuple[str, ...], ...]
     multiword_by_first: dict[str, tuple[tuple[str, ...], ...]]   # first word -> sequences, longest first
     spatial_prepositions: frozenset[str]
+    directional_prepositions: frozenset[str]  # source and goal: "from the hallway to the attic"
     location_verbs: frozenset[str]
     imperative_verbs: frozenset[str]
     bare_infinitive_verbs: frozenset[str]
@@ -84,6 +89,10 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         aim_phrases=dict(parser.aims.phrases),
         aim_attributes=dict(parser.aims.attributes),
         aim_words=dict(parser.aims.words),
+        opinion_wh=s(parser.aims.opinion_wh),
+        opinion_verbs=s(parser.aims.opinion_verbs),
+        opinion_prepositions=s(parser.aims.opinion_prepositions),
+        exclamative_wh=s(parser.aims.exclamative_wh),
         wh_words=s(words.wh_words),
         modals=s(words.modals),
         future_auxiliaries=s(parser.future_auxiliaries),
@@ -91,6 +100,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         multiword_prepositions=tuple(mwp),
         multiword_by_first={w: tuple(p for p in mwp if p[0] == w) for w in {p[0] for p in mwp}},
         spatial_prepositions=s(parser.spatial_prepositions),
+        directional_prepositions=s(parser.directional_prepositions),
         location_verbs=s(parser.location_verbs),
         imperative_verbs=s(parser.imperative_verbs),
         bare_infinitive_verbs=s(parser.bare_infinitive_verbs),

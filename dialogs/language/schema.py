@@ -46,6 +46,10 @@ class Aims(_Strict):
     phrases: dict[str, str]
     attributes: dict[str, str]
     words: dict[str, str]
+    opinion_wh: Words
+    opinion_verbs: Words
+    opinion_prepositions: Words
+    exclamative_wh: Words
 
 
 class ParserFile(_Strict):
@@ -61,6 +65,7 @@ class ParserFile(_Strict):
     conditional_modals: Words
     multiword_prepositions: list[Words]
     spatial_prepositions: Words
+    directional_prepositions: Words
     location_verbs: Words
     imperative_verbs: Words
     bare_infinitive_verbs: Words

@@ -87,6 +87,7 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
 
     out: list[Sentence] = []
     skip: set[int] = set()
+    started = False         # a sentence-start word ("so", "well") was dropped
     i = 0
     n = len(doc)
     # leading social words or sentence starts: "yes, ...", "ok so ...", "well, ..."
@@ -103,14 +104,14 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
                 skip.update(range(i, comma + 1))
                 i = comma + 1
                 continue
-            if _phrase(head) in lex.starts:
-                out.append(Sentence(text=head.text, type="start"))
+            if _phrase(head) in lex.starts:       # "Well, I have no idea": one sentence, "well" dropped
+                started = True
                 skip.update(range(i, comma + 1))
                 i = comma + 1
                 continue
         if i < n - 1 and doc[i].lower_ in lex.starts:
-            out.append(Sentence(text=doc[i].text, type="start"))
-            skip.add(i)
+            started = True
+            skip.add(i)                           # "so I need to leave": one sentence
             i += 1
             continue
         if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation") \
@@ -125,6 +126,9 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
         return out or [Sentence(text=text, type="unknown")]
     if out:     # "Yes, give me the bottle": the clause's own text
         text = doc[rest[0].i:].text
+    kind, voc = social_type(rest, lex) if started else (None, None)
+    if kind:    # "well, thanks": the start word dropped, a social turn
+        return out + [Sentence(text=text, type=kind, vocative=voc)]
     conjunction = None
     if rest[0].lower_ in lex.initial_conjunctions and len(rest) > 1:
         conjunction = rest[0].lower_
@@ -223,7 +227,7 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             after = after[1:]
         ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
             (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix)
-        if ok_prefix and after and _starts_clause(after[0], lex):
+        if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])):
             heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
             groups = _Builder(doc, lex, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
@@ -236,10 +240,17 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             skip.update(t.i for t in prefix)
             skip.add(comma.i)
             return groups[0], groups
-    # "jido give me the bottle": a singular name before a base-form imperative verb
-    if len(rest) > 2 and rest[0].tag_ == "NNP" and rest[0].dep_ == "nsubj" and rest[0].head.i == rest[1].i \
-            and rest[1].tag_ in ("VB", "VBP") and rest[1].lower_ in lex.imperative_verbs:
-        g = NominalGroup(noun=rest[0].text, proper=True, text=rest[0].text)
+    # "jido give me the bottle", "captain raise the sails", "Ada please turn on the radio": a singular name
+    # or a bare singular noun before a base-form verb (a subject would need "gives", "the captain")
+    if len(rest) > 2 and _leading_addressee(rest, lex):
+        g = _addressee_group(rest[:1], lex)
+        skip.add(rest[0].i)
+        return g, [g]
+    # "Milo where are my keys": a name before a question word, an inverted auxiliary and its subject
+    if len(rest) > 3 and rest[0].pos_ == "PROPN" and rest[1].lower_ in lex.wh_words \
+            and rest[1].tag_ in ("WRB", "WP") and (rest[2].pos_ == "AUX" or rest[2].tag_ == "MD") \
+            and rest[3].pos_ in NOMINAL_POS:
+        g = _addressee_group(rest[:1], lex)
         skip.add(rest[0].i)
         return g, [g]
     # "jido can you give me...": a name before an inverted auxiliary and "you"
@@ -257,16 +268,59 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
     if commas:
         last = commas[-1]
         tail = [t for t in doc[last.i + 1:] if not t.is_punct]
-        if 0 < len(tail) <= 3 and all(t.pos_ == "PROPN" or t.lower_ in lex.addressees for t in tail) \
-                and any(t.pos_ in VERB_POS for t in doc[rest[0].i:last.i]):
-            noun = " ".join(t.text for t in tail)
-            proper = tail[-1].pos_ == "PROPN"
-            g = NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
-                             pronoun=tail[-1].lower_ == "you", text=noun)
+        named = 0 < len(tail) <= 3 and all(t.pos_ == "PROPN" or t.lower_ in lex.addressees for t in tail)
+        # "Tell me a story, grandma": one bare singular noun after a request (an order or a question)
+        bare = len(tail) == 1 and _bare_singular(tail[0]) and tail[0].dep_ != "conj" and (
+            rest[0].tag_ == "VB" or doc[-1].text == "?" or rest[0].tag_ == "MD")
+        if (named or bare) and any(t.pos_ in VERB_POS for t in doc[rest[0].i:last.i]):
+            g = _addressee_group(tail, lex)
             skip.update(t.i for t in tail)
             skip.add(last.i)
             return g, [g]
     return None, []
+
+
+def _bare_singular(tok) -> bool:
+    """A singular common noun alone, without determiner or modifier ("captain", "grandma")."""
+    return tok.tag_ == "NN" and tok.is_alpha and tok.is_lower and not any(not c.is_punct for c in tok.children)
+
+
+def _leading_addressee(rest, lex: Lexicon) -> bool:
+    """Is the first word a name or title addressed before an order ("jido give me", "waiter please bring")?"""
+    first, verb = rest[0], rest[1]
+    if rest[1].lower_ in lex.polite_words:          # "Ada please turn on the radio"
+        verb = rest[2]
+        return first.pos_ in ("PROPN", "NOUN") and first.tag_ in ("NNP", "NN") and verb.tag_ == "VB" \
+            and (first.tag_ == "NNP" or _bare_singular(first))
+    if first.dep_ != "nsubj" or first.head.i != verb.i:
+        return False
+    if first.tag_ == "NNP":
+        return verb.tag_ == "VB" or (verb.tag_ == "VBP" and verb.lower_ in lex.imperative_verbs)
+    return _bare_singular(first) and verb.tag_ in ("VB", "VBP")
+
+
+def _addressee_group(tokens, lex: Lexicon) -> NominalGroup:
+    """The vocative group of the addressee words ("Jido", "waiter", "you")."""
+    typed = " ".join(t.text for t in tokens)
+    last = tokens[-1]
+    if last.pos_ == "PROPN" and last.lower_ not in lex.addressees:
+        return NominalGroup(noun=typed, proper=True, text=typed)
+    return NominalGroup(noun=last.lower_, pronoun=last.lower_ == "you", text=typed)
+
+
+def _own_subject(prefix, first) -> bool:
+    """ "Nico, I need your help", "Petra, Jonas is waiting": after a name and a comma, a clause whose own
+    subject is not coordinated with the name (unlike "Tom, Jerry and I are here")."""
+    if len(prefix) > 3 or any(t.pos_ == "CCONJ" for t in prefix):
+        return False
+    subj = first if first.dep_ in SUBJECT_DEPS else None
+    if subj is None:
+        subj = next((a for a in first.ancestors if a.dep_ in SUBJECT_DEPS and a.left_edge.i == first.i), None)
+    if subj is None or subj.left_edge.i != first.i or subj.head.pos_ not in VERB_POS or subj.head.i < subj.i:
+        return False
+    ids = {t.i for t in prefix}
+    return not any(c.dep_ == "conj" for c in subj.children) and subj.head.i not in ids and \
+        not any(t.head.i == subj.i or t.dep_ == "conj" for t in prefix)
 
 
 def _starts_clause(tok, lex: Lexicon) -> bool:
@@ -304,7 +358,13 @@ def _content_root(doc, rest):
 def _aim(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[str], set[int]]:
     """W-question aim from the first words; the question words that leave a gap are skipped."""
     t0 = rest[0]
-    if t0.lower_ not in lex.wh_words:
+    if t0.pos_ == "ADP" and len(rest) > 2 and rest[1].lower_ in lex.wh_words and t0.head.pos_ in VERB_POS | {"ADP"}:
+        # "To whom did Sara lend her bike?", "In which box is it?": the preposition stays, the slot is asked
+        t1 = rest[1]
+        if t1.dep_ in ("det", "poss"):
+            return lex.aim_words.get(t1.lower_, "thing"), set()
+        return lex.aim_words.get(t1.lower_, "thing"), {t1.i}
+    if t0.lower_ not in lex.wh_words or _opens_leading_clause(doc, t0):
         return None, set()
     t1 = rest[1] if len(rest) > 1 else None
     if t1 is not None:
@@ -327,11 +387,42 @@ def _aim(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[str], set[in
                     gone.update(x.i for x in obj.subtree)
             return lex.aim_attributes[t1.lemma_.lower()], gone
     aim = lex.aim_words.get(t0.lower_, "thing")
+    if t0.lower_ in lex.opinion_wh and any(
+            c.dep_ == "prep" and c.lower_ in lex.opinion_prepositions for c in t0.head.children) \
+            and t0.head.lemma_.lower() in lex.opinion_verbs:
+        return "opinion", {t0.i}   # "What do you feel about X?", "what do you think of X"
     if t0.dep_ in ("det", "poss") and t0.head.pos_ in NOMINAL_POS:
         return aim, set()          # "which box", "whose car": the group stays, with its determiner
     if t0.lower_ == "how" and t1 is not None and t1.pos_ in ("ADJ", "ADV") and t1.head.i == t0.i:
         return "manner", {t0.i}
     return aim, {t0.i}
+
+
+def _opens_leading_clause(doc, wh) -> bool:
+    """ "When Lina called, we were eating", "Where you go, I go": the wh-word opens a subordinate clause
+    placed before the main clause (a comma after it), so the sentence is no w-question."""
+    clause = wh.head
+    if clause.i == wh.i or clause.pos_ not in VERB_POS or clause.dep_ not in ("advcl", "ccomp", "csubj"):
+        return False
+    main = clause.head
+    right = clause.right_edge.i
+    return main.i > right and right + 1 < len(doc) and doc[right + 1].text == "," and any(
+        c.dep_ in SUBJECT_DEPS | {"expl"} for c in main.children)
+
+
+def _echo_aim(rest, lex: Lexicon) -> tuple[Optional[str], set[int]]:
+    """ "The bottom of what?", "You put it where?": a question word inside a clause that ends with "?"
+    asks that slot (left empty), unless it opens an embedded clause ("Do you know where it is?")."""
+    for t in rest[1:]:
+        if t.lower_ not in lex.wh_words or t.tag_ not in ("WP", "WRB", "WDT") or t.dep_ == "det":
+            continue
+        up = t
+        while up.head.i != up.i:
+            if up.dep_ in ("ccomp", "advcl", "relcl", "xcomp", "acl", "csubj", "pcomp"):
+                return None, set()
+            up = up.head
+        return lex.aim_words.get(t.lower_, "thing"), {t.i}
+    return None, set()
 
 
 def _clause_sentences(doc, skip: set[int], rest, text: str, lex: Lexicon) -> list[Sentence]:
@@ -360,8 +451,20 @@ def _clause_sentences(doc, skip: set[int], rest, text: str, lex: Lexicon) -> lis
 def _one_clause(doc, skip: set[int], rest, text: str, lex: Lexicon) -> list[Sentence]:
     """Type, aim, and structure of one clause."""
     question_mark = any(t.text == "?" for t in doc[-2:])
+    if len(rest) > 2 and rest[0].lower_ in lex.exclamative_wh and rest[1].lower_ in lex.articles \
+            and lex.determiner_quantifiers.get(rest[1].lower_) == "some":
+        # "What a mess!", "What a nice day it is!": an exclamation about the group
+        built = _clause_structure(doc, set(skip) | {rest[0].i}, rest, text, lex, None, False)
+        return [replace(built[0], type="exclamation")] + built[1:]
     aim, gone = _aim(doc, rest, skip, lex)
-    skip = set(skip) | gone
+    if aim is None and question_mark:
+        aim, gone = _echo_aim(rest, lex)
+    return _clause_structure(doc, set(skip) | gone, rest, text, lex, aim, question_mark)
+
+
+def _clause_structure(doc, skip: set[int], rest, text: str, lex: Lexicon, aim: Optional[str],
+                      question_mark: bool) -> list[Sentence]:
+    """Type and structure of one clause whose aim is known (``skip``: the asked words too)."""
     rest = [t for t in rest if t.i not in skip] or rest
     root = _content_root(doc, rest)
     b = _Builder(doc, lex, skip=skip)

@@ -449,13 +449,19 @@ class _Builder:
         last = [c for c in obj.conjuncts if c.i > obj.i]
         obj = last[-1] if last else obj          # "put a fork, a spoon and a knife on the tray"
         obj_preps = [c for c in obj.children if c.i not in self.skip and c.dep_ in ("prep", "advmod", "amod") and self.is_spatial(c)]
+        if lemma in lex.location_verbs and not verb_preps:
+            # "move the shoe rack from the hallway to the attic": the source and the goal are the verb's
+            obj_preps += [c for c in obj.children if c.i not in self.skip and c.dep_ == "prep"
+                          and c.lower_ in lex.directional_prepositions and c not in obj_preps]
         if (lemma in lex.location_verbs or existential) and not verb_preps and obj_preps:
-            p = obj_preps[0]
-            self.detached.add(p.i)
-            self.moved.setdefault(v.i, []).append(p)
+            for p in sorted(obj_preps, key=lambda t: t.i)[:1 if existential else None]:
+                self.detached.add(p.i)
+                self.moved.setdefault(v.i, []).append(p)
         elif lemma not in lex.location_verbs and not existential and verb_preps:
             p = verb_preps[0]
-            if p.i == obj.right_edge.i + 1:
+            place = any(o.dep_ == "pobj" and (o.pos_ != "ADJ" or o.lower_ in lex.direction_words)
+                        for o in p.children) or self.multiword(p)
+            if p.i == obj.right_edge.i + 1 and place:       # not "built the hut on their own"
                 self.detached.add(p.i)
                 self.moved.setdefault(obj.i, []).append(p)
 

@@ -150,16 +150,33 @@ def _clean_sentence(sentence: str, lex: Lexicon) -> str:
         out.append(w)
     while out and out[-1] in (",", ":", "-"):
         out.pop()
-    # a trailing "please" (a polite word) confuses the tagger ("the left please" read as a noun group): drop it
+    out = _drop_closing_please(out, lex)
+    if len(out) > MAX_WORDS:
+        out = out[:MAX_WORDS]
+    text = " ".join(out)
+    return re.sub(r" ([,.!?;:])", r"\1", text).replace(" 's", "'s").replace(" '", "'")
+
+
+def _drop_closing_please(out: list[str], lex: Lexicon) -> list[str]:
+    """A "please" (polite word) that closes the request confuses the tagger ("the left please" read as a
+    noun group, "the window please, Ravi" as a compound): drop it at the end of the sentence and before a
+    comma; before a trailing name ("the scissors please Greta") a comma stands in its place."""
     end = len(out) - 1 if out and out[-1] in (".", "!", "?") else len(out)
     if end > 1 and out[end - 1].lower() in lex.polite_words:
         del out[end - 1]
         if end - 2 >= 0 and out[end - 2] == ",":
             del out[end - 2]
-    if len(out) > MAX_WORDS:
-        out = out[:MAX_WORDS]
-    text = " ".join(out)
-    return re.sub(r" ([,.!?;:])", r"\1", text).replace(" 's", "'s").replace(" '", "'")
+        end = len(out) - 1 if out and out[-1] in (".", "!", "?") else len(out)
+    for k in range(end - 1, 0, -1):
+        if out[k].lower() not in lex.polite_words or not out[k - 1][:1].isalnum():
+            continue
+        after = out[k + 1:end]
+        if after and after[0] == ",":
+            del out[k]
+        elif 0 < len(after) <= 2 and all(w[:1].isupper() and w.isalpha() for w in after):
+            out[k] = ","
+        break
+    return out
 
 
 def preprocess(text: object, lex: Lexicon) -> Preprocessed:

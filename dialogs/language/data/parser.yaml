@@ -52,6 +52,7 @@ aims:
     how heavy: weight
     how come: reason
     what about: opinion
+    how about: invitation
     which one: choice
     which ones: choice
   # what/which + noun -> aim (the noun is the asked attribute and is dropped)
@@ -60,12 +61,12 @@ aims:
     color: color
     size: size
     shape: shape
-    kind: kind
-    type: kind
-    sort: kind
-    sorts: kind
-    kinds: kind
-    types: kind
+    kind: classification
+    type: classification
+    sort: classification
+    sorts: classification
+    kinds: classification
+    types: classification
     time: time
     place: place
     age: age
@@ -83,6 +84,13 @@ aims:
     how: manner
     whence: place
     whither: place
+  # "What do you think of X?", "How do you feel about X?": the wh-word asks for an opinion when it is
+  # the object of one of these verbs, which has a complement with one of these prepositions.
+  opinion_wh: [what, how]
+  opinion_verbs: [think, feel]
+  opinion_prepositions: [about, of]
+  # "What a mess!": these words before an indefinite article open an exclamation.
+  exclamative_wh: [what]
 
 future_auxiliaries: [will]
 # Modals whose verb has the tense `conditional` (parse format): "you should call", "could have been".
@@ -125,6 +133,10 @@ spatial_prepositions: [on, in, under, behind, near, inside, beside, above, below
                        on top of, on the left of, on the right of, to the left of, to the right of,
                        close to, far from, at the back of, in the middle of, between, at, by, underneath,
                        over, beneath, among, outside, against]
+
+# Source and goal prepositions: after the object of a verb that takes a location they belong to the verb
+# ("move the rack from the hall to the attic"), as the spatial ones do.
+directional_prepositions: [to, from, into, onto, towards, toward, through, across, past, along]
 
 # Verbs that take a location or goal: a spatial complement after their object
 # belongs to the verb ("put the bottle on the table").

@@ -125,8 +125,8 @@
 - {text: "What colour is the bottle?", s: [{type: w_question, aim: color, subject: ["the bottle"], verbs: [{verb: be, direct_objects: []}]}]}
 - {text: "What color is the cup?", s: [{type: w_question, aim: color, subject: ["the cup"]}]}
 - {text: "What size is the box?", s: [{type: w_question, aim: size, subject: ["the box"]}]}
-- {text: "What kind of object is the bottle?", s: [{type: w_question, aim: kind, subject: ["the bottle"]}]}
-- {text: "What type of drink is this?", s: [{type: w_question, aim: kind, subject: ["this"]}]}
+- {text: "What kind of object is the bottle?", s: [{type: w_question, aim: classification, subject: ["the bottle"]}]}
+- {text: "What type of drink is this?", s: [{type: w_question, aim: classification, subject: ["this"]}]}
 - {text: "Which one is yours?", s: [{type: w_question, aim: choice}]}
 - {text: "Which box is red?", s: [{type: w_question, aim: choice, subject: [{det: which, noun: box}], verbs: [{verb: be, direct_objects: ["red"]}]}]}
 - {text: "What is in the box?", s: [{type: w_question, aim: thing, subject: [], verbs: [{verb: be, indirect: [{prep: in, groups: ["the box"]}]}]}]}
@@ -243,7 +243,7 @@
 - {text: "See you later!", s: [{type: farewell}]}
 - {text: "wow", s: [{type: exclamation}]}
 - {text: "so", s: [{type: start}]}
-- {text: "Well, give me the cup.", s: [{type: start}, {type: imperative, verbs: [{verb: give}]}]}
+- {text: "Well, give me the cup.", why: "a start word stays in its sentence (issue 11)", s: [{type: imperative, verbs: [{verb: give}]}]}
 - {text: "Yes, give me the bottle.", s: [{type: agreement}, {type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
 - {text: "No, the other one.", s: [{type: disagreement}, {type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[other, []]]}]}]}
 - {text: "Thanks, that is nice.", s: [{type: gratitude}, {type: statement, subject: ["that"], verbs: [{verb: be}]}]}

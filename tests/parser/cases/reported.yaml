@@ -41,7 +41,7 @@
 - {text: "bottle_2", s: [{type: statement, fragment: nominal, subject: [{noun: bottle_2, proper: true}]}]}
 - {text: "give me bottle_2", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: bottle_2, proper: true}], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "OBJ002", s: [{type: statement, fragment: nominal, subject: [{noun: OBJ002, proper: true}]}]}
-- {text: "What kind of object is OBJ002?", s: [{type: w_question, aim: kind, subject: [{det: null, noun: OBJ002, proper: true}]}]}
+- {text: "What kind of object is OBJ002?", s: [{type: w_question, aim: classification, subject: [{det: null, noun: OBJ002, proper: true}]}]}
 - {text: "Is OBJ002 a computer?", s: [{type: yes_no_question, subject: [{det: null, noun: OBJ002, proper: true}], verbs: [{verb: be, direct_objects: ["a computer"]}]}]}
 - {text: "coffee-cup", why: "an English hyphenated word stays a common noun", s: [{type: statement, fragment: nominal, subject: [{noun: coffee-cup, proper: false}]}]}
 - {text: "the 3rd cup", why: "an ordinal is no id", s: [{type: statement, fragment: nominal, subject: [{noun: cup, ordinal: 3}]}]}

@@ -72,7 +72,7 @@
 - {text: "the yellow or the green?", s: [{type: yes_no_question, fragment: nominal, subject: [{det: the, adjectives: [[yellow, []]]}, {det: the, adjectives: [[green, []]], conjunction: or}]}]}
 - {text: "the one next to the box", s: [{type: statement, fragment: nominal, subject: [{noun: one, relatives: [{verbs: [{verb: be, indirect: [{prep: next to, groups: ["the box"]}]}]}]}]}]}
 - {text: "yes, give me the bottle", s: [{type: agreement, text: "yes"}, {type: imperative, text: "give me the bottle"}]}
-- {text: "hmm the blue one", s: [{type: start}, {type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[blue, []]]}]}]}
+- {text: "hmm the blue one", s: [{type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[blue, []]]}]}]}
 - {text: "no the other one", s: [{type: disagreement}, {type: statement, fragment: nominal, subject: [{det: the, noun: one, adjectives: [[other, []]]}]}]}
 - {text: "ok give me the cup", s: [{type: agreement}, {type: imperative, verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
 - {text: "what colour the bottle is", s: [{type: w_question, aim: color, subject: ["the bottle"]}]}

@@ -70,13 +70,13 @@
 - text: "Ok. Now I know. What kind of object is coffee-cup?"
   s: [{type: agreement},
       {type: statement, subject: ["I"], verbs: [{verb: know, adverbs: [now]}]},
-      {type: w_question, aim: kind, subject: [{noun: coffee-cup}], verbs: [{verb: be}]}]
+      {type: w_question, aim: classification, subject: [{noun: coffee-cup}], verbs: [{verb: be}]}]
 - text: "a cup"
   s: [{type: statement, fragment: nominal, subject: [{det: a, noun: cup, quantifier: some}]}]
 - text: "Did you say cup?"
   s: [{type: yes_no_question, verbs: [{verb: say, direct_objects: [{noun: cup}]}]}]
 - text: "So coffee cup is a cup. What's next?"
-  s: [{type: start}, {type: statement, subject: ["coffee cup"], verbs: [{verb: be, direct_objects: ["a cup"]}]},
+  s: [{type: statement, subject: ["coffee cup"], verbs: [{verb: be, direct_objects: ["a cup"]}]},
       {type: w_question, aim: thing}]
 
 # --- figure 6.6: Rosie
@@ -89,7 +89,7 @@
 - text: "\"Rosie's mug\""
   s: [{type: statement, fragment: nominal, subject: [{noun: mug, complements: [{noun: Rosie, proper: true}]}]}]
 - text: "What kind of object is Rosie's mug?"
-  s: [{type: w_question, aim: kind, subject: [{noun: mug, complements: [{noun: Rosie}]}], verbs: [{verb: be}]}]
+  s: [{type: w_question, aim: classification, subject: [{noun: mug, complements: [{noun: Rosie}]}], verbs: [{verb: be}]}]
 - text: "Mug"
   s: [{type: statement, fragment: nominal, subject: [{noun: mug, proper: false}]}]
 - text: "What is a Mug?"
@@ -101,7 +101,7 @@
 - text: "my laptop"
   s: [{type: statement, fragment: nominal, subject: [{det: my, noun: laptop}]}]
 - text: "What kind of object is my laptop?"
-  s: [{type: w_question, aim: kind, subject: ["my laptop"]}]
+  s: [{type: w_question, aim: classification, subject: ["my laptop"]}]
 - text: "Computer"
   s: [{type: statement, fragment: nominal, subject: [{noun: computer, proper: false}]}]
 - text: "What is a Computer?"
@@ -120,7 +120,7 @@
 - text: "It is a tableware."
   s: [{type: statement, subject: ["it"], verbs: [{verb: be, direct_objects: [{det: a, noun: tableware}]}]}]
 - text: "Which type of object is: bottle or cup?"
-  s: [{type: w_question, aim: kind}]
+  s: [{type: w_question, aim: classification}]
 - text: "Bottle."
   s: [{type: statement, fragment: nominal, subject: [{noun: bottle, proper: false}]}]
 - text: "What color the object is: blue or yellow?"

@@ -282,7 +282,7 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
 
 def _bare_singular(tok) -> bool:
     """A singular common noun alone, without determiner or modifier ("captain", "grandma")."""
-    return tok.tag_ == "NN" and tok.is_alpha and tok.is_lower and not any(not c.is_punct for c in tok.children)
+    return tok.tag_ == "NN" and tok.is_alpha and not any(not c.is_punct for c in tok.children)
 
 
 def _leading_addressee(rest, lex: Lexicon) -> bool:

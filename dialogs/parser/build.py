@@ -300,6 +300,9 @@ class _Builder:
                 and low not in lex.direction_words and n.tag_ == "NN":
             noun = None                         # "the red", "the yellow or the green": elliptic groups
             adjectives.append(self.adjective(n))
+        elif n.pos_ == "ADJ" and n.text[:1].isupper() and n.is_alpha and not self._sentence_initial(n) \
+                and self._nominal_slot(n):
+            proper, noun = True, n.text         # "She speaks French, German and Italian": names, tagged JJ
         elif n.pos_ == "ADJ" or (n.pos_ not in NOMINAL_POS and n.pos_ != "X"):
             o = ordinal_value(n.text, self.lex)
             noun = None
@@ -354,16 +357,24 @@ class _Builder:
         toks[n.i] = n
         return "".join(toks[i].text_with_ws for i in sorted(toks)).strip()
 
+    def _nominal_slot(self, n) -> bool:
+        """Does ``n`` (or the first group of its list) fill a noun's place: object, subject, after a preposition?"""
+        while n.dep_ == "conj" and n.head.i != n.i:
+            n = n.head
+        return n.dep_ in ("dobj", "pobj", "nsubj", "nsubjpass", "dative")
+
     def _sentence_initial(self, n) -> bool:
-        """Is ``n`` the first word of the sentence (or of a clause after a comma)?"""
+        """Is ``n`` the first word of the sentence (or of a clause after a comma, not of a list item)?"""
+        if n.dep_ in ("conj", "appos"):
+            return False
         prev = [t for t in self.tokens[:n.i] if not t.is_space]
         return not prev or prev[-1].is_punct or all(t.i in self.skip for t in prev)
 
     def _generic_plural_at_start(self, n) -> Optional[str]:
         """ "Bananas are fruits" with "Bananas" tagged NNPS: a capitalised plural of an English noun
         at the start of the sentence is a generic common noun, not a name; its singular, else None."""
-        if n.tag_ != "NNPS" or n.dep_ in ("conj", "appos") or not self._sentence_initial(n):
-            return None             # "Teo, Ines and Paolo": a name in a list is no sentence start
+        if n.tag_ != "NNPS" or not self._sentence_initial(n):
+            return None
         return noun_singular(n.lower_)
 
     def _common_at_start(self, n) -> bool:
@@ -443,6 +454,17 @@ class _Builder:
         objs = [c for c in v.children if c.dep_ in ("dobj", "attr") and c.i not in self.skip]
         verb_preps = [c for c in v.children if c.i not in self.skip and c.dep_ in ("prep", "advmod") and self.is_spatial(c)]
         existential = any(c.dep_ == "expl" for c in v.children)
+        if lemma in lex.location_verbs:
+            # "walk from the door to the window": spaCy hangs the goal on the source's group
+            mine = {c.lower_ for c in v.children if c.dep_ == "prep"}
+            for p in [c for c in v.children if c.dep_ == "prep" and c.lower_ in lex.directional_prepositions]:
+                for o in p.children:
+                    for q in o.children:
+                        if q.dep_ == "prep" and q.lower_ in lex.directional_prepositions and q.lower_ not in mine \
+                                and q.i not in self.skip and q.i not in self.detached:
+                            self.detached.add(q.i)
+                            self.moved.setdefault(v.i, []).append(q)
+                            mine.add(q.lower_)
         if not objs:
             return
         obj = objs[-1]
@@ -522,7 +544,7 @@ class _Builder:
         else:
             tense = self.tense_of(v, auxes)
         particles, particle_objects = self.phrasal(v, lemma, children)
-        children = [c for c in children if c.i not in self.skip] + particle_objects
+        children = [c for c in self.kids(v) if c.i not in self.skip] + particle_objects
         children.extend(self.activity(v, lemma, children, particles))
         children.sort(key=lambda t: t.i)
         vg, extra = self.complements(v, lemma, children, particle_objects)
@@ -544,9 +566,9 @@ class _Builder:
                 particle_objects = [o for o in c.children if o.dep_ == "pobj"]
             elif c.dep_ == "advmod" and c.lower_ in lex.particles and c.i > v.i and self._after_verb(v, c):
                 prt.append(c)           # "come back", "put the bottle back": spaCy reads the particle as an adverb
-        for p in prt:
-            particle_objects.extend(k for k in p.children if k.dep_ == "prep" and k.i not in self.skip)
         self.skip.update(p.i for p in prt)
+        for p in prt:           # "go back to the kitchen": the particle's complement is the verb's
+            self.moved.setdefault(v.i, []).extend(k for k in p.children if k.dep_ == "prep" and k.i not in self.skip)
         return [p.lower_ for p in sorted(prt, key=lambda t: t.i)], particle_objects
 
     def _after_verb(self, v, tok) -> bool:
@@ -561,7 +583,7 @@ class _Builder:
         if lemma not in self.lex.activity_verbs or particles:
             return []
         gerund = next((c for c in children if c.i > v.i and (
-            (c.dep_ in ("xcomp", "advcl") and c.tag_ == "VBG"
+            (c.dep_ in ("xcomp", "advcl", "dobj") and c.tag_ == "VBG"
              and not any(k.dep_ in SUBJECT_DEPS | {"aux", "mark", "dobj"} for k in c.children))
             or (c.dep_ in ("dobj", "xcomp", "npadvmod") and c.tag_ == "NN" and c.lower_.endswith("ing")
                 and not list(c.children)))), None)      # "went skiing/NN": the tagger's noun reading
@@ -652,7 +674,7 @@ class _Builder:
                     head = " ".join(self.words[c.left_edge.i:c.i + 1])
                     subordinates.append(replace(sub, conjunction=f"{head} {sub.conjunction or ''}".strip()))
                     continue
-                adverbs.append(c.lower_)
+                adverbs.append(self.time_phrase(c) or c.lower_)
             elif dep == "advcl" and c.pos_ == "ADJ":
                 direct.extend(self.adjective_groups(c))
             elif dep in ("punct", "dep") and c.pos_ in ("NOUN", "PROPN") and c.i > v.i and not direct:
@@ -660,6 +682,15 @@ class _Builder:
         vg = VerbalGroup(verb=lemma, direct_objects=tuple(direct), indirect=tuple(indirect),
                          secondary=tuple(secondary), adverbs=tuple(adverbs), subordinates=tuple(subordinates))
         return vg, extra
+
+    def time_phrase(self, c) -> Optional[str]:
+        """ "tomorrow evening", "last week", "ten days ago": a time phrase is one adverb, as typed."""
+        if c.dep_ == "npadvmod" and c.pos_ in ("NOUN", "PROPN") or (
+                c.dep_ == "advmod" and any(k.dep_ == "npadvmod" for k in c.children)):
+            words = [t for t in c.subtree if not t.is_punct and t.i not in self.skip]
+            if len(words) > 1 and words[-1].i - words[0].i == len(words) - 1:
+                return " ".join(t.lower_ for t in words)
+        return None
 
     def _is_secondary(self, c, main_lemma: str) -> bool:
         """Base-form complement verb without "that"/"if": "want you to give", "let the man go"."""

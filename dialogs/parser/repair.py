@@ -361,8 +361,13 @@ def _relabel_split_lists(doc):
             continue
         prev = doc[comma.i - 1]
         obj = next((o for o in t.head.children if o.dep_ in ("dobj", "pobj") and o.right_edge.i == prev.i
-                    and o.i < t.i), None) if t.dep_ == "npadvmod" else (t.head if t.head.dep_ in ("dobj", "pobj") else None)
-        if obj is None or not any(c.dep_ == "cc" for c in t.children) or not any(c.dep_ == "conj" for c in t.children):
+                    and o.i < t.i), None) if t.dep_ == "npadvmod" else (
+            t.head if t.head.dep_ in ("dobj", "pobj", "nsubj", "nsubjpass") else None)   # "Anna, Tom and you"
+        listed = any(c.dep_ == "cc" for c in t.children) and any(c.dep_ == "conj" for c in t.children)
+        # "Mary, Jane and I": the apposition before the last item of its head's list is an item too
+        later = t.dep_ == "appos" and any(c.dep_ == "cc" and c.i > t.i for c in t.head.children) and any(
+            c.dep_ == "conj" and c.i > t.i for c in t.head.children)
+        if obj is None or not (listed or later):
             continue
         found.append((t, obj, comma))
     if not found:

@@ -9,7 +9,8 @@
    (``ParseResult.truncated`` says when input was cut).
 2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence; ``repair.py`` fixes
    its known misparses (copula questions, "like" read as a preposition, progressive
-   questions, nouns tagged as adjectives, one-word fragments) and keeps ids and names
+   questions, nouns tagged as adjectives, one-word fragments, list items and
+   compound nouns split from their list or head) and keeps ids and names
    ("bottle_2", "jido-e", "Lord of the Robots") one proper noun.
 3. ``analysis.py``: sentence-level rules (social turns, "so"/"well" starts,
    vocatives, tag questions, sentence type, w-question aim, fragments);
@@ -32,10 +33,25 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   ("here"), the latter two with verb ``be``. Its type is ``statement`` (or a
   question type when it ends with "?" or starts with a wh-word).
 - "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``);
-  "so"/"well" at the start give a ``start`` sentence; "And where is..." keeps
-  ``and`` as the sentence's ``conjunction``; run-on clauses become sentences.
+  a start word stays in its sentence ("so I need to leave", "Well, could you open
+  the door." are one sentence each; the start word is only in ``text``), and is
+  a ``start`` sentence alone ("so"); "And where is..." keeps ``and`` as the
+  sentence's ``conjunction``; run-on clauses become sentences. A wh-word that opens
+  a subordinate clause before the main one makes no w-question ("When Ann
+  arrived, we were eating."); one inside a clause ending with "?" does ("The top
+  of what?"); "What a mess!" is an ``exclamation``.
 - "Patrick and you, give me...": the vocative is the first group; an imperative
-  addressed to several groups lists them all as its subject.
+  addressed to several groups lists them all as its subject. "Anna, Tom and you
+  will cook" is a subject list; "Nico, I need your help" (a clause with its own
+  subject after the comma), "captain raise the sails", "Robot please fetch ..."
+  and "Tell me a story, grandma" have a vocative.
+- Coordination: an adjective list joined by "and" is one adjective-only group
+  ("the mug is red, big and heavy"); "or" gives one group per adjective.
+  Coordinated ordinals, numbers or "or"-adjectives before one noun give one group
+  each, with that noun ("the second and fifth box", "three or four chairs", "the
+  green or blue mug"); "a big and heavy box" stays one group.
+- Time phrases are one adverb as typed ("tomorrow evening", "two weeks ago"),
+  never a direct object; "at 9 am" is an indirect complement.
 - A negated fragment ("not the bottle", "no, not that one", "not red") has the
   extra NG key ``negative: true`` (absent otherwise); "not on the table" is a
   negative ``be``.
@@ -55,9 +71,12 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 - Each NG from the parse has the extra key ``text``: its words as typed, with its
   complements and relatives ("lord of the robots", whose complement noun is the
   lemma "robot"), so that names can be looked up as typed. It is not compared.
-- "another bottle": det ``another`` plus the adjective ``other``. The particle of
-  a phrasal verb is an adverb ("pick up the cup": verb ``pick``, adverbs
-  ``["up"]``), so that verbs match the action library; "please" is dropped.
+- "another bottle": det ``another`` plus the adjective ``other``. A phrasal verb
+  keeps its particle, as the spec asks ("pick up the cup", "turn the music down":
+  verbs ``pick up``, ``turn down``; the particle is no adverb); "go" + a gerund keeps
+  the activity (``go hiking``); "please" is dropped.
+- Modals: should, could, would, might give the tense ``conditional`` (the spec),
+  whatever follows ("could have been"); the others keep the tense of the verb.
 """
 
 from __future__ import annotations
@@ -98,14 +117,17 @@ def parse_many(texts: Iterable[object], lexicon: Optional["Lexicon"] = None) -> 
         lexicon = load_language().lexicon
     lex = lexicon
     nlp = load_nlp()
-    prepared = [(t, preprocess(t, lex)) for t in texts]
+    prepared = [(t, _preprocess(preprocess, t, lex)) for t in texts]
     pieces = [s for _, p in prepared for s in p.sentences]
-    docs = iter(nlp.pipe(pieces)) if pieces else iter(())
+    docs = iter(_spacy_docs(nlp, pieces))
     results = []
     for raw, pre in prepared:
         sentences = []
         for piece in pre.sentences:
             doc = next(docs)
+            if doc is None:
+                sentences.append(Sentence(text=piece, type="unknown"))
+                continue
             try:
                 sentences.extend(analyse(repair(doc, lex, nlp), lex, reparse=lambda t: repair(nlp(t), lex, nlp)))
             except Exception:  # noqa: BLE001 - a rule bug must not lose the input, but it is logged
@@ -117,3 +139,31 @@ def parse_many(texts: Iterable[object], lexicon: Optional["Lexicon"] = None) -> 
         results.append(ParseResult(input=raw_text, preprocessed=pre.text, sentences=tuple(sentences),
                                    truncated=pre.truncated))
     return results
+
+
+def _preprocess(preprocess, text: object, lex: "Lexicon"):
+    """``preprocess(text)``; a bug there loses only this input (logged), never the batch."""
+    try:
+        return preprocess(text, lex)
+    except Exception:  # noqa: BLE001
+        from dialogs.parser.preprocess import Preprocessed
+        log.exception("parser preprocessing failed on %r", text)
+        return Preprocessed(text="", sentences=())
+
+
+def _spacy_docs(nlp, pieces: list[str]) -> list:
+    """spaCy's docs of the sentences, batched; if the batch fails, one by one (None for a failing one)."""
+    if not pieces:
+        return []
+    try:
+        return list(nlp.pipe(pieces))
+    except Exception:  # noqa: BLE001
+        log.exception("spaCy failed on a batch of %d sentences", len(pieces))
+    docs = []
+    for piece in pieces:
+        try:
+            docs.append(nlp(piece))
+        except Exception:  # noqa: BLE001
+            log.exception("spaCy failed on %r", piece)
+            docs.append(None)
+    return docs

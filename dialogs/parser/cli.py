@@ -32,6 +32,11 @@ def run(args: argparse.Namespace) -> int:
     except LanguageDataError as exc:
         print(f"dialogs parse: {exc}", file=sys.stderr)
         return 2
+    # Any bytes in, UTF-8 out: undecodable input becomes U+FFFD instead of a traceback (or, in the
+    # C locale, of invalid UTF-8 echoed into the JSON).
+    for stream in (sys.stdin, sys.stdout):
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(encoding="utf-8", errors="replace")
     if args.text:
         inputs = [" ".join(args.text)]
     elif args.lines:

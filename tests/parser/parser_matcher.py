@@ -76,3 +76,12 @@ CaseLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true
 def load_cases(path) -> list[dict[str, Any]]:
     with open(path, encoding="utf-8") as f:
         return yaml.load(f, Loader=CaseLoader) or []
+
+
+def check_case(parse, case: dict[str, Any]) -> None:
+    """Assert that ``parse`` gives what a table case expects (its ``pre`` and its ``s``)."""
+    result = parse(case["text"]).to_json()
+    if "pre" in case:
+        assert result["preprocessed"] == case["pre"]
+    problem = mismatch(case["s"], result["sentences"], "sentences")
+    assert problem is None, problem

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from parser_matcher import load_cases, mismatch
+from parser_matcher import check_case, load_cases
 
 CASES_DIR = Path(__file__).parent / "cases"
 CASES = [(f.stem, c) for f in sorted(CASES_DIR.glob("*.yaml")) for c in load_cases(f)]
@@ -19,11 +19,7 @@ CASES = [(f.stem, c) for f in sorted(CASES_DIR.glob("*.yaml")) for c in load_cas
 
 @pytest.mark.parametrize("case", [c for _, c in CASES], ids=[f"{f}:{c['text'][:50]}" for f, c in CASES])
 def test_case(parse, case):
-    result = parse(case["text"]).to_json()
-    if "pre" in case:
-        assert result["preprocessed"] == case["pre"]
-    problem = mismatch(case["s"], result["sentences"], "sentences")
-    assert problem is None, problem
+    check_case(parse, case)
 
 
 def test_enough_cases():

@@ -1,0 +1,139 @@
+# Issue 11: coordination, modality, phrasal verbs, vocatives, complements, questions, short turns.
+# Written for the rules of issue 11 with words other than those of the blind set (tests/parser/blind/).
+- {text: "Bring a cup, a saucer and a spoon to the kitchen.", s: [{type: imperative, verbs: [{verb: bring, direct_objects: ["a cup", "a saucer", "a spoon"], indirect: [{prep: to, groups: ["the kitchen"]}]}]}]}
+- {text: "give me a pen a pencil and an eraser", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["a pen", "a pencil", "an eraser"]}]}]}
+- {text: "We bought five or six apples.", s: [{type: statement, verbs: [{verb: buy, direct_objects: [{number: 5, noun: apple}, {number: 6, noun: apple, conjunction: or}]}]}]}
+- {text: "Take the red or green bottle.", s: [{type: imperative, verbs: [{verb: take, direct_objects: [{noun: bottle, adjectives: [[red, []]]}, {noun: bottle, adjectives: [[green, []]], conjunction: or}]}]}]}
+- {text: "Clean the second and fifth window.", s: [{type: imperative, verbs: [{verb: clean, direct_objects: [{noun: window, ordinal: 2}, {noun: window, ordinal: 5, conjunction: and}]}]}]}
+- {text: "Anna, Tom and you will cook dinner.", s: [{type: statement, subject: ["Anna", "Tom", "you"], verbs: [{verb: cook, tense: future simple}]}]}
+- {text: "The mug is red, big and heavy.", s: [{type: statement, subject: ["the mug"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[red, []], [big, []], [heavy, []]]}]}]}]}
+- {text: "The box is small or large?", s: [{verbs: [{verb: be, direct_objects: [{adjectives: [[small, []]]}, {adjectives: [[large, []]], conjunction: or}]}]}]}
+- {text: "Open the door and close the window.", s: [{type: imperative, verbs: [{verb: open, direct_objects: ["the door"]}, {verb: close, direct_objects: ["the window"], conjunction: and}]}]}
+- {text: "My father and my uncle repaired the car.", s: [{type: statement, subject: ["my father", {noun: uncle, conjunction: and}], verbs: [{verb: repair, tense: past simple}]}]}
+- {text: "She speaks French, German and Italian.", s: [{type: statement, verbs: [{verb: speak, direct_objects: ["French", "German", "Italian"]}]}]}
+- {text: "Put the plates and the glasses in the sink.", s: [{type: imperative, verbs: [{verb: put, direct_objects: [{noun: plate}, {noun: glass}], indirect: [{prep: in, groups: ["the sink"]}]}]}]}
+- {text: "It is cold and wet.", s: [{type: statement, verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[cold, []], [wet, []]]}]}]}]}
+- {text: "You could open the window.", s: [{verbs: [{verb: open, modal: could, tense: conditional}]}]}
+- {text: "He should have called me.", s: [{verbs: [{verb: call, modal: should, tense: conditional}]}]}
+- {text: "The bridge might be closed.", s: [{verbs: [{modal: might, tense: conditional}]}]}
+- {text: "The report must be finished today.", s: [{verbs: [{verb: finish, modal: must, passive: true}]}]}
+- {text: "We won't leave before noon.", s: [{verbs: [{verb: leave, tense: future simple, negative: true}]}]}
+- {text: "I never eat meat.", s: [{verbs: [{verb: eat, negative: true}]}]}
+- {text: "They were playing football.", s: [{verbs: [{verb: play, tense: past progressive}]}]}
+- {text: "The windows have been cleaned.", s: [{verbs: [{verb: clean, tense: present perfect, passive: true}]}]}
+- {text: "wouldnt you like some tea", s: [{type: yes_no_question, verbs: [{verb: like, modal: would, tense: conditional, negative: true}]}]}
+- {text: "Can't you see it?", s: [{type: yes_no_question, verbs: [{verb: see, modal: can, negative: true}]}]}
+- {text: "I will be sleeping.", s: [{verbs: [{verb: sleep, tense: future progressive}]}]}
+- {text: "Turn off the oven.", s: [{type: imperative, verbs: [{verb: turn off, direct_objects: ["the oven"]}]}]}
+- {text: "Put your shoes on.", s: [{type: imperative, verbs: [{verb: put on, direct_objects: [{noun: shoe}]}]}]}
+- {text: "Hang up the phone.", s: [{type: imperative, verbs: [{verb: hang up, direct_objects: ["the phone"]}]}]}
+- {text: "She gave up smoking.", s: [{verbs: [{verb: give up}]}]}
+- {text: "Sit down, please.", s: [{type: imperative, verbs: [{verb: sit down}]}]}
+- {text: "Go away!", s: [{type: imperative, verbs: [{verb: go away}]}]}
+- {text: "Write down the address.", s: [{type: imperative, verbs: [{verb: write down, direct_objects: ["the address"]}]}]}
+- {text: "They went swimming yesterday.", s: [{verbs: [{verb: go swimming, tense: past simple}]}]}
+- {text: "Let's go shopping.", s: [{verbs: [{verb: let, secondary: [{verb: go shopping}]}]}]}
+- {text: "Let me see.", s: [{type: imperative, verbs: [{verb: let, secondary: [{verb: see}]}]}]}
+- {text: "Make him stop.", s: [{type: imperative, verbs: [{verb: make, secondary: [{verb: stop}]}]}]}
+- {text: "Help me lift the box.", s: [{type: imperative, verbs: [{verb: help, secondary: [{verb: lift, direct_objects: ["the box"]}]}]}]}
+- {text: "Bring the chairs back.", s: [{type: imperative, verbs: [{verb: bring back, direct_objects: [{noun: chair}]}]}]}
+- {text: "go back to the kitchen", s: [{type: imperative, verbs: [{verb: go back, indirect: [{prep: to, groups: ["the kitchen"]}]}]}]}
+- {text: "Turn left.", s: [{type: imperative, verbs: [{verb: turn, adverbs: [left]}]}]}
+- {text: "Jido, bring me the cup.", s: [{type: imperative, vocative: "Jido", verbs: [{verb: bring}]}]}
+- {text: "Robot please fetch me the kettle", s: [{type: imperative, vocative: {noun: robot}, verbs: [{verb: fetch, direct_objects: ["the kettle"]}]}]}
+- {text: "Jido bring me the spatula", s: [{type: imperative, vocative: "Jido", verbs: [{verb: bring}]}]}
+- {text: "give me the cup, Jido", s: [{type: imperative, vocative: "Jido", verbs: [{verb: give, direct_objects: ["the cup"]}]}]}
+- {text: "doctor please help me", s: [{type: imperative, vocative: {noun: doctor}, verbs: [{verb: help}]}]}
+- {text: "sergeant open the gate", s: [{type: imperative, vocative: {noun: sergeant}, verbs: [{verb: open}]}]}
+- {text: "Maria, the bus is here.", s: [{type: statement, vocative: "Maria", subject: ["the bus"]}]}
+- {text: "Paul, what are you doing?", s: [{type: w_question, vocative: "Paul"}]}
+- {text: "Come here, buddy.", s: [{type: imperative, vocative: {noun: buddy}, verbs: [{verb: come}]}]}
+- {text: "Bring the tea, mum.", s: [{type: imperative, vocative: {noun: mum}, verbs: [{verb: bring, direct_objects: ["the tea"]}]}]}
+- {text: "I like tea, coffee and milk.", s: [{type: statement, vocative: null, verbs: [{verb: like, direct_objects: ["tea", "coffee", "milk"]}]}]}
+- {text: "Tom reads the paper.", s: [{type: statement, vocative: null, subject: ["Tom"]}]}
+- {text: "Water boils at 100 degrees.", s: [{type: statement, vocative: null, subject: ["water"]}]}
+- {text: "Lena could you close the door", s: [{type: yes_no_question, vocative: "Lena"}]}
+- {text: "Walk from the door to the window.", s: [{type: imperative, verbs: [{verb: walk, indirect: [{prep: from, groups: ["the door"]}, {prep: to, groups: ["the window"]}]}]}]}
+- {text: "Go to the kitchen at noon.", s: [{type: imperative, verbs: [{verb: go, indirect: [{prep: to, groups: ["the kitchen"]}, {prep: at, groups: ["noon"]}]}]}]}
+- {text: "I went there with her.", s: [{verbs: [{verb: go, indirect: [{prep: with, groups: ["her"]}]}]}]}
+- {text: "Wait for a while.", s: [{type: imperative, verbs: [{verb: wait, indirect: [{prep: for, groups: ["a while"]}]}]}]}
+- {text: "We arrived at the same moment.", s: [{verbs: [{verb: arrive, indirect: [{prep: at, groups: ["the same moment"]}]}]}]}
+- {text: "Call me at 9 am.", s: [{type: imperative, verbs: [{verb: call, direct_objects: ["me"]}]}]}
+- {text: "I will see you tomorrow morning.", s: [{verbs: [{verb: see, direct_objects: ["you"]}]}]}
+- {text: "I met him two weeks ago.", s: [{verbs: [{verb: meet, direct_objects: ["him"]}]}]}
+- {text: "Give me the bath towel.", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["the bath towel"]}]}]}
+- {text: "Where is the coffee mug?", s: [{type: w_question, aim: place, subject: ["the coffee mug"]}]}
+- {text: "Pull the door handle.", s: [{type: imperative, verbs: [{verb: pull, direct_objects: ["the door handle"]}]}]}
+- {text: "how long is the walk from the station to the museum?", s: [{type: w_question, aim: duration, subject: [{noun: walk, relatives: [{verbs: [{indirect: [{prep: from}]}]}, {verbs: [{indirect: [{prep: to}]}]}]}]}]}
+- {text: "They did it on their own.", s: [{verbs: [{verb: do, direct_objects: ["it"], indirect: [{prep: on}]}]}]}
+- {text: "To whom should I give the letter?", s: [{type: w_question, aim: person}]}
+- {text: "Who would you write to?", s: [{type: w_question, aim: person, verbs: [{verb: write, tense: conditional}]}]}
+- {text: "What kind of tea do you like?", s: [{type: w_question, aim: classification}]}
+- {text: "What type of car is this?", s: [{type: w_question, aim: classification}]}
+- {text: "How about a coffee?", s: [{type: w_question, aim: invitation}]}
+- {text: "How soon will you be ready?", s: [{type: w_question}]}
+- {text: "How far is the station?", s: [{type: w_question, aim: distance}]}
+- {text: "What is the weather like?", s: [{type: w_question, subject: ["the weather"]}]}
+- {text: "What do you think about the plan?", s: [{type: w_question, aim: opinion}]}
+- {text: "How do you feel about it?", s: [{type: w_question, aim: opinion}]}
+- {text: "So, could you open the door.", s: [{type: yes_no_question, verbs: [{verb: open, modal: could}]}]}
+- {text: "could you open the door", s: [{type: yes_no_question}]}
+- {text: "When Ann arrived, we were eating.", s: [{type: statement, subject: ["we"], verbs: [{verb: eat, subordinates: [{conjunction: when}]}]}]}
+- {text: "When did Ann arrive?", s: [{type: w_question, aim: time}]}
+- {text: "If you see him, tell him.", s: [{type: imperative}]}
+- {text: "Do you know where the key is?", s: [{type: yes_no_question}]}
+- {text: "You put it where?", s: [{type: w_question, aim: place}]}
+- {text: "quite nice", s: [{}]}
+- {text: "not really", s: [{type: disagreement}]}
+- {text: "the top of what?", s: [{type: w_question}]}
+- {text: "so I need to leave", s: [{verbs: [{verb: need}]}]}
+- {text: "Well, thanks!", s: [{type: gratitude}]}
+- {text: "What a nice day!", s: [{type: exclamation}]}
+- {text: "so", s: [{type: start}]}
+- {text: "Very good.", s: [{}]}
+- {text: "On the shelf.", s: [{}]}
+- {text: "John likes apples, pears and plums.", s: [{type: statement, subject: ["John"], verbs: [{verb: like, direct_objects: [{noun: apple}, {noun: pear}, {noun: plum}]}]}]}
+- {text: "The tall and heavy man left.", s: [{type: statement, subject: [{noun: man, adjectives: [[tall, []], [heavy, []]]}]}]}
+- {text: "Give me one or two cups.", s: [{type: imperative, verbs: [{verb: give, direct_objects: [{number: 1, noun: cup}, {number: 2, noun: cup, conjunction: or}]}]}]}
+- {text: "I picked it up.", s: [{verbs: [{verb: pick up, direct_objects: ["it"]}]}]}
+- {text: "He looked up at the sky.", s: [{verbs: [{verb: look up, indirect: [{prep: at, groups: ["the sky"]}]}]}]}
+- {text: "Look at the box.", s: [{type: imperative, verbs: [{verb: look, indirect: [{prep: at, groups: ["the box"]}]}]}]}
+- {text: "I will be back.", s: [{verbs: [{verb: be}]}]}
+- {text: "Turn around.", s: [{type: imperative, verbs: [{verb: turn around}]}]}
+- {text: "Go down the stairs.", s: [{type: imperative, verbs: [{verb: go, indirect: [{prep: down, groups: [{noun: stair}]}]}]}]}
+- {text: "Walk over to the door.", s: [{type: imperative, verbs: [{verb: walk over, indirect: [{prep: to, groups: ["the door"]}]}]}]}
+- {text: "I am going home.", s: [{verbs: [{verb: go, tense: present progressive}]}]}
+- {text: "I am going to eat.", s: [{verbs: [{verb: eat, tense: future simple}]}]}
+- {text: "Stop talking.", s: [{type: imperative, verbs: [{verb: stop}]}]}
+- {text: "Bread rises in the oven.", s: [{type: statement, vocative: null, subject: ["bread"]}]}
+- {text: "Mary, Jane and I went home.", s: [{type: statement, vocative: null, subject: ["Mary", "Jane", "I"]}]}
+- {text: "Yes, Tom is here.", s: [{type: agreement}, {type: statement, subject: ["Tom"]}]}
+- {text: "Where do you go, Tom?", s: [{type: w_question, aim: place, vocative: "Tom"}]}
+- {text: "When I was young, I lived in Paris.", s: [{type: statement, subject: ["I"], verbs: [{verb: live, subordinates: [{conjunction: when}]}]}]}
+- {text: "Give the dog a bone.", s: [{type: imperative, verbs: [{verb: give, direct_objects: ["a bone"]}]}]}
+- {text: "Show me the kitchen door.", s: [{type: imperative, verbs: [{verb: show, direct_objects: ["the kitchen door"]}]}]}
+- {text: "We met last week.", s: [{verbs: [{verb: meet, direct_objects: [], adverbs: ["last week"]}]}]}
+- {text: "I saw the movie yesterday evening.", s: [{verbs: [{verb: see, direct_objects: ["the movie"], adverbs: ["yesterday evening"]}]}]}
+- {text: "She left three hours ago.", s: [{verbs: [{verb: leave, direct_objects: [], adverbs: ["three hours ago"]}]}]}
+- {text: "The red and the blue bottles are here.", s: [{subject: [{adjectives: [[red, []]]}, {noun: bottle, adjectives: [[blue, []]]}]}]}
+- {text: "Is the cup red or blue?", s: [{type: yes_no_question, verbs: [{verb: be, direct_objects: [{adjectives: [[red, []]]}, {adjectives: [[blue, []]], conjunction: or}]}]}]}
+- {text: "Jido, Tom is in the kitchen.", s: [{type: statement, vocative: "Jido", subject: ["Tom"]}]}
+- {text: "Tom, come here.", s: [{type: imperative, vocative: "Tom"}]}
+- {text: "Pass the salt, please.", s: [{type: imperative, verbs: [{verb: pass, direct_objects: ["the salt"]}]}]}
+- {text: "what color is the mug", s: [{type: w_question, aim: color, subject: ["the mug"]}]}
+- {text: "What kind of animal is a cat?", s: [{type: w_question, aim: classification, subject: ["a cat"]}]}
+- {text: "How often do you come here?", s: [{type: w_question, aim: frequency}]}
+- {text: "Who is coming with me?", s: [{type: w_question, aim: person}]}
+- {text: "With whom did you go?", s: [{type: w_question, aim: person, verbs: [{verb: go, indirect: [{prep: with, groups: []}]}]}]}
+- {text: "Which box is yours?", s: [{type: w_question, aim: choice}]}
+- {text: "I know where you live.", s: [{type: statement}]}
+- {text: "Tell me when you are ready.", s: [{type: imperative}]}
+- {text: "Well, well.", s: [{}]}
+- {text: "so what?", s: [{type: w_question}]}
+- {text: "Not now.", s: [{}]}
+- {text: "The tv remote is on the sofa.", s: [{type: statement, subject: ["the tv remote"], verbs: [{verb: be, indirect: [{prep: on, groups: ["the sofa"]}]}]}]}
+- {text: "put the cup on the table and the plate in the sink", s: [{type: imperative}]}
+- {text: "Take out the trash.", s: [{type: imperative, verbs: [{verb: take out, direct_objects: ["the trash"]}]}]}
+- {text: "turn the lights off please", s: [{type: imperative, verbs: [{verb: turn off, direct_objects: [{noun: light}]}]}]}
+- {text: "He fell down.", s: [{verbs: [{verb: fall down, tense: past simple}]}]}
+- {text: "Could you pick me up at six?", s: [{type: yes_no_question, verbs: [{verb: pick up, modal: could, tense: conditional}]}]}

@@ -36,6 +36,7 @@ class Lexicon:
     multiword_by_first: dict[str, tuple[tuple[str, ...], ...]]   # first word -> sequences, longest first
     spatial_prepositions: frozenset[str]
     directional_prepositions: frozenset[str]  # source and goal: "from the hallway to the attic"
+    comitative_prepositions: frozenset[str]  # "with Tom": a companion of the action
     location_verbs: frozenset[str]
     imperative_verbs: frozenset[str]
     bare_infinitive_verbs: frozenset[str]
@@ -101,6 +102,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         multiword_by_first={w: tuple(p for p in mwp if p[0] == w) for w in {p[0] for p in mwp}},
         spatial_prepositions=s(parser.spatial_prepositions),
         directional_prepositions=s(parser.directional_prepositions),
+        comitative_prepositions=s(parser.comitative_prepositions),
         location_verbs=s(parser.location_verbs),
         imperative_verbs=s(parser.imperative_verbs),
         bare_infinitive_verbs=s(parser.bare_infinitive_verbs),

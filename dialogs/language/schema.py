@@ -66,6 +66,7 @@ class ParserFile(_Strict):
     multiword_prepositions: list[Words]
     spatial_prepositions: Words
     directional_prepositions: Words
+    comitative_prepositions: Words
     location_verbs: Words
     imperative_verbs: Words
     bare_infinitive_verbs: Words

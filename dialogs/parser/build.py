@@ -448,23 +448,13 @@ class _Builder:
 
     # -------------------------------------------------------------- verbal groups
     def fix_attachments(self, v) -> None:
-        """Move spatial complements between a verb and its object where spaCy chose badly."""
+        """Move complements between a verb and its object where spaCy chose badly."""
         lex = self.lex
         lemma = v.lemma_.lower()
         objs = [c for c in v.children if c.dep_ in ("dobj", "attr") and c.i not in self.skip]
         verb_preps = [c for c in v.children if c.i not in self.skip and c.dep_ in ("prep", "advmod") and self.is_spatial(c)]
         existential = any(c.dep_ == "expl" for c in v.children)
-        if lemma in lex.location_verbs:
-            # "walk from the door to the window": spaCy hangs the goal on the source's group
-            mine = {c.lower_ for c in v.children if c.dep_ == "prep"}
-            for p in [c for c in v.children if c.dep_ == "prep" and c.lower_ in lex.directional_prepositions]:
-                for o in p.children:
-                    for q in o.children:
-                        if q.dep_ == "prep" and q.lower_ in lex.directional_prepositions and q.lower_ not in mine \
-                                and q.i not in self.skip and q.i not in self.detached:
-                            self.detached.add(q.i)
-                            self.moved.setdefault(v.i, []).append(q)
-                            mine.add(q.lower_)
+        self._fix_nested_complements(v, lemma)
         if not objs:
             return
         obj = objs[-1]
@@ -477,15 +467,38 @@ class _Builder:
                           and c.lower_ in lex.directional_prepositions and c not in obj_preps]
         if (lemma in lex.location_verbs or existential) and not verb_preps and obj_preps:
             for p in sorted(obj_preps, key=lambda t: t.i)[:1 if existential else None]:
-                self.detached.add(p.i)
-                self.moved.setdefault(v.i, []).append(p)
+                self._move(p, v)
         elif lemma not in lex.location_verbs and not existential and verb_preps:
             p = verb_preps[0]
             place = any(o.dep_ == "pobj" and (o.pos_ != "ADJ" or o.lower_ in lex.direction_words)
                         for o in p.children) or self.multiword(p)
-            if p.i == obj.right_edge.i + 1 and place:       # not "built the hut on their own"
-                self.detached.add(p.i)
-                self.moved.setdefault(obj.i, []).append(p)
+            # not "built the hut on their own", nor "call you at 9 am" (a personal pronoun takes no place)
+            if p.i == obj.right_edge.i + 1 and place and obj.tag_ != "PRP":
+                self._move(p, obj)
+
+    def _fix_nested_complements(self, v, lemma: str) -> None:
+        """Complements spaCy hung on the group of another complement of ``v``, that are the verb's:
+        the goal after the source of a verb of motion ("walk from the door to the window") and the
+        companion ("sit on the sofa with Tom": "with" + a name or a personal pronoun)."""
+        lex = self.lex
+        mine = {c.lower_ for c in v.children if c.dep_ == "prep"}
+        for p in [c for c in v.children if c.dep_ == "prep" and c.i not in self.skip]:
+            for o in p.children:
+                for q in o.children:
+                    if q.dep_ != "prep" or q.lower_ in mine or q.i in self.skip or q.i in self.detached:
+                        continue
+                    goal = lemma in lex.location_verbs and p.lower_ in lex.directional_prepositions \
+                        and q.lower_ in lex.directional_prepositions
+                    companion = q.lower_ in lex.comitative_prepositions and any(
+                        k.dep_ == "pobj" and (k.tag_ in ("NNP", "PRP")) for k in q.children)
+                    if goal or companion:
+                        self._move(q, v)
+                        mine.add(q.lower_)
+
+    def _move(self, prep, head) -> None:
+        """Attach the complement ``prep`` to ``head`` instead of its spaCy head."""
+        self.detached.add(prep.i)
+        self.moved.setdefault(head.i, []).append(prep)
 
     def tense_of(self, v, auxes: list) -> str:
         lex = self.lex

@@ -137,6 +137,9 @@ spatial_prepositions: [on, in, under, behind, near, inside, beside, above, below
 # Source and goal prepositions: after the object of a verb that takes a location they belong to the verb
 # ("move the rack from the hall to the attic"), as the spatial ones do.
 directional_prepositions: [to, from, into, onto, towards, toward, through, across, past, along]
+# A companion ("sit on the sofa with Tom", "go there with her"): with a name or a personal pronoun
+# the complement is the verb's, even when spaCy hangs it on another complement's group.
+comitative_prepositions: [with]
 
 # Verbs that take a location or goal: a spatial complement after their object
 # belongs to the verb ("put the bottle on the table").

@@ -137,3 +137,53 @@
 - {text: "turn the lights off please", s: [{type: imperative, verbs: [{verb: turn off, direct_objects: [{noun: light}]}]}]}
 - {text: "He fell down.", s: [{verbs: [{verb: fall down, tense: past simple}]}]}
 - {text: "Could you pick me up at six?", s: [{type: yes_no_question, verbs: [{verb: pick up, modal: could, tense: conditional}]}]}
+- {text: "hand me the spatula, the plate and the napkin", s: [{type: imperative, verbs: [{verb: hand, direct_objects: ["the spatula", "the plate", "the napkin"]}]}]}
+- {text: "a ladle a whisk and a sieve", s: [{subject: ["a ladle", "a whisk", "a sieve"]}]}
+- {text: "I want a ladle, a whisk and a sieve", s: [{verbs: [{direct_objects: ["a ladle", "a whisk", "a sieve"]}]}]}
+- {text: "four or five plates", s: [{subject: [{number: 4, noun: plate}, {number: 5, noun: plate, conjunction: or}]}]}
+- {text: "the green or blue mug", s: [{subject: [{noun: mug, adjectives: [[green, []]]}, {noun: mug, adjectives: [[blue, []]], conjunction: or}]}]}
+- {text: "Bring me the second and fifth box.", s: [{verbs: [{direct_objects: [{noun: box, ordinal: 2}, {noun: box, ordinal: 5}]}]}]}
+- {text: "Sam and I washed the car and cleaned the garage.", s: [{subject: ["Sam", "I"], verbs: [{verb: wash}, {verb: clean, conjunction: and}]}]}
+- {text: "the soup is hot and salty", s: [{verbs: [{verb: be, direct_objects: [{adjectives: [[hot, []], [salty, []]]}]}]}]}
+- {text: "They could have won.", s: [{verbs: [{verb: win, modal: could, tense: conditional}]}]}
+- {text: "This house shouldn't be sold.", s: [{verbs: [{verb: sell, modal: should, tense: conditional, negative: true, passive: true}]}]}
+- {text: "It isn't raining.", s: [{verbs: [{verb: rain, tense: present progressive, negative: true}]}]}
+- {text: "We don't have time.", s: [{verbs: [{verb: have, negative: true}]}]}
+- {text: "Nobody will come.", s: [{verbs: [{verb: come, tense: future simple}]}]}
+- {text: "She has never seen snow.", s: [{verbs: [{verb: see, tense: present perfect, negative: true}]}]}
+- {text: "The kids are playing outside.", s: [{verbs: [{verb: play, tense: present progressive}]}]}
+- {text: "He would never lie.", s: [{verbs: [{verb: lie, modal: would, tense: conditional, negative: true}]}]}
+- {text: "Give up!", s: [{type: imperative, verbs: [{verb: give up}]}]}
+- {text: "Turn off the lights before you leave.", s: [{type: imperative, verbs: [{verb: turn off}]}]}
+- {text: "I hung up the phone.", s: [{verbs: [{verb: hang up, tense: past simple}]}]}
+- {text: "Please go swimming with me.", s: [{type: imperative, verbs: [{verb: go swimming}]}]}
+- {text: "let me know", s: [{type: imperative, verbs: [{verb: let, secondary: [{verb: know}]}]}]}
+- {text: "Let me know when you arrive.", s: [{type: imperative, verbs: [{verb: let, secondary: [{verb: know}]}]}]}
+- {text: "Jido please give me the cup", s: [{type: imperative, vocative: "Jido", verbs: [{verb: give}]}]}
+- {text: "Robot, please fetch me the kettle.", s: [{type: imperative, vocative: {noun: robot}}]}
+- {text: "robot fetch me the kettle", s: [{type: imperative, vocative: {noun: robot}, verbs: [{verb: fetch}]}]}
+- {text: "Give me the cup Jido", s: [{type: imperative}]}
+- {text: "Thank you, Jido.", s: [{type: gratitude}]}
+- {text: "Jido, where is the cup?", s: [{type: w_question, aim: place, vocative: "Jido"}]}
+- {text: "Jido, is the cup on the table?", s: [{type: yes_no_question, vocative: "Jido"}]}
+- {text: "Sit on the sofa with Tom for a while.", s: [{type: imperative, verbs: [{verb: sit, indirect: [{prep: on}, {prep: with}, {prep: for}]}]}]}
+- {text: "Bring the coffee mug from the kitchen to the living room.", s: [{type: imperative, verbs: [{verb: bring, direct_objects: ["the coffee mug"], indirect: [{prep: from}, {prep: to}]}]}]}
+- {text: "I'll call you at 9 am tomorrow.", s: [{verbs: [{verb: call, direct_objects: ["you"], indirect: [{prep: at}]}]}]}
+- {text: "Hang the bath towel on the door handle.", s: [{type: imperative, verbs: [{verb: hang, direct_objects: ["the bath towel"], indirect: [{prep: on, groups: ["the door handle"]}]}]}]}
+- {text: "How good is the pizza?", s: [{type: w_question, subject: ["the pizza"]}]}
+- {text: "How long will it take?", s: [{type: w_question, aim: duration}]}
+- {text: "Who did you give it to?", s: [{type: w_question, aim: person}]}
+- {text: "What sort of music do you like?", s: [{type: w_question, aim: classification}]}
+- {text: "How about tomorrow?", s: [{type: w_question, aim: invitation}]}
+- {text: "what about the blue one?", s: [{type: w_question, aim: opinion}]}
+- {text: "Why did you leave.", s: [{type: w_question, aim: reason}]}
+- {text: "Where is the cup", s: [{type: w_question, aim: place}]}
+- {text: "is the door open", s: [{type: yes_no_question}]}
+- {text: "Because it was late, we went home.", s: [{type: statement, subject: ["we"]}]}
+- {text: "While you were out, Tom called.", s: [{type: statement, subject: ["Tom"]}]}
+- {text: "Not bad.", s: [{}]}
+- {text: "Really?", s: [{}]}
+- {text: "the one on the left", s: [{}]}
+- {text: "so what do you want", s: [{type: w_question}]}
+- {text: "well I think so", s: [{type: statement}]}
+- {text: "Maybe later.", s: [{}]}

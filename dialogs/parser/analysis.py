@@ -8,6 +8,7 @@ parse of an imperative is wrong ("Point at the box" tagged as a noun).
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from dataclasses import replace
 from typing import Callable, Optional
 
@@ -428,8 +429,9 @@ def _echo_aim(rest, lex: Lexicon) -> tuple[Optional[str], set[int]]:
 def _clause_sentences(doc, skip: set[int], rest, text: str, lex: Lexicon) -> list[Sentence]:
     """Type, aim, and structure of the clause made of the ``rest`` tokens (one per spaCy root)."""
     groups: dict[int, list] = {}
+    starts = [sent.start for sent in doc.sents]      # once: ``Token.sent`` rebuilds the span every time
     for t in rest:
-        groups.setdefault(t.sent.start, []).append(t)
+        groups.setdefault(starts[bisect_right(starts, t.i) - 1], []).append(t)
     if len(groups) > 1:      # "I like tea but I hate coffee": spaCy made two roots
         out: list[Sentence] = []
         for k, group in enumerate(groups.values()):

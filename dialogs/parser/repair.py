@@ -386,8 +386,8 @@ def _relabel_split_compounds(doc):
     """ "Move the shoe rack", "Leave the car key": two nouns read as two objects (the second maybe tagged
     as a verb) are one compound noun headed by the last one: "the shoe rack"."""
     found = []
-    for t in doc[:-1]:
-        n = doc[t.i + 1]
+    toks = list(doc)
+    for t, n in zip(toks, toks[1:]):
         if t.dep_ not in ("dobj", "attr", "nsubj") or t.tag_ != "NN" or n.head.i != t.head.i or not n.is_lower:
             continue
         if n.dep_ not in ("dobj", "oprd", "attr", "npadvmod") or n.pos_ not in ("NOUN", "VERB"):

@@ -400,15 +400,14 @@ def _aim(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[str], set[in
 
 
 def _opens_leading_clause(doc, wh) -> bool:
-    """ "When Lina called, we were eating", "Where you go, I go": the wh-word opens a subordinate clause
-    placed before the main clause (a comma after it), so the sentence is no w-question."""
+    """ "When Lina called, we were eating", "When the bell rings, open the door": the wh-word opens a
+    subordinate clause placed before the main clause (a comma after it), so the sentence is no w-question."""
     clause = wh.head
     if clause.i == wh.i or clause.pos_ not in VERB_POS or clause.dep_ not in ("advcl", "ccomp", "csubj"):
         return False
     main = clause.head
     right = clause.right_edge.i
-    return main.i > right and right + 1 < len(doc) and doc[right + 1].text == "," and any(
-        c.dep_ in SUBJECT_DEPS | {"expl"} for c in main.children)
+    return main.i > right and main.pos_ in VERB_POS and right + 1 < len(doc) and doc[right + 1].text == ","
 
 
 def _echo_aim(rest, lex: Lexicon) -> tuple[Optional[str], set[int]]:

@@ -579,6 +579,9 @@ class _Builder:
                 particle_objects = [o for o in c.children if o.dep_ == "pobj"]
             elif c.dep_ == "advmod" and c.lower_ in lex.particles and c.i > v.i and self._after_verb(v, c):
                 prt.append(c)           # "come back", "put the bottle back": spaCy reads the particle as an adverb
+            elif c.dep_ == "advmod" and c.i > v.i:       # "put it down there": the particle hangs on "there"
+                prt.extend(k for k in c.children if k.dep_ == "advmod" and k.i == c.i - 1
+                           and k.lower_ in lex.particles and self._after_verb(v, k) and not list(k.children))
         self.skip.update(p.i for p in prt)
         for p in prt:           # "go back to the kitchen": the particle's complement is the verb's
             self.moved.setdefault(v.i, []).extend(k for k in p.children if k.dep_ == "prep" and k.i not in self.skip)

@@ -187,3 +187,53 @@
 - {text: "so what do you want", s: [{type: w_question}]}
 - {text: "well I think so", s: [{type: statement}]}
 - {text: "Maybe later.", s: [{}]}
+- {text: "Put it down there.", s: [{type: imperative, verbs: [{verb: put down, direct_objects: ["it"], adverbs: [there]}]}]}
+- {text: "Give me two spoons and a fork.", s: [{verbs: [{direct_objects: [{number: 2, noun: spoon}, "a fork"]}]}]}
+- {text: "I need milk, eggs and bread.", s: [{verbs: [{direct_objects: ["milk", {noun: egg}, "bread"]}]}]}
+- {text: "Tom and Mary are cooking.", s: [{subject: ["Tom", "Mary"], verbs: [{verb: cook, tense: present progressive}]}]}
+- {text: "Clean the kitchen, the bathroom and the hall.", s: [{type: imperative, verbs: [{verb: clean, direct_objects: ["the kitchen", "the bathroom", "the hall"]}]}]}
+- {text: "Open the first or second door.", s: [{verbs: [{direct_objects: [{noun: door, ordinal: 1}, {noun: door, ordinal: 2, conjunction: or}]}]}]}
+- {text: "He is tall, thin and very old.", s: [{verbs: [{verb: be, direct_objects: [{adjectives: [[tall, []], [thin, []], [old, [very]]]}]}]}]}
+- {text: "Do you want the red one or the blue one?", s: [{type: yes_no_question, verbs: [{direct_objects: [{noun: one}, {noun: one, conjunction: or}]}]}]}
+- {text: "take the knife and cut the bread", s: [{type: imperative, verbs: [{verb: take, direct_objects: ["the knife"]}, {verb: cut, direct_objects: ["the bread"]}]}]}
+- {text: "You should not smoke.", s: [{verbs: [{verb: smoke, modal: should, tense: conditional, negative: true}]}]}
+- {text: "Could it be broken?", s: [{type: yes_no_question, verbs: [{verb: break, modal: could, tense: conditional, passive: true}]}]}
+- {text: "I might have lost it.", s: [{verbs: [{verb: lose, modal: might, tense: conditional}]}]}
+- {text: "He can't swim.", s: [{verbs: [{verb: swim, modal: can, negative: true}]}]}
+- {text: "I wasn't sleeping.", s: [{verbs: [{verb: sleep, tense: past progressive, negative: true}]}]}
+- {text: "Don't you like it?", s: [{type: yes_no_question, verbs: [{verb: like, negative: true}]}]}
+- {text: "He hasn't been told.", s: [{verbs: [{verb: tell, tense: present perfect, negative: true, passive: true}]}]}
+- {text: "Put away your toys.", s: [{type: imperative, verbs: [{verb: put away, direct_objects: [{noun: toy}]}]}]}
+- {text: "Can you turn up the volume?", s: [{type: yes_no_question, verbs: [{verb: turn up, direct_objects: ["the volume"]}]}]}
+- {text: "She picked the baby up.", s: [{verbs: [{verb: pick up, direct_objects: ["the baby"]}]}]}
+- {text: "Switch it off.", s: [{type: imperative, verbs: [{verb: switch off, direct_objects: ["it"]}]}]}
+- {text: "I woke up early.", s: [{verbs: [{verb: wake up, tense: past simple}]}]}
+- {text: "Get out!", s: [{type: imperative, verbs: [{verb: get out}]}]}
+- {text: "They went shopping.", s: [{verbs: [{verb: go shopping}]}]}
+- {text: "Let her go.", s: [{type: imperative, verbs: [{verb: let, secondary: [{verb: go}]}]}]}
+- {text: "Make me laugh.", s: [{type: imperative, verbs: [{verb: make, secondary: [{verb: laugh}]}]}]}
+- {text: "Jido, come here!", s: [{type: imperative, vocative: "Jido", verbs: [{verb: come}]}]}
+- {text: "Open the door, robot.", s: [{type: imperative, vocative: {noun: robot}}]}
+- {text: "Can you help me, Tom?", s: [{type: yes_no_question, vocative: "Tom"}]}
+- {text: "Jido, Tom wants the cup.", s: [{type: statement, vocative: "Jido", subject: ["Tom"]}]}
+- {text: "Jido what is this", s: [{type: w_question, vocative: "Jido"}]}
+- {text: "Professor please sit down", s: [{type: imperative, vocative: {noun: professor}, verbs: [{verb: sit down}]}]}
+- {text: "Go to the kitchen with Tom.", s: [{type: imperative, verbs: [{verb: go, indirect: [{prep: to}, {prep: with}]}]}]}
+- {text: "Meet me in front of the station at 5 pm.", s: [{type: imperative, verbs: [{verb: meet, indirect: [{prep: in front of}, {prep: at}]}]}]}
+- {text: "I have lived here for ten years.", s: [{verbs: [{verb: live, tense: present perfect, indirect: [{prep: for}]}]}]}
+- {text: "We left two hours ago.", s: [{verbs: [{verb: leave, direct_objects: []}]}]}
+- {text: "Put the glass next to the water bottle.", s: [{type: imperative, verbs: [{verb: put, direct_objects: ["the glass"], indirect: [{prep: next to, groups: ["the water bottle"]}]}]}]}
+- {text: "The kitchen table is dirty.", s: [{subject: ["the kitchen table"]}]}
+- {text: "From where did you come?", s: [{type: w_question, aim: place}]}
+- {text: "Who are you talking to?", s: [{type: w_question, aim: person}]}
+- {text: "What kind of car do you drive?", s: [{type: w_question, aim: classification}]}
+- {text: "How about some music?", s: [{type: w_question, aim: invitation}]}
+- {text: "What's the weather like today?", s: [{type: w_question}]}
+- {text: "Can you open the window.", s: [{type: yes_no_question}]}
+- {text: "If you want, I can help.", s: [{type: statement}]}
+- {text: "Pretty good.", s: [{}]}
+- {text: "Not at all.", s: [{type: disagreement}]}
+- {text: "The left one?", s: [{}]}
+- {text: "Me neither.", s: [{}]}
+- {text: "Next to the sink.", s: [{}]}
+- {text: "Why not?", s: [{}]}

@@ -24,12 +24,19 @@ class Lexicon:
     aim_phrases: dict[str, str]
     aim_attributes: dict[str, str]
     aim_words: dict[str, str]
+    opinion_wh: frozenset[str]               # "what/how do you think of X": aim opinion
+    opinion_verbs: frozenset[str]
+    opinion_prepositions: frozenset[str]
+    exclamative_wh: frozenset[str]           # "what a mess!": an exclamation
     wh_words: frozenset[str]
     modals: frozenset[str]
     future_auxiliaries: frozenset[str]
+    conditional_modals: frozenset[str]      # the modals whose verb has the tense "conditional"
     multiword_prepositions: tuple[tuple[str, ...], ...]
     multiword_by_first: dict[str, tuple[tuple[str, ...], ...]]   # first word -> sequences, longest first
     spatial_prepositions: frozenset[str]
+    directional_prepositions: frozenset[str]  # source and goal: "from the hallway to the attic"
+    comitative_prepositions: frozenset[str]  # "with Tom": a companion of the action
     location_verbs: frozenset[str]
     imperative_verbs: frozenset[str]
     bare_infinitive_verbs: frozenset[str]
@@ -43,6 +50,8 @@ class Lexicon:
     substitutes: frozenset[str]              # "one", "ones"
     possessive_pronouns: frozenset[str]
     phrasal_verbs: frozenset[str]
+    particles: frozenset[str]                # adverbial particles a phrasal verb keeps ("come back")
+    activity_verbs: frozenset[str]           # verbs joined by the gerund of an activity ("go hiking")
     possessive_owners: dict[str, str]        # possessive determiner -> the pronoun it stands for
     compound_adjectives: frozenset[str]
     dative_verbs: frozenset[str]
@@ -81,12 +90,19 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         aim_phrases=dict(parser.aims.phrases),
         aim_attributes=dict(parser.aims.attributes),
         aim_words=dict(parser.aims.words),
+        opinion_wh=s(parser.aims.opinion_wh),
+        opinion_verbs=s(parser.aims.opinion_verbs),
+        opinion_prepositions=s(parser.aims.opinion_prepositions),
+        exclamative_wh=s(parser.aims.exclamative_wh),
         wh_words=s(words.wh_words),
         modals=s(words.modals),
         future_auxiliaries=s(parser.future_auxiliaries),
+        conditional_modals=s(parser.conditional_modals),
         multiword_prepositions=tuple(mwp),
         multiword_by_first={w: tuple(p for p in mwp if p[0] == w) for w in {p[0] for p in mwp}},
         spatial_prepositions=s(parser.spatial_prepositions),
+        directional_prepositions=s(parser.directional_prepositions),
+        comitative_prepositions=s(parser.comitative_prepositions),
         location_verbs=s(parser.location_verbs),
         imperative_verbs=s(parser.imperative_verbs),
         bare_infinitive_verbs=s(parser.bare_infinitive_verbs),
@@ -100,6 +116,8 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         substitutes=s(words.substitutes),
         possessive_pronouns=s(words.possessive_pronouns),
         phrasal_verbs=s(parser.phrasal_verbs),
+        particles=s(parser.particles),
+        activity_verbs=s(parser.activity_verbs),
         possessive_owners={d: p.pronoun for d, p in words.possessive_determiners.items() if d != "whose"},
         compound_adjectives=s(parser.compound_adjectives),
         dative_verbs=s(parser.dative_verbs),

@@ -46,6 +46,10 @@ class Aims(_Strict):
     phrases: dict[str, str]
     attributes: dict[str, str]
     words: dict[str, str]
+    opinion_wh: Words
+    opinion_verbs: Words
+    opinion_prepositions: Words
+    exclamative_wh: Words
 
 
 class ParserFile(_Strict):
@@ -58,14 +62,19 @@ class ParserFile(_Strict):
     addressees: Words
     aims: Aims
     future_auxiliaries: Words
+    conditional_modals: Words
     multiword_prepositions: list[Words]
     spatial_prepositions: Words
+    directional_prepositions: Words
+    comitative_prepositions: Words
     location_verbs: Words
     imperative_verbs: Words
     bare_infinitive_verbs: Words
     linking_verbs: Words
     direction_words: Words
     phrasal_verbs: Words
+    particles: Words
+    activity_verbs: Words
     compound_adjectives: Words
     dative_verbs: Words
     dative_pronouns: Words

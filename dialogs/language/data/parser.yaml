@@ -52,6 +52,7 @@ aims:
     how heavy: weight
     how come: reason
     what about: opinion
+    how about: invitation
     which one: choice
     which ones: choice
   # what/which + noun -> aim (the noun is the asked attribute and is dropped)
@@ -60,12 +61,12 @@ aims:
     color: color
     size: size
     shape: shape
-    kind: kind
-    type: kind
-    sort: kind
-    sorts: kind
-    kinds: kind
-    types: kind
+    kind: classification
+    type: classification
+    sort: classification
+    sorts: classification
+    kinds: classification
+    types: classification
     time: time
     place: place
     age: age
@@ -83,8 +84,17 @@ aims:
     how: manner
     whence: place
     whither: place
+  # "What do you think of X?", "How do you feel about X?": the wh-word asks for an opinion when it is
+  # the object of one of these verbs, which has a complement with one of these prepositions.
+  opinion_wh: [what, how]
+  opinion_verbs: [think, feel]
+  opinion_prepositions: [about, of]
+  # "What a mess!": these words before an indefinite article open an exclamation.
+  exclamative_wh: [what]
 
 future_auxiliaries: [will]
+# Modals whose verb has the tense `conditional` (parse format): "you should call", "could have been".
+conditional_modals: [should, could, would, might]
 
 # Multi-word prepositions, longest first.
 multiword_prepositions:
@@ -124,6 +134,13 @@ spatial_prepositions: [on, in, under, behind, near, inside, beside, above, below
                        close to, far from, at the back of, in the middle of, between, at, by, underneath,
                        over, beneath, among, outside, against]
 
+# Source and goal prepositions: after the object of a verb that takes a location they belong to the verb
+# ("move the rack from the hall to the attic"), as the spatial ones do.
+directional_prepositions: [to, from, into, onto, towards, toward, through, across, past, along]
+# A companion ("sit on the sofa with Tom", "go there with her"): with a name or a personal pronoun
+# the complement is the verb's, even when spaCy hangs it on another complement's group.
+comitative_prepositions: [with]
+
 # Verbs that take a location or goal: a spatial complement after their object
 # belongs to the verb ("put the bottle on the table").
 location_verbs: [put, place, move, set, lay, drop, throw, hide, push, pull, carry, bring, take, leave,
@@ -152,9 +169,16 @@ linking_verbs: [be, seem, look, become, get, stay, remain, feel, appear, sound, 
 # Adverb-like words that follow verbs of motion ("turn left", "go back").
 direction_words: [left, right, up, down, back, forward, forwards, backward, backwards, around, away, home, here, there, inside, outside, upstairs, downstairs, straight]
 
-# Verb + particle pairs: "switch on the light" (spaCy may read "on" as a preposition).
+# A phrasal verb keeps its particle (parse format): "pick up", "turn the music down". spaCy labels most
+# particles `prt`; these verb + particle pairs are those it may read as a preposition with an object
+# ("switch on the light").
 phrasal_verbs: [switch on, switch off, turn on, turn off, pick up, put down, take off, put away,
                 throw away, clean up, give back, bring back, look up]
+# Adverbial particles: one of these that spaCy reads as an adverb right after the verb (or its object)
+# is the verb's particle ("come back", "put the bottle back").
+particles: [up, down, off, out, away, back, over, around, about, along, apart, aside]
+# Verbs of an activity named by a gerund, which the verb keeps (parse format): "go swimming".
+activity_verbs: [go]
 
 # Words that are adjectives when the tagger makes them noun compounds ("the red/NN cups").
 compound_adjectives: [red, green, blue, yellow, black, white, orange, purple, pink, brown, grey, gray,

@@ -68,7 +68,7 @@
 - {text: "Pass me the salt.", s: [{type: imperative, verbs: [{verb: pass, direct_objects: ["the salt"], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "Hand me the bottle.", s: [{type: imperative, verbs: [{verb: hand, direct_objects: ["the bottle"], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "Move the box to the kitchen.", s: [{type: imperative, verbs: [{verb: move, direct_objects: ["the box"], indirect: [{prep: to, groups: ["the kitchen"]}]}]}]}
-- {text: "Pick up the bottle.", why: "particles are adverbs: the verb stays the lemma of the action library", s: [{type: imperative, verbs: [{verb: pick, adverbs: [up], direct_objects: ["the bottle"]}]}]}
+- {text: "Pick up the bottle.", why: "a phrasal verb keeps its particle (parse format, issue 11)", s: [{type: imperative, verbs: [{verb: pick up, adverbs: [], direct_objects: ["the bottle"]}]}]}
 - {text: "Point at the box.", why: "tagged NN by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: point, tense: imperative, indirect: [{prep: at, groups: ["the box"]}]}]}]}
 - {text: "Turn left.", why: "tagged NN/VBD by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: turn, adverbs: [left]}]}]}
 - {text: "Clean the table.", why: "tagged JJ by spaCy: reparsed", s: [{type: imperative, verbs: [{verb: clean, direct_objects: ["the table"]}]}]}
@@ -125,8 +125,8 @@
 - {text: "What colour is the bottle?", s: [{type: w_question, aim: color, subject: ["the bottle"], verbs: [{verb: be, direct_objects: []}]}]}
 - {text: "What color is the cup?", s: [{type: w_question, aim: color, subject: ["the cup"]}]}
 - {text: "What size is the box?", s: [{type: w_question, aim: size, subject: ["the box"]}]}
-- {text: "What kind of object is the bottle?", s: [{type: w_question, aim: kind, subject: ["the bottle"]}]}
-- {text: "What type of drink is this?", s: [{type: w_question, aim: kind, subject: ["this"]}]}
+- {text: "What kind of object is the bottle?", s: [{type: w_question, aim: classification, subject: ["the bottle"]}]}
+- {text: "What type of drink is this?", s: [{type: w_question, aim: classification, subject: ["this"]}]}
 - {text: "Which one is yours?", s: [{type: w_question, aim: choice}]}
 - {text: "Which box is red?", s: [{type: w_question, aim: choice, subject: [{det: which, noun: box}], verbs: [{verb: be, direct_objects: ["red"]}]}]}
 - {text: "What is in the box?", s: [{type: w_question, aim: thing, subject: [], verbs: [{verb: be, indirect: [{prep: in, groups: ["the box"]}]}]}]}
@@ -243,7 +243,7 @@
 - {text: "See you later!", s: [{type: farewell}]}
 - {text: "wow", s: [{type: exclamation}]}
 - {text: "so", s: [{type: start}]}
-- {text: "Well, give me the cup.", s: [{type: start}, {type: imperative, verbs: [{verb: give}]}]}
+- {text: "Well, give me the cup.", why: "a start word stays in its sentence (issue 11)", s: [{type: imperative, verbs: [{verb: give}]}]}
 - {text: "Yes, give me the bottle.", s: [{type: agreement}, {type: imperative, verbs: [{verb: give, direct_objects: ["the bottle"]}]}]}
 - {text: "No, the other one.", s: [{type: disagreement}, {type: statement, fragment: nominal, subject: [{noun: one, adjectives: [[other, []]]}]}]}
 - {text: "Thanks, that is nice.", s: [{type: gratitude}, {type: statement, subject: ["that"], verbs: [{verb: be}]}]}

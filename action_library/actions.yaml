@@ -21,7 +21,7 @@ fallback_predicate: involves
 actions:
   get:
     concept: Get
-    synonyms: [take, pick, grab, fetch, catch]
+    synonyms: [take, pick, pick up, grab, fetch, catch, take up]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
@@ -29,14 +29,14 @@ actions:
       - {slot: indirect, preps: [for], predicate: receivedBy, range: Agent, optional: true}
   put:
     concept: Put
-    synonyms: [place, drop, set, lay, store]
+    synonyms: [place, drop, set, lay, store, put down, set down]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
       - {slot: indirect, preps: ["on", onto, "on top of", in, into, inside, under, "next to", near, behind, "in front of"], predicate: receivedBy, range: SpatialThing}
   give:
     concept: Give
-    synonyms: [hand, pass, offer]
+    synonyms: [hand, pass, offer, give back, hand over]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
@@ -44,12 +44,13 @@ actions:
       - {slot: indirect, preps: [to], predicate: receivedBy, range: Agent}
   bring:
     concept: Bring
-    synonyms: [carry]
+    synonyms: [carry, deliver, bring back]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
       - {slot: bare_indirect, predicate: receivedBy, range: Agent}
       - {slot: indirect, preps: [to], predicate: receivedBy, range: Agent, optional: true}
+      - {slot: indirect, preps: [to, into, in, onto, "on", "next to", near, towards, toward], predicate: hasGoal, range: SpatialThing, optional: true}
       - {slot: indirect, preps: [from, "out of"], predicate: hasSource, range: SpatialThing, optional: true, locates: true}
   move:
     concept: Move
@@ -94,6 +95,14 @@ actions:
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}
+      - {slot: indirect, preps: [to, into, towards, toward], predicate: hasGoal, range: SpatialThing, optional: true}
+  guide:
+    concept: Guide
+    synonyms: [lead, escort, show around]
+    roles:
+      - {slot: subject, predicate: performedBy, range: Agent, default: robot}
+      - {slot: direct_object, predicate: actsOnObject, range: Agent}
+      - {slot: indirect, preps: [to, into, towards, toward, through], predicate: hasGoal, range: SpatialThing, optional: true}
   stop:
     concept: Stop
     synonyms: [halt, freeze]
@@ -102,7 +111,7 @@ actions:
       - {slot: direct_object, predicate: actsOnObject, optional: true}
   go:
     concept: Go
-    synonyms: [navigate, drive, walk, head, return]
+    synonyms: [navigate, walk, head, return, go back, come back, move on]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: indirect, preps: [to, towards, toward, into, in, near, "next to", "in front of", behind], predicate: hasGoal, range: SpatialThing}
@@ -127,13 +136,13 @@ actions:
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}
   clean:
     concept: Clean
-    synonyms: [wash, wipe, tidy, clear]
+    synonyms: [wipe, tidy, clear, clean up, tidy up]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}
   throw:
     concept: Throw
-    synonyms: [toss, discard]
+    synonyms: [toss, discard, throw away, throw out]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
@@ -146,7 +155,7 @@ actions:
       - {slot: direct_object, predicate: receivedBy, range: Agent, optional: true}
   find:
     concept: Find
-    synonyms: [search, seek, locate]
+    synonyms: [search, seek, locate, look for, search for, find out]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}

@@ -201,10 +201,13 @@ cases:
           statements: ['?s actsOnObject thing_7']
 
   - id: unknown-verb-still-represented
+    description: a verb the library does not know keeps its own class; its direct object is the theme
+      (actsOnObject, thesis 5.3.2), which involves it (actsOnObject is a sub-property of involves)
     turns:
       - say: kick the box
         expect:
-          statements: ['human desires ?s', '?s rdf:type Kick', '?s involves box_1', '?s performedBy myself']
+          statements: ['human desires ?s', '?s rdf:type Kick', '?s actsOnObject box_1', '?s performedBy myself']
+          holds: {myself: ['?s involves box_1', '?s rdf:type Kick']}
 
   - id: negative-order
     turns:

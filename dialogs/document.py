@@ -169,6 +169,7 @@ class Grounding:
     by: Optional[str] = None
     plural: bool = False
     facts: tuple[Statement, ...] = ()
+    among: tuple[str, ...] = ()         # the candidates its words matched, when the context chose among them
 
     @property
     def ok(self) -> bool:
@@ -190,17 +191,20 @@ class Filler:
 
 @dataclass(frozen=True)
 class Action:
-    """A verb as an action the speaker talks about: its class, performer and roles (table 5.1)."""
+    """A verb as an action the speaker talks about: its class, performer (None: left open) and roles
+    (table 5.1)."""
     concept: str
     verb: str
-    performer: str
+    performer: Optional[str]
     fillers: tuple[Filler, ...] = ()
     negative: bool = False
     cause: Optional[Cause] = None       # a role that cannot be filled
 
     def statements(self, situation: str) -> list[Statement]:
         """The action as statements about ``situation`` (figure 5.5)."""
-        out = [Statement(situation, "rdf:type", self.concept), Statement(situation, "performedBy", self.performer)]
+        out = [Statement(situation, "rdf:type", self.concept)]
+        if self.performer:
+            out.append(Statement(situation, "performedBy", self.performer))
         for f in self.fillers:
             out += [Statement(situation, f.predicate, i) for i in f.grounding.ids]
         return list(dict.fromkeys(out))
@@ -224,11 +228,14 @@ class Ambiguity:
 # ====================================================================== what to say
 @dataclass(frozen=True)
 class SaidAction:
-    """An action as the robot repeats it ("I'll give you the banana")."""
-    performer: str
+    """An action as the robot repeats it ("I'll give you the banana"; "you want the drill" when no
+    performer is said)."""
+    performer: Optional[str]
     verb: str
     will: bool
-    parts: tuple[tuple[str, Optional[str], tuple[str, ...], NominalGroup], ...]   # (slot, prep, ids, group)
+    parts: tuple[tuple[str, Optional[str], tuple[str, ...], NominalGroup, tuple], ...]  # (slot, prep, ids, group, among)
+    desirer: Optional[str] = None
+    wanted: tuple = ()                   # (ids, group, among) of what is wanted, when no performer is said
 
 
 @dataclass(frozen=True)

@@ -64,10 +64,12 @@ def remember(unit: Unit, k: Gateway, context: DialogueContext, changes: Changes,
     if out.kind == "failure":
         return
     mentions = [m for m in out.mentions if isinstance(m, str)]
+    # what a statement or an order named is the plausible antecedents of "it"; after a question, its topic
+    named = tuple(i for g in unit.groundings.values() for i in g.ids) if out.kind == "ack" else ()
     if out.topic_class:
-        context.note(mentions, out.topic_class, out.topic_noun)
+        context.note(mentions, out.topic_class, out.topic_noun, named=named)
     else:
-        context.note(mentions, *topic)
+        context.note(mentions, *topic, named=named)
     plural = [g.ids for g in unit.groundings.values() if len(g.ids) > 1]
     if plural:
         context.last_plural = plural[-1]

@@ -18,6 +18,7 @@ from typing import Any, Optional
 
 from dialogs.dialogue.answers import Chooser, answer_group, is_new_request
 from dialogs.dialogue.commit import Changes, commit
+from dialogs.dialogue.corrections import correction_group, retarget
 from dialogs.dialogue.reply import Candidate, Clarification, Reply, ReplyKind
 from dialogs.document import Ambiguity, GaveUp, Question, TurnDoc, Unavailable, Unit, failed
 from dialogs.gateway import Gateway, KbUnavailable
@@ -27,7 +28,7 @@ from dialogs.parser import parse
 from dialogs.parser.model import NominalGroup
 from dialogs.resolution import DialogueContext, resolve, widen
 from dialogs.resolution.nominal import Choice
-from dialogs.statements import kb_name
+from dialogs.statements import Statement, kb_name
 from dialogs.verbalisation import Describer, English, verbalise
 from dialogs.verbalisation.replies import failure
 from kb_client.api import KbError
@@ -57,6 +58,7 @@ class DialogueState:
     context: DialogueContext = field(default_factory=DialogueContext)
     history: list[tuple[str, str]] = field(default_factory=list)
     pending: Optional[Pending] = None
+    last: Optional[tuple[TurnDoc, Changes]] = None   # the last turn and what it changed, for corrections
 
 
 class Session:
@@ -78,7 +80,8 @@ class Session:
         vocab = self.language.vocab
         self.describer = Describer(self.k, English(self.language.phrases),
                                    substitutes=vocab.pronouns["substitute"] | vocab.pronouns["indefinite"],
-                                   demonstratives=vocab.demonstrative_determiners)
+                                   demonstratives=vocab.demonstrative_determiners,
+                                   location_predicates=vocab.location_predicates)
         self.interpreter = Interpreter(self.k, self.language)
         self.chooser = Chooser(self.k, self.state.context, vocab)
         self.last_doc: Optional[TurnDoc] = None     # the last turn document, for --debug views
@@ -138,9 +141,14 @@ class Session:
 
     # ------------------------------------------------------------ running the stages
     def _start(self, text: str) -> Reply:
-        """A new turn: parse it, then run its sentences."""
+        """A new turn: parse it, then run its sentences (or correct the last turn with it)."""
         doc = TurnDoc(text=text, speaker=self.speaker)
         doc.parse = parse(text, self.language.lexicon)
+        correction = correction_group(list(doc.parse.sentences), self.language.vocab) if self.state.last else None
+        if correction is not None:
+            reply = self._correct(correction)
+            if reply is not None:
+                return reply
         doc.units = [Unit(s) for s in doc.parse.sentences]
         if doc.parse.truncated:
             doc.notes.append(self.language.phrases.truncated_input)
@@ -156,12 +164,36 @@ class Session:
             except (KbUnavailable, KbError, OSError):
                 log.exception("the KB failed during %r", unit.sentence.text)
                 unit.outcome = failed(Unavailable())
-                verbalise(unit, self.describer, self.language.vocab.location_predicates, self._pronoun)
+                verbalise(unit, self.describer, self._pronoun)
             if unit.pending is not None:
                 self.state.pending = Pending(doc, index, unit.question, unit.pending.group)
                 return self._reply(doc, start, changes, question=unit.question)
         self.state.pending = None
+        self.state.last = (doc, changes) if any(u.committed for u in doc.units) else None
         return self._reply(doc, start, changes)
+
+    def _correct(self, correction: NominalGroup) -> Optional[Reply]:
+        """"No, the other one": undo the last turn's statements, run its sentence again with the referent the
+        correction means; None when the correction fits no group of the last turn."""
+        doc, done = self.state.last
+        agents = (self.speaker, self.robot)
+        target = retarget(doc, correction, self.chooser, self.language.vocab, agents)
+        if target is None:
+            return None
+        index, was, group, referent = target
+        changes = Changes()
+        for model, stmts in done.added.items():
+            parsed = [Statement.parse(x) for x in stmts]
+            changes.note(changes.removed, model, self.k.remove(parsed, models=[model]))
+        unit = doc.units[index]
+        redo = Unit(unit.sentence)
+        choice = Choice((referent,), group)
+        # what a clarification had settled for that group now means the corrected referent
+        redo.choices = {g: (choice if was.id in c.ids else c) for g, c in unit.choices.items()}
+        redo.choices[was.group] = choice
+        doc.units = doc.units[:index] + [redo]
+        self.last_doc = doc
+        return self._run(doc, index, changes)
 
     def _stages(self, doc: TurnDoc, unit: Unit, changes: Changes, resuming: bool = False) -> None:
         """resolve ▸ interpret ▸ verbalise ▸ commit, for one sentence."""
@@ -169,13 +201,13 @@ class Session:
         resolve(unit, self.k, self.state.context, self.language, said=said, resuming=resuming)
         if unit.pending is None:
             unit.outcome = interpret(unit, self.interpreter)
-        verbalise(unit, self.describer, self.language.vocab.location_predicates, self._pronoun)
+        verbalise(unit, self.describer, self._pronoun)
         if unit.pending is not None or unit.outcome.kind == "failure":
             return
         refused = commit(unit, self.k, self.state.context, changes, self._topic(unit))
         if refused is not None:
             unit.outcome = failed(refused)
-            verbalise(unit, self.describer, self.language.vocab.location_predicates, self._pronoun)
+            verbalise(unit, self.describer, self._pronoun)
 
     def _topic(self, unit: Unit) -> tuple:
         """(class, noun) of the first thing the unit spoke about, for "the green one" later."""
@@ -217,7 +249,7 @@ class Session:
                                discriminants=tuple(self.k.discriminate(chosen, exclude=widen(amb.exclude,
                                                                                            self.language.vocab))))
             unit.pending = narrowed
-            verbalise(unit, self.describer, self.language.vocab.location_predicates, self._pronoun)
+            verbalise(unit, self.describer, self._pronoun)
             p.question, p.base = unit.question, merged
             return self._reply(p.doc, p.index, Changes(), question=unit.question, said_before=True)
         unit.choices[amb.group] = Choice(tuple(chosen), merged)
@@ -241,7 +273,7 @@ class Session:
             else "one"
         unit.pending = None
         unit.outcome = failed(GaveUp(noun))
-        verbalise(unit, self.describer, self.language.vocab.location_predicates, self._pronoun)
+        verbalise(unit, self.describer, self._pronoun)
         return self._reply(p.doc, p.index, Changes(), stop=p.index + 1)
 
     # ------------------------------------------------------------ the reply

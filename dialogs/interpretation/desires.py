@@ -51,8 +51,11 @@ def interpret_desire(r: Reading, i: Interpreter) -> Outcome:
     said: list[SaidAction] = []
     situations: list[str] = []
     for desirer, action in requests:
-        parts = tuple((f.slot, f.prep, f.grounding.ids, f.grounding.group) for f in action.fillers)
-        said.append(SaidAction(action.performer, action.verb, will=not action.negative, parts=parts))
+        parts = tuple((f.slot, f.prep, f.grounding.ids, f.grounding.group, f.grounding.among) for f in action.fillers)
+        wanted = tuple((f.grounding.ids, f.grounding.group, f.grounding.among) for f in action.fillers
+                       if f.slot == "direct_object")
+        said.append(SaidAction(action.performer, action.verb, will=not action.negative, parts=parts,
+                               desirer=desirer, wanted=wanted))
         if action.negative:
             continue
         sit = new_id(action.concept)

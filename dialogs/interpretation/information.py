@@ -13,7 +13,7 @@ from dialogs import forms
 from dialogs.document import NoContent, Outcome, Refused, Speech, UnknownConcept, failed
 from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
 from dialogs.parser.model import VerbalGroup
-from dialogs.statements import Statement, new_id
+from dialogs.statements import Statement, literal, new_id
 
 
 def interpret_information(r: Reading, i: Interpreter) -> Outcome:
@@ -45,17 +45,23 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
         held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
         return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
                        mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
-    return commit_facts(i, stmts, mentions, topic_noun)
+    chosen = tuple((g.id, g.among) for g in r.unit.groundings.values() if len(g.among) > 1 and len(g.ids) == 1)
+    return commit_facts(i, stmts, mentions, topic_noun, chosen)
 
 
-def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_noun=None) -> Outcome:
-    """Facts for the speaker's model, and the robot's when consistent (a clash there is remarked upon)."""
+def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_noun=None,
+                 chosen: tuple = ()) -> Outcome:
+    """Facts for the speaker's model, and the robot's when consistent (a clash there is remarked upon).
+
+    ``chosen``: (id, candidates) of the things the context picked among others the words fitted: the
+    reply says which ("Alright, the red pen is empty.")."""
     clash = i.first_clash(stmts, [i.k.speaker])
     if clash is not None:
         return failed(Refused(clash))
     remark = i.first_clash(stmts, [i.k.robot]) if i.k.robot != i.k.speaker else None
     models = ((i.k.speaker, tuple(stmts)),) + (((i.k.robot, tuple(stmts)),) if i.k.robot != i.k.speaker else ())
-    return Outcome("ack", Speech("fact", clash=remark), safe_add=models, mentions=mentions,
+    said = tuple((s, False) for s in stmts if any(s.s == ident for ident, _ in chosen))
+    return Outcome("ack", Speech("fact", clash=remark, facts=said, each=chosen), safe_add=models, mentions=mentions,
                    topic_noun=topic_noun, active=mentions)
 
 
@@ -155,6 +161,12 @@ def relation(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
 def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
     """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
     out = []
+    if vg.passive:
+        action = r.action(f"{key}.0")
+        if action is None or action.cause is not None:
+            return failed(action.cause if action is not None else NoContent())
+        sit = new_id(action.concept)
+        return action.facts() + action.statements(sit) + when(i, vg, sit)
     for n, _ in enumerate(r.sentence.subject):
         g = r.g(f"subject.{n}")
         if g is None or not g.ok:
@@ -164,5 +176,18 @@ def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
             continue
         if action.cause is not None:
             return failed(action.cause)
-        out += action.facts() + action.statements(new_id(action.concept))
+        sit = new_id(action.concept)
+        out += action.facts() + action.statements(sit) + when(i, vg, sit)
+    return out
+
+
+def when(i: Interpreter, vg: VerbalGroup, situation: str) -> list[Statement]:
+    """When the situation occurs and how sure it is ("Tom will drive the truck": future; "I can take the
+    mug": an ability): a statement about a possible or future action, not an order."""
+    out = []
+    time = i.vocab.tense_times.get(vg.tense or "")
+    if time:
+        out.append(Statement(situation, "eventOccurs", literal(time)))
+    if vg.modal:
+        out.append(Statement(situation, "hasModality", literal(vg.modal)))
     return out

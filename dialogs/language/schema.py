@@ -129,7 +129,10 @@ class GroundingFile(_Strict):
     default_adjective_predicate: str
     adjective_statements: dict[str, str]
     feature_aims: dict[str, str]
-    special_adjectives: dict[Literal["other", "ordinal"], Words]
+    special_adjectives: dict[Literal["other", "ordinal", "same"], Words]
+    personal_pronouns: Words
+    agent_prepositions: Words
+    agent_class: str
     prepositions: dict[str, str]
     directions: Words
     location_predicates: Words
@@ -138,6 +141,8 @@ class GroundingFile(_Strict):
     relation_verbs: dict[str, str]
     goal_verbs: dict[str, Literal["any", "conditional"]]
     goal_object_action: str
+    theme_predicate: str
+    tense_times: dict[str, str]
     request_modals: Words
     speaker_request_modals: Words
     speaker_request_verbs: dict[str, str]

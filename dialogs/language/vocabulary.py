@@ -44,6 +44,11 @@ class Vocabulary:
     relation_verbs: dict
     goal_verbs: dict
     goal_object_action: str
+    theme_predicate: str
+    personal_pronouns: frozenset
+    agent_prepositions: frozenset
+    agent_class: str
+    tense_times: dict
     capability_verbs: frozenset
     request_modals: frozenset
     speaker_request_modals: frozenset
@@ -61,6 +66,10 @@ class Vocabulary:
             if w in words:
                 return cls
         return None
+
+    def is_same(self, adjective: str) -> bool:
+        """"the same cup": the one of that kind spoken about last."""
+        return adjective.lower() in self.special_adjectives.get("same", ())
 
     def is_other(self, adjective: str) -> bool:
         """"other", "another", "different": the group excludes what was just mentioned."""
@@ -114,6 +123,11 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,
+        theme_predicate=g.theme_predicate,
+        personal_pronouns=lower(g.personal_pronouns),
+        agent_prepositions=lower(g.agent_prepositions),
+        agent_class=g.agent_class,
+        tense_times=dict(g.tense_times),
         capability_verbs=lower(g.capability_verbs),
         request_modals=lower(g.request_modals),
         speaker_request_modals=lower(g.speaker_request_modals),

@@ -14,6 +14,7 @@ and the dialogue context. Inside:
 from __future__ import annotations
 
 from dataclasses import replace
+
 from dialogs import forms
 from dialogs.document import Ambiguity, Unit
 from dialogs.gateway import Gateway

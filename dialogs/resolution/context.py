@@ -19,16 +19,19 @@ class DialogueContext:
     """Mentions per sentence (most recent last) and the class of the last group spoken about."""
 
     mentions: list[tuple[str, ...]] = field(default_factory=list)
+    named: tuple[str, ...] = ()             # what the speaker named in the last sentence (its groups)
     last_class: Optional[str] = None
     last_noun: Optional[str] = None
     last_plural: tuple[str, ...] = ()       # the last group that denoted several things ("them")
 
-    def note(self, ids: list[str], cls: Optional[str] = None, noun: Optional[str] = None) -> None:
-        """Record the ids a sentence mentioned (topic first)."""
+    def note(self, ids: list[str], cls: Optional[str] = None, noun: Optional[str] = None,
+             named: tuple[str, ...] = ()) -> None:
+        """Record the ids a sentence mentioned (topic first) and the ones its groups named."""
         ids = tuple(dict.fromkeys(i for i in ids if i))
         if ids:
             self.mentions.append(ids)
             del self.mentions[:-HISTORY_LENGTH]
+            self.named = tuple(dict.fromkeys(i for i in named if i))
         if cls:
             self.last_class = cls
             self.last_noun = noun
@@ -44,9 +47,14 @@ class DialogueContext:
                     yield i
 
     def last_mentioned(self, among: Optional[list[str]] = None, exclude: tuple[str, ...] = (),
-                       limit: Optional[int] = None) -> Optional[str]:
-        """The most recent mention (optionally restricted to ``among``)."""
+                       limit: Optional[int] = None, keep=None) -> Optional[str]:
+        """The most recent mention (optionally restricted to ``among``, or to those ``keep(id)`` accepts)."""
         for i in self.recent(limit=limit, exclude=exclude):
-            if among is None or i in among:
+            if (among is None or i in among) and (keep is None or keep(i)):
                 return i
         return None
+
+    @property
+    def last_sentence(self) -> tuple[str, ...]:
+        """The ids the last sentence mentioned, topic first."""
+        return self.mentions[-1] if self.mentions else ()

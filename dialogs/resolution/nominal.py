@@ -15,13 +15,29 @@ import logging
 from dataclasses import dataclass, field, replace
 from typing import Optional
 
-from dialogs.document import (Description, EmptyGroup, Grounding, NotFound, TooFew, TooVague, UnclearReference,
-                              UnknownConcept, UnknownName)
+from dialogs.document import (
+    Description,
+    EmptyGroup,
+    Grounding,
+    NotFound,
+    TooFew,
+    TooVague,
+    UnclearReference,
+    UnknownConcept,
+    UnknownName,
+)
 from dialogs.gateway import Gateway
 from dialogs.language.vocabulary import Vocabulary
 from dialogs.parser.model import NominalGroup, Sentence
 from dialogs.resolution.context import RECENT_SENTENCES, DialogueContext
-from dialogs.statements import Statement, camel_case, is_name, is_word_name, literal, new_id
+from dialogs.statements import (
+    Statement,
+    camel_case,
+    is_name,
+    is_word_name,
+    literal,
+    new_id,
+)
 
 log = logging.getLogger(__name__)
 
@@ -68,6 +84,7 @@ class _Desc:
     constraints: list[str] = field(default_factory=list)
     cls: Optional[str] = None
     other: bool = False
+    same: bool = False
     demonstrative: bool = False
     possessor: Optional[str] = None
     generic: bool = False
@@ -90,6 +107,8 @@ class Resolver:
         self.exclude = exclude                                   # features the question asks about
         self.learn = learn
         self.by: Optional[str] = None                            # how the last referent was chosen
+        self.ranges: tuple = ()                                  # what the role being filled accepts
+        self.among: tuple = ()                                   # candidates the context chose among
 
     def with_exclude(self, exclude: tuple[str, ...]) -> "Resolver":
         """The same resolver, with features the discrimination may not use."""
@@ -97,14 +116,19 @@ class Resolver:
                         learn=self.learn, current=self.current)
 
     # ---------------------------------------------------------- entry point
-    def ground(self, group: NominalGroup, extra: tuple = ()) -> Grounding:
+    def ground(self, group: NominalGroup, extra: tuple = (), ranges: tuple = ()) -> Grounding:
         """The referent(s) of a group; raises Ungrounded or AmbiguousGroup.
 
-        ``extra``: patterns on ``?obj`` to try first (the context of the verb, "from the box")."""
+        ``extra``: patterns on ``?obj`` to try first (the context of the verb, "from the box"); ``ranges``:
+        classes the role it fills accepts (a pronoun's antecedent must not be known to be outside them)."""
         self.by = None
+        self.ranges = tuple(ranges)
+        self.among = ()
         g = self._resolve(group, tuple(extra))
         if self.by and not g.by:
             g = replace(g, by=self.by)
+        if self.among and len(g.ids) == 1 and g.by not in (None, "clarified"):
+            g = replace(g, among=self.among)
         self.current.extend(i for i in g.ids if i not in self.current)
         return g
 
@@ -154,6 +178,12 @@ class Resolver:
             candidates = self._restrict_to_choices(group, self._find(desc))
         if desc.other:
             candidates = self._other(desc, candidates, group)
+        if desc.same and candidates:
+            # "the same cup": the one of them spoken about last
+            mentioned = self.context.last_mentioned(among=candidates)
+            if mentioned is not None:
+                self.by, self.among = "last mentioned", tuple(candidates)
+                return self._ref(group, (mentioned,), desc.cls)
         if not candidates:
             if self.learn:
                 return self._create(group, desc)
@@ -201,7 +231,8 @@ class Resolver:
     def _instances_named_by_noun(self, group: NominalGroup) -> list[str]:
         """A common noun that is no class but the id or label of individuals ("go to toto")."""
         noun = (group.noun or "").strip()
-        if not noun or group.pronoun or self.vocab.pronoun_class(noun) or self.k.find_class(noun):
+        # a word tagged as a pronoun that no pronoun list knows is a name ("give marco the cup")
+        if not noun or self.vocab.pronoun_class(noun) or self.k.find_class(noun):
             return []
         return self._restrict_to_choices(group, self._named(noun))
 
@@ -215,17 +246,46 @@ class Resolver:
         return []
 
     def _anaphora(self, group: NominalGroup) -> Grounding:
-        """"it", "them", "that": the last concept spoken about (not the speaker or the robot)."""
-        agents = (self.k.speaker, self.k.robot)
-        if (group.noun or "").lower() in self.vocab.plural_pronouns and self.context.last_plural:
+        """"it", "him", "them", "that": what the dialogue spoke about; asked about when uncertain.
+
+        "take the tape and throw it": the topic of this sentence is certain. Otherwise the things the last
+        sentence named and the one the speaker points at are the plausible antecedents that fit (a person for
+        "him", a thing for "it", something the verb's role accepts): one is taken, several are asked about."""
+        noun = (group.noun or group.det or "it").lower()
+        if noun in self.vocab.plural_pronouns and self.context.last_plural:
             ids = self.context.last_plural
             return Grounding(group=group, ids=ids, cls=self._class_of(ids[0]), plural=True, by="last mentioned")
-        # "take the tape and throw it": the topic of this sentence first, then the dialogue history
-        last = next((i for i in self.current if i not in agents), None) or \
-            self.context.last_mentioned(exclude=agents)
+        fits = self._fits(personal=noun in self.vocab.personal_pronouns)
+        here = next((i for i in self.current if fits(i)), None)
+        if here is not None:
+            return Grounding(group=group, ids=(here,), cls=self._class_of(here))
+        named = [i for i in self.context.named if i in self.context.last_sentence and fits(i)]
+        recent = named or [i for i in self.context.last_sentence[:1] if fits(i)]
+        pointed = [f for f in self._focus(None) if fits(f)] if noun not in self.vocab.personal_pronouns else []
+        plausible = list(dict.fromkeys(recent + pointed))
+        if len(plausible) > 1:
+            raise AmbiguousGroup(group, plausible, None, self.exclude)
+        last = plausible[0] if plausible else self.context.last_mentioned(keep=fits)
         if last is None:
-            raise Ungrounded(UnclearReference(group.noun or group.det or "it"))
-        return Grounding(group=group, ids=(last,), cls=self._class_of(last), by="last mentioned")
+            raise Ungrounded(UnclearReference(noun))
+        return Grounding(group=group, ids=(last,), cls=self._class_of(last),
+                         by="pointed at" if last in pointed else "last mentioned")
+
+    def _fits(self, personal: bool):
+        """A test of plausible antecedents: not the speaker or the robot; an agent for "him"/"her", a thing
+        for "it"; and not known to be outside what the role being filled accepts."""
+        agents = (self.k.speaker, self.k.robot)
+        agent_class = self.vocab.agent_class
+
+        def fits(i: str) -> bool:
+            if i in agents or not is_name(i):
+                return False
+            is_agent = self.k.is_instance_of(i, agent_class) or \
+                self.k.is_instance_of(i, agent_class, models=[self.k.robot])
+            if is_agent != personal:
+                return False
+            return not self.ranges or any(not self.k.disjoint_classes(i, r) for r in self.ranges)
+        return fits
 
     # ---------------------------------------------------------- description (algorithm 5.2.2)
     def describe(self, group: NominalGroup, var: str) -> Description:
@@ -259,6 +319,9 @@ class Resolver:
         for adj, _adverbs in adjectives:
             if self.vocab.is_other(adj):
                 desc.other = True
+                continue
+            if self.vocab.is_same(adj):
+                desc.same = True
                 continue
             if adj.lower() in self.vocab.special_adjectives.get("ordinal", ()):
                 continue
@@ -302,7 +365,7 @@ class Resolver:
             return None
         if kind == "substitute":
             return self.context.last_class
-        cls = self.k.find_class(noun)
+        cls = self.k.find_class(noun) or self.typed_class(group)
         if cls is None and required:
             if self.learn and is_word_name(noun.replace(" ", "_")):
                 return None
@@ -311,13 +374,22 @@ class Resolver:
             raise Ungrounded(UnknownConcept(noun))
         return cls
 
+    def typed_class(self, group: NominalGroup) -> Optional[str]:
+        """The class of the head noun as typed, when its lemma names none ("atlas" lemmatised "atla")."""
+        typed = (group.text or "").split()
+        head = typed[-1].lower() if typed else ""
+        if not head or head == (group.noun or "").lower() or not head.startswith((group.noun or "")[:3].lower()):
+            return None
+        return self.k.find_class(head)
+
     def adjective(self, adj: str) -> tuple[str, str]:
         """An adjective as (predicate, value): colours → hasColor, sizes → hasSize, ... else hasFeature."""
         key = adj.lower()
         if key in self.vocab.adjective_statements:
             return self.vocab.adjective_statements[key]          # "visible" → isVisible true
         pred, value = self.vocab.default_adjective_predicate, None
-        for ident, kind in self.k.lookup_any(key):
+        found = sorted(self.k.lookup_any(key), key=lambda r: r[0].lower() != key)   # the id "grey" before a label
+        for ident, kind in found:
             if kind != "instance":
                 continue
             classes = set(self.k.classes_of(ident)) | set(self.k.classes_of(ident, models=[self.k.robot]))
@@ -434,6 +506,7 @@ class Resolver:
         if desc.demonstrative:
             focus = self._focus(candidates)
             mentioned = self.context.last_mentioned(among=candidates, limit=RECENT_SENTENCES)
+            self.among = tuple(candidates)
             if len(focus) == 1 or (not focus and mentioned):
                 self.by = "pointed at" if focus else "last mentioned"
                 return self._ref(group, (focus[0] if focus else mentioned,), cls)
@@ -474,9 +547,12 @@ class Resolver:
     def _narrow(self, group: NominalGroup, desc: _Desc, candidates: list[str], keep: int = 1) -> list[str]:
         """Reduce ambiguity without asking: visible to the speaker, focused on, just mentioned (5.3.3)."""
         cands = list(candidates)
+        if len(cands) > keep:
+            self.among = tuple(cands)
         hidden = self._perceived(self.vocab.hidden_patterns, cands)
         if hidden and not set(cands) <= hidden:
             cands = [c for c in cands if c not in hidden]
+            self.by = "visible"
         if len(cands) <= keep:
             return cands
         visible = self._perceived(self.vocab.visible_patterns, cands)
@@ -504,7 +580,7 @@ class Resolver:
         noun = group.noun or "thing"
         if self.vocab.pronoun_class(noun) == "substitute":
             noun = self.context.last_noun or "one"
-        adjectives = tuple(a for a, _ in group.adjectives if not self.vocab.is_other(a))
+        adjectives = tuple(a for a, _ in group.adjectives if not self.vocab.is_other(a) and not self.vocab.is_same(a))
         return NotFound(noun, adjectives, other=desc.other)
 
     def _create(self, group: NominalGroup, desc: _Desc) -> Grounding:

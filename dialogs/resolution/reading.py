@@ -13,6 +13,8 @@ with its cause; an ambiguous one stops the reading (``AmbiguousGroup``).
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Optional
+
 from action_library import ActionLibrary
 from dialogs import forms
 from dialogs.document import Action, EmptyGroup, Grounding, Unit, UnknownConcept
@@ -24,6 +26,19 @@ from dialogs.resolution.verbal import ground_action
 from dialogs.statements import camel_case, is_word_name
 
 ME = NominalGroup(noun="me", pronoun=True)
+
+
+def prepositional_verb(vg: VerbalGroup, library: ActionLibrary) -> VerbalGroup:
+    """"look for the keys": a verb and preposition the action library knows together ("look for" = find)
+    take the preposition's group as their object."""
+    if vg.direct_objects or library.lookup(vg.verb or "") is None and not vg.indirect:
+        return vg
+    for ic in vg.indirect:
+        joined = f"{vg.verb} {ic.prep}" if ic.prep else None
+        if joined and ic.groups and library.lookup(joined) is not None:
+            return replace(vg, verb=joined, direct_objects=ic.groups,
+                           indirect=tuple(x for x in vg.indirect if x is not ic))
+    return vg
 
 
 def to_speaker(verb: str, objects) -> VerbalGroup:
@@ -51,11 +66,12 @@ class Reader:
     def ground(self, key: str, group: NominalGroup, exclude: tuple = (), extra: tuple = ()) -> Grounding:
         """The referent of a group, kept at ``key`` (its cause when it has none)."""
         try:
-            return self.referent(key, group, extra, exclude)
+            return self.referent(key, group, extra, exclude=exclude)
         except Ungrounded as e:
             return self.keep(key, Grounding(group=group, cause=e.cause))
 
-    def referent(self, key: str, group: NominalGroup, extra: tuple = (), exclude: tuple = ()) -> Grounding:
+    def referent(self, key: str, group: NominalGroup, extra: tuple = (), ranges: tuple = (),
+                 exclude: tuple = ()) -> Grounding:
         """The referent of a group, kept at ``key``; raises Ungrounded, or AmbiguousGroup naming the key.
 
         After a clarification, the groups grounded before the ambiguous one are kept as they were."""
@@ -65,7 +81,7 @@ class Reader:
             return kept
         resolver = self.r.with_exclude(exclude) if exclude else self.r
         try:
-            return self.keep(key, resolver.ground(group, extra=extra))
+            return self.keep(key, resolver.ground(group, extra=extra, ranges=ranges))
         except AmbiguousGroup as amb:
             amb.key = key
             raise
@@ -82,7 +98,7 @@ class Reader:
         """The class a noun names; an unknown noun becomes a new class when ``create``."""
         features = tuple(self.r.adjective(a) for a, _ in group.adjectives
                          if not self.vocab.is_other(a) and a.lower() not in self.vocab.special_adjectives["ordinal"])
-        cls = self.r.k.find_class(group.noun or "")
+        cls = self.r.k.find_class(group.noun or "") or self.r.typed_class(group)
         if cls:
             return self.keep(key, Grounding(group=group, cls=cls, features=features))
         noun = (group.noun or "").strip()
@@ -95,12 +111,13 @@ class Reader:
         """An adjective-only group ("blue", "big and heavy") as (predicate, value) pairs."""
         return self.keep(key, Grounding(group=group, features=tuple(self.r.adjective(a) for a, _ in group.adjectives)))
 
-    def action(self, key: str, vg: VerbalGroup, performer: str) -> None:
+    def action(self, key: str, vg: VerbalGroup, performer: Optional[str]) -> None:
         """A verb as an action with its roles; its complements are kept under their own keys."""
+        vg = prepositional_verb(vg, self.library)
         try:
             self.unit.actions[key] = ground_action(
                 vg, key, performer, self.referent, self.r.k, self.library,
-                lambda noun: self.vocab.pronoun_class(noun) == "anaphoric")
+                lambda noun: self.vocab.pronoun_class(noun) == "anaphoric", theme=self.vocab.theme_predicate)
         except Ungrounded as e:
             action = self.library.lookup(vg.verb) or self.library.unknown(vg.verb)
             cause = e.cause
@@ -168,11 +185,26 @@ class Reader:
             elif verb in self.vocab.relation_verbs:
                 self.subjects(sentence, prefix)
                 self.relation_objects(vg, key)
+            elif vg.passive:
+                self.passive(sentence, vg, key, prefix)
             else:
                 for i, s in enumerate(sentence.subject):
                     performer = self.ground(f"{prefix}subject.{i}", s)
                     if performer.ok:
                         self.action(f"{key}.{i}", vg, performer.id)
+
+    def passive(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
+        """"the cup was taken by Tom": the subject is what the action acts on; "by" says who performs it
+        (nobody said: left open)."""
+        agent = next((ic for ic in vg.indirect if (ic.prep or "").lower() in self.vocab.agent_prepositions
+                      and ic.groups), None)
+        performer = None
+        if agent is not None:
+            g = self.ground(f"{key}.agent", agent.groups[0])
+            performer = g.id if g.ok else None
+        active = replace(vg, passive=False, direct_objects=tuple(sentence.subject) + vg.direct_objects,
+                         indirect=tuple(ic for ic in vg.indirect if ic is not agent))
+        self.action(f"{key}.0", active, performer)
 
     def copula(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
         if forms.generic_copula(sentence, vg, self.vocab):
@@ -245,7 +277,7 @@ class Reader:
             self.action(key, vg, performer)
 
     def goal(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
-        """"I want you to give me the bottle", "I want the juice", "Tom wants the box"."""
+        """"I want you to give me the bottle", "I want to sand it", "I want the juice", "Tom wants the box"."""
         k = self.r.k
         desirer = self.ground(f"{prefix}subject.0", sentence.subject[0]) if sentence.subject else None
         who = desirer.id if desirer is not None and desirer.ok else k.speaker
@@ -256,11 +288,12 @@ class Reader:
                 performer = g.id if g.ok else who
             for m, sec in enumerate(vg.secondary):
                 self.action(f"{key}.secondary.{m}", sec, performer)
-        elif who == k.speaker:
-            self.action(f"{key}.goal", to_speaker(self.vocab.goal_object_action, vg.direct_objects), k.robot)
-        else:
-            self.action(f"{key}.goal", VerbalGroup(verb=self.vocab.goal_object_action, tense="imperative",
-                                                   direct_objects=vg.direct_objects), k.robot)
+            return
+        # "I want the juice": a situation where the desirer receives it; who brings it about is left open
+        receiver = sentence.subject[0] if sentence.subject else ME
+        wanted = VerbalGroup(verb=self.vocab.goal_object_action, tense="imperative", direct_objects=vg.direct_objects,
+                             indirect=(IndirectComplement(prep=None, groups=(receiver,)),))
+        self.action(f"{key}.goal", wanted, None)
 
     # ------------------------------------------------------------ questions (thesis 5.3.3)
     def question(self, sentence: Sentence, prefix: str) -> None:

@@ -8,6 +8,7 @@ the range (a class of the filler is disjoint with it).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Callable, Optional
 
 from action_library import ActionLibrary
@@ -18,19 +19,20 @@ from dialogs.parser.model import NominalGroup, VerbalGroup
 from dialogs.resolution.nominal import Ungrounded
 from dialogs.statements import Statement
 
-#: ground(key, group, extra patterns) -> Grounding; raises Ungrounded (or AmbiguousGroup)
-Ground = Callable[[str, NominalGroup, tuple], Grounding]
+#: ground(key, group, extra patterns, ranges the role accepts) -> Grounding; raises Ungrounded (or AmbiguousGroup)
+Ground = Callable[[str, NominalGroup, tuple, tuple], Grounding]
 
 #: (slot, preposition, group, key of the group in the sentence)
 Complement = tuple[str, Optional[str], NominalGroup, str]
 
 
-def _role(action, slot: str, prep: Optional[str]) -> Optional[LibraryRole]:
-    """The role a complement fills; a bare dative falls back on the "to" role ("give me" = "give to me")."""
-    role = action.role_for(slot, prep)
-    if role is None and slot == "bare_indirect":
-        role = action.role_for("indirect", "to")
-    return role
+def _roles(action, slot: str, prep: Optional[str]) -> list[LibraryRole]:
+    """The roles a complement may fill, in the library's order; a bare dative falls back on the "to" roles
+    ("give me" = "give to me")."""
+    roles = [r for r in action.roles if r.accepts(slot, prep)]
+    if not roles and slot == "bare_indirect":
+        roles = [r for r in action.roles if r.accepts("indirect", "to")]
+    return roles
 
 
 def slot_of(prep: Optional[str]) -> str:
@@ -49,38 +51,57 @@ def complements(vg: VerbalGroup, key: str) -> list[Complement]:
 
 
 def ground_action(vg: VerbalGroup, key: str, performer: str, ground: Ground, k: Gateway, library: ActionLibrary,
-                  anaphoric: Callable[[Optional[str]], bool]) -> Action:
+                  anaphoric: Callable[[Optional[str]], bool], theme: str = "actsOnObject") -> Action:
     """Resolve a verbal group's complements into thematic roles with ``ground`` (which keeps each on the turn
-    document); raises Ungrounded for an impossible filler. ``anaphoric(noun)``: is the noun "it"-like?"""
-    action = library.lookup(vg.verb) or library.unknown(vg.verb)
+    document); raises Ungrounded for an impossible filler. ``anaphoric(noun)``: is the noun "it"-like?
+    ``theme``: the role of the direct object of a verb the library does not know (thesis 5.3.2)."""
+    action = library.lookup(vg.verb)
+    if action is None:
+        action = library.unknown(vg.verb)
+        action = replace(action, roles=action.roles + (LibraryRole(slot="direct_object", predicate=theme,
+                                                                   optional=True),))
     found = complements(vg, key)
     missing = next((r for r in action.roles if r.slot == "direct_object" and not r.optional and not r.default), None)
     if missing and not vg.direct_objects and not any(r.accepts(s, p) and r.predicate == missing.predicate
                                                      for r in action.roles for s, p, _, _ in found):
         raise Ungrounded(MissingObject(vg.verb))
-    roles = [(c, _role(action, c[0], c[1])) for c in found]
+    roles = [(c, _roles(action, c[0], c[1])) for c in found]
     # where the theme is ("from the box") is grounded first: it narrows down the theme
-    roles.sort(key=lambda r: not (r[1] and r[1].locates))
+    roles.sort(key=lambda r: not any(x.locates for x in r[1]))
     near: list[str] = []
     fillers: list[Filler] = []
-    for (slot, prep, group, gkey), role in roles:
+    for (slot, prep, group, gkey), candidates in roles:
         try:
             extra = [Statement("?obj", "isAt", place) for place in near] if slot == "direct_object" else []
-            g = ground(gkey, group, tuple(extra))
+            g = ground(gkey, group, tuple(extra), tuple(r.range for r in candidates if r.range))
         except Ungrounded:
-            if role and role.optional and anaphoric(group.noun):
+            if candidates and all(r.optional for r in candidates) and anaphoric(group.noun):
                 continue                       # "stop it!": an idiomatic "it" of an optional role
             raise
-        predicate = role.predicate if role else library.fallback_predicate
-        if role and role.range:
-            for ident in g.ids:
-                clash = k.disjoint_classes(ident, role.range)
-                if clash:
-                    kind = sorted(k.classes_of(ident, direct=True))
-                    raise Ungrounded(CannotAct(vg.verb, ident, kind[0] if kind else None, clash[0], role.range,
-                                               dative=any(s == "bare_indirect" for s, _, _, _ in found)))
-        if role and role.locates:
+        role = _fitting(candidates, g, k, vg.verb, any(c[0] == "bare_indirect" for c in found))
+        if role is not None and role.locates:
             near.extend(g.ids)
-        fillers.append(Filler(predicate, g, slot, prep))
+        fillers.append(Filler(role.predicate if role else library.fallback_predicate, g, slot, prep))
     return Action(concept=action.concept, verb=vg.verb, performer=performer, fillers=tuple(fillers),
                   negative=vg.negative)
+
+
+def _fitting(candidates: list[LibraryRole], g: Grounding, k: Gateway, verb: str, dative: bool):
+    """The first role whose range the filler may belong to (open world: refused only when the KB knows it
+    cannot); raises Ungrounded(CannotAct) when no role fits."""
+    known = next((r for r in candidates if r.range and g.ids and all(k.is_instance_of(i, r.range) for i in g.ids)),
+                 None)
+    if known is not None:
+        return known                    # "carry the tire to the yard": the yard is a place, not a recipient
+    clash = None
+    for role in candidates:
+        bad = next(((i, c[0]) for i in g.ids for c in [k.disjoint_classes(i, role.range)] if c),
+                   None) if role.range else None
+        if bad is None:
+            return role
+        clash = clash or (role, bad)
+    if clash is None:
+        return None
+    role, (ident, cls) = clash
+    kind = sorted(k.classes_of(ident, direct=True))
+    raise Ungrounded(CannotAct(verb, ident, kind[0] if kind else None, cls, role.range, dative=dative))

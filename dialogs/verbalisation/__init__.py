@@ -8,8 +8,6 @@ is tested without a KB.
 
 from __future__ import annotations
 
-from typing import Sequence
-
 from dialogs.document import Unit
 from dialogs.verbalisation.clarification import ask, question_noun
 from dialogs.verbalisation.describer import Describer, Lexical
@@ -20,11 +18,12 @@ __all__ = ["verbalise", "Describer", "English", "Lexical", "say", "failure", "cl
            "join", "indefinite", "capitalise"]
 
 
-def verbalise(unit: Unit, describer: Describer, location_predicates: Sequence[str], is_pronoun) -> Unit:
-    """The verbalisation stage for one unit: its reply text, or its clarification question."""
+def verbalise(unit: Unit, describer: Describer, is_pronoun) -> Unit:
+    """The verbalisation stage for one unit: its reply text, or its clarification question
+    (``is_pronoun(noun)``: the group's noun says nothing of it, "it", "one")."""
     if unit.pending is not None:
         noun = question_noun(unit.pending, describer, is_pronoun)
-        unit.question = ask(describer, noun, unit.pending, location_predicates)
+        unit.question = ask(describer, noun, unit.pending)
         unit.text = unit.question.text
     elif unit.outcome is not None:
         unit.text = say(unit.outcome, describer)

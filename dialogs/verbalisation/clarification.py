@@ -16,7 +16,7 @@ from dialogs.verbalisation.describer import Describer
 from dialogs.verbalisation.english import capitalise, join
 
 
-def ask(w: Describer, noun: str, amb: Ambiguity, location_predicates: Sequence[str]) -> Question:
+def ask(w: Describer, noun: str, amb: Ambiguity) -> Question:
     """Choose the first discriminant that can be said, and phrase the question.
 
     The KB's ranked discriminants come first; then the candidates' names and locations, which the KB
@@ -24,10 +24,14 @@ def ask(w: Describer, noun: str, amb: Ambiguity, location_predicates: Sequence[s
     """
     candidates, exclude, cls = list(amb.candidates), amb.exclude, amb.cls
     synthetic = [{"property": "rdfs:label", "values": _labels(w, candidates)},
-                 {"property": "location", "values": _locations(w, candidates, location_predicates)}]
+                 {"property": "location", "values": _locations(w, candidates, w.location_predicates)}]
     synthetic += [{"property": p, "values": _values(w, p, candidates)} for p in w.en.features if p not in exclude]
     single = None
-    for disc in list(amb.discriminants) + synthetic:
+    ranked = list(amb.discriminants)
+    if cls is None:
+        # "give it to me" between a binder and a laptop: what they are tells them apart best
+        ranked.sort(key=lambda disc: disc.get("property") != "rdf:type")
+    for disc in ranked + synthetic:
         prop = disc.get("property")
         if not prop or prop in exclude:
             continue

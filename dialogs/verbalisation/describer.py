@@ -35,11 +35,12 @@ class Describer:
     """Names KB individuals and classes for the speaker."""
 
     def __init__(self, lexical: Lexical, english: English, substitutes: frozenset = frozenset(),
-                 demonstratives: frozenset = frozenset()):
+                 demonstratives: frozenset = frozenset(), location_predicates: Sequence[str] = ()):
         self.k = lexical
         self.en = english
         self.substitutes = substitutes          # nouns that say nothing of the thing ("one", "thing")
         self.demonstratives = demonstratives    # "this", "that": a gesture made it clear
+        self.location_predicates = tuple(location_predicates)   # where things are, most specific first
 
     def class_name(self, cls: Optional[str]) -> str:
         """A class as a common noun: its label, or its id split into words."""
@@ -107,6 +108,25 @@ class Describer:
                 return self.value(sorted(own, key=str)[0])
         return None
 
+    def distinguished(self, ident: str, among: Sequence[str], group: Optional[NominalGroup] = None) -> str:
+        """``ident`` named so that it stands out from the others of ``among`` ("the red stapler", "the novel",
+        "Jido-E", "the calculator on the desk")."""
+        others = [o for o in among if o != ident]
+        plain = self.name(ident)
+        if not plain.startswith("the ") or all(self.name(o) != plain for o in others):
+            return plain                            # a label, or a class of its own
+        feature = self.own_feature(ident, list(among))
+        if feature:
+            return f"the {feature} {plain[4:]}"
+        for pred in self.location_predicates:
+            mine = self.k.values(ident, pred)
+            theirs = {v for o in others for v in self.k.values(o, pred)}
+            own = [v for v in mine if v not in theirs]
+            where = self.en.location(pred)
+            if own and where:
+                return f"{plain} {where} {self.name(own[0])}"
+        return plain
+
     def value(self, value) -> str:
         """A feature value or literal ("yellow", 3, true)."""
         if isinstance(value, bool):
@@ -139,10 +159,11 @@ class Describer:
         words = [det] + [a for a, _ in group.adjectives] + [noun]
         return " ".join(w for w in words if w)
 
-    def fact(self, stmt, negative: bool = False) -> Optional[str]:
-        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable)."""
+    def fact(self, stmt, negative: bool = False, names: Optional[dict] = None) -> Optional[str]:
+        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable);
+        ``names``: how to say some of the terms ("the red pen")."""
         s, p, o = stmt
-        subject = self.name(s, "subject")
+        subject = (names or {}).get(s) or self.name(s, "subject")
         be = "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
         be = be + " not" if negative else be
         if p == "rdf:type":

@@ -49,30 +49,47 @@ def _actions(s: d.Speech, w: Describer) -> str:
 
 
 def _action(a: d.SaidAction, w: Describer) -> str:
+    if a.performer is None:
+        # "I want the drill": a desire whose performer is left open
+        who = w.name(a.desirer, "subject")
+        verb = "want" if a.desirer in (w.k.speaker, w.k.robot) else "wants"
+        things = join([_said(w, ids, g, among) for ids, g, among in a.wanted])
+        return f"{who} {verb} {things}".strip()
     who = a.performer
     if who == w.k.robot:
         subject = "I'll" if a.will else "I won't"
     else:
         subject = f"{w.name(who, 'subject')} {'will' if a.will else 'won' + chr(39) + 't'}"
     words = [subject, a.verb]
-
-    def said(ids, group) -> str:
-        if len(ids) > 1:
-            return join([w.name(i) for i in ids])
-        return w.group(group, ids[0]) if ids else w.group(group)
     datives = [p for p in a.parts if p[0] == "bare_indirect"]
     objects = [p for p in a.parts if p[0] == "direct_object"]
     others = [p for p in a.parts if p[0] == "indirect"]
-    words += [said(ids, g) for _, _, ids, g in datives]
+    words += [_said(w, ids, g, among) for _, _, ids, g, among in datives]
     if objects:
-        words.append(join([said(ids, g) for _, _, ids, g in objects]))
-    for _, prep, ids, g in others:
-        words.append(f"{prep} {said(ids, g)}" if prep else said(ids, g))
+        words.append(join([_said(w, ids, g, among) for _, _, ids, g, among in objects]))
+    for _, prep, ids, g, among in others:
+        words.append(f"{prep} {_said(w, ids, g, among)}" if prep else _said(w, ids, g, among))
     return " ".join(x for x in words if x)
 
 
+def _said(w: Describer, ids, group, among=()) -> str:
+    """A role filler as the robot repeats it: the speaker's words, or, when the context chose it among
+    others the words also fit, its distinguishing feature ("the red stapler")."""
+    if len(ids) > 1:
+        return join([w.name(i) for i in ids])
+    if ids and len(among) > 1:
+        return w.distinguished(ids[0], among, group)
+    return w.group(group, ids[0]) if ids else w.group(group)
+
+
 def _fact(s: d.Speech, w: Describer) -> str:
-    return "Alright." if s.clash is None else f"Alright, I'll remember that you think so, but {clash(s.clash, w)}."
+    if s.clash is not None:
+        return f"Alright, I'll remember that you think so, but {clash(s.clash, w)}."
+    names = {ident: w.distinguished(ident, among) for ident, among in s.each}
+    clauses = [w.fact(stmt, negative, names) for stmt, negative in s.facts]
+    if clauses and all(clauses):
+        return f"Alright, {join(clauses)}."           # the context chose which one: say it
+    return "Alright."
 
 
 def _retract(s: d.Speech, w: Describer) -> str:

@@ -43,7 +43,8 @@ def _resolver(kb, speaker="human"):
 
 def _describer(k):
     return Describer(k, English(LANGUAGE.phrases), substitutes=LANGUAGE.vocab.pronouns["substitute"],
-                     demonstratives=LANGUAGE.vocab.demonstrative_determiners)
+                     demonstratives=LANGUAGE.vocab.demonstrative_determiners,
+                     location_predicates=LANGUAGE.vocab.location_predicates)
 
 
 def _run(kb, sentence, speaker="human"):
@@ -51,7 +52,7 @@ def _run(kb, sentence, speaker="human"):
     k = Gateway(kb, speaker)
     unit = resolve(Unit(sentence), k, DialogueContext(), LANGUAGE)
     unit.outcome = interpret(unit, Interpreter(k, LANGUAGE))
-    verbalise(unit, _describer(k), LANGUAGE.vocab.location_predicates, LANGUAGE.vocab.pronoun_class)
+    verbalise(unit, _describer(k), LANGUAGE.vocab.pronoun_class)
     return unit.outcome, unit.text
 
 

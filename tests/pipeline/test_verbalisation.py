@@ -51,7 +51,7 @@ class Table:
 def describer(table):
     v = LANGUAGE.vocab
     return Describer(table, EN, substitutes=v.pronouns["substitute"] | v.pronouns["indefinite"],
-                     demonstratives=v.demonstrative_determiners)
+                     demonstratives=v.demonstrative_determiners, location_predicates=v.location_predicates)
 
 
 def test_lists_articles_plurals():
@@ -82,8 +82,7 @@ def test_closed_question_by_feature():
     t = Table(classes={"banana_01": ["Banana"], "banana_02": ["Banana"]},
               facts={("banana_01", "hasColor"): ["yellow"], ("banana_02", "hasColor"): ["green"]})
     q = ask(describer(t), "banana", Ambiguity("verbs.0.direct_objects.0", NominalGroup(noun="banana"),
-                                              ("banana_01", "banana_02"), "Banana"),
-            LANGUAGE.vocab.location_predicates)
+                                              ("banana_01", "banana_02"), "Banana"))
     assert q.text == "The yellow one or the green one?"
     assert [(o.text, o.ids) for o in q.options] == [("the yellow one", ("banana_01",)),
                                                      ("the green one", ("banana_02",))]
@@ -94,7 +93,7 @@ def test_closed_question_by_type():
               classes={"cardBoardBox": ["CardBoardBox"], "toolbox": ["Toolbox"]})
     discriminants = ({"property": "rdf:type", "values": {"cardBoardBox": ["CardBoardBox"], "toolbox": ["Toolbox"]}},)
     q = ask(describer(t), "box", Ambiguity("k", NominalGroup(noun="box"), ("cardBoardBox", "toolbox"), "Box",
-                                           discriminants=discriminants), LANGUAGE.vocab.location_predicates)
+                                           discriminants=discriminants))
     assert q.text == "Which box, the cardboard box or the toolbox?"
 
 
@@ -103,15 +102,14 @@ def test_excluded_feature_is_never_asked():
               facts={("b1", "hasColor"): ["blue"], ("b2", "hasColor"): ["red"],
                      ("b1", "isOn"): ["t1"], ("b2", "isIn"): ["x1"]})
     q = ask(describer(t), "bottle", Ambiguity("k", NominalGroup(noun="bottle"), ("b1", "b2"), "Bottle",
-                                              exclude=("hasColor", "hasFeature")), LANGUAGE.vocab.location_predicates)
+                                              exclude=("hasColor", "hasFeature")))
     assert "blue" not in q.text and "red" not in q.text
     assert q.text == "The one on the table or the one in the box?"
 
 
 def test_open_question_without_discriminant():
     t = Table(classes={"b1": ["Bottle"], "b2": ["Bottle"]})
-    q = ask(describer(t), "bottle", Ambiguity("k", NominalGroup(noun="bottle"), ("b1", "b2"), "Bottle"),
-            LANGUAGE.vocab.location_predicates)
+    q = ask(describer(t), "bottle", Ambiguity("k", NominalGroup(noun="bottle"), ("b1", "b2"), "Bottle"))
     assert q.text == "Which bottle? Give me more information." and q.options == ()
 
 

@@ -5,7 +5,7 @@
 pronouns:
   speaker: [i, me, myself]                  # -> the current speaker
   robot: [you, yourself]                    # -> the robot (`myself`)
-  anaphoric: [it, itself, they, them, he, him, she, her, theirs]   # -> last concept spoken about
+  anaphoric: [it, itself, they, them, he, him, she, her, theirs, himself, herself]   # -> a concept spoken about
   place: [here, there]
 # Also pronoun classes, from words.yaml: `demonstrative` (demonstratives: what the speaker focuses on /
 # points at, else anaphoric), `substitute` (substitutes: "the green one" -> the noun of the group it
@@ -26,6 +26,13 @@ generic_classes:
   everybody: Agent
 # More referents than this for a generic group: ask for more information (with a count), never list them
 generic_referent_cap: 10
+
+# Personal pronouns stand for agents only ("give him the cup"); the other anaphoric pronouns ("it",
+# "this", "that") for things that are not agents.
+personal_pronouns: [he, him, she, her, himself, herself]
+# The preposition of the performer of a passive verb ("the cup was taken *by* Tom")
+agent_prepositions: [by]
+agent_class: Agent
 
 # pronouns standing for several things at once ("give me all the red cups. put them on the table")
 plural_pronouns: [they, them, these, those, theirs]
@@ -64,6 +71,7 @@ feature_aims:
 # Adjectives with a grammatical meaning, never turned into features.
 special_adjectives:
   other: [other, another, different, else]
+  same: [same]                              # "the same cup": the cup spoken about last
   ordinal: [first, second, third, fourth, fifth, last]
 
 # Spatial prepositions -> location predicates (SPARK, thesis table 4.1-4.4)
@@ -134,8 +142,24 @@ goal_verbs:
   like: conditional
   love: conditional
   prefer: conditional
-# "I want the juice": a goal verb with an object and no secondary verb is a desire for this action
+# "I want the juice": a goal verb with an object and no secondary verb is a desire for this action, whose
+# performer is left open (the robot's planner decides who brings it about)
 goal_object_action: give
+# The role of the direct object of a verb the action library does not know ("polish the car": the theme,
+# thesis 5.3.2); its other complements `involve` the action (the library's fallback predicate)
+theme_predicate: actsOnObject
+# When a situation told about occurs, by the verb's tense (`eventOccurs` of the situation): "Tom will drive the
+# truck" is a future action, not an order; the modal of "I can take the mug" is its `hasModality`.
+tense_times:
+  present simple: present
+  present progressive: present
+  present perfect: past
+  past simple: past
+  past progressive: past
+  past perfect: past
+  future simple: future
+  future progressive: future
+  conditional: possible
 
 # Sentence openers meaning "do this": "can you give me...", "could you", "would you".
 request_modals: [can, could, would, will]

@@ -107,6 +107,20 @@ class Refused:
 
 
 @dataclass(frozen=True)
+class TooMany:
+    """"there are 100000 cups": more new things than one sentence may create."""
+    count: int
+    cap: int
+
+
+@dataclass(frozen=True)
+class NotAllowed:
+    """A statement this speaker may not make: who is who, or what an agent is (``what``: identity, type)."""
+    statement: Statement
+    what: str
+
+
+@dataclass(frozen=True)
 class NotUnderstood:
     """The sentence could not be read ("Sorry, I didn't understand what you mean by ...")."""
     text: str = ""
@@ -136,7 +150,8 @@ class Unavailable:
 
 
 Cause = Union[UnknownConcept, UnknownName, NotFound, TooVague, EmptyGroup, UnclearReference, TooFew,
-              MissingObject, CannotAct, Refused, NotUnderstood, NoContent, Unanswerable, GaveUp, Unavailable]
+              MissingObject, CannotAct, Refused, NotUnderstood, NoContent, Unanswerable, GaveUp, Unavailable,
+              TooMany, NotAllowed]
 
 
 # ====================================================================== what a group stands for

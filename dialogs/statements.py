@@ -53,9 +53,14 @@ def is_name(text: str) -> bool:
     return bool(text) and len(text) <= 1000 and terms.NAME_RE.match(text) is not None
 
 
+_WORDS = re.compile(r"[A-Za-z][A-Za-z'\- _]*")
+
+
 def is_word_name(text: str) -> bool:
-    """A name made of a word or two that the pipeline may turn into a new id or class ("teapot")."""
-    return is_name(text) and len(text) <= MAX_NAME and ":" not in text and text.lower() not in _RESERVED
+    """Words the pipeline may turn into a new id or class ("teapot", "coffee_mug"): letters only, bounded,
+    never a vocabulary prefix ("rdf", "owl")."""
+    return is_name(text) and len(text) <= MAX_NAME and _WORDS.fullmatch(text) is not None \
+        and text.lower() not in _RESERVED
 
 
 _RESERVED = frozenset(terms.PREFIXES)         # "rdf", "owl", "xsd": never a class of the speaker's

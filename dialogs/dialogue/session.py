@@ -66,9 +66,11 @@ class Session:
 
     ``speaker`` and ``robot`` are KB ids (characters a KB name cannot hold, as in a JID, become "_").
     ``language``: the language data (loaded when not given; front ends load it once and share it).
+    ``trusted``: the speaker may say who is who and what agents are ("I am Tom", "you are a teacher").
     """
 
-    def __init__(self, kb: Any, speaker: str = "human", robot: str = "myself", language: Optional[Language] = None):
+    def __init__(self, kb: Any, speaker: str = "human", robot: str = "myself", language: Optional[Language] = None,
+                 trusted: bool = False):
         self.kb = kb
         self.speaker = kb_name(speaker)
         self.robot = kb_name(robot)
@@ -82,7 +84,7 @@ class Session:
                                    substitutes=vocab.pronouns["substitute"] | vocab.pronouns["indefinite"],
                                    demonstratives=vocab.demonstrative_determiners,
                                    location_predicates=vocab.location_predicates)
-        self.interpreter = Interpreter(self.k, self.language)
+        self.interpreter = Interpreter(self.k, self.language, trusted=trusted)
         self.chooser = Chooser(self.k, self.state.context, vocab)
         self.last_doc: Optional[TurnDoc] = None     # the last turn document, for --debug views
         self._ensure_model()

@@ -10,7 +10,7 @@ the robot's when consistent; a fact the speaker's model refuses is refused.
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import NoContent, Outcome, Refused, Speech, UnknownConcept, failed
+from dialogs.document import NoContent, Outcome, Refused, Speech, TooMany, UnknownConcept, failed
 from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement, literal, new_id
@@ -55,6 +55,9 @@ def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_
 
     ``chosen``: (id, candidates) of the things the context picked among others the words fitted: the
     reply says which ("Alright, the red pen is empty.")."""
+    refused = i.guard(stmts)
+    if refused is not None:
+        return failed(refused)
     clash = i.first_clash(stmts, [i.k.speaker])
     if clash is not None:
         return failed(Refused(clash))
@@ -127,6 +130,8 @@ def existential(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
         desc = g.description
         location = i.attribute_facts(r, desc.var, vg, key)
         wanted = group.number if group.quantifier == "digit" and group.number else 1    # "there are two cups ..."
+        if wanted > i.vocab.max_created:
+            return failed(TooMany(wanted, i.vocab.max_created))
         known = i.k.find(list(desc.patterns) + location, desc.var)
         cls = desc.cls
         if cls is None:

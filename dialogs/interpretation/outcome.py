@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Optional, Sequence
 
 from dialogs import forms
-from dialogs.document import Clash, Grounding, Unit, UnknownConcept
+from dialogs.document import Clash, Grounding, NotAllowed, Unit, UnknownConcept
 from dialogs.gateway import Gateway
 from dialogs.language import Language
 from dialogs.parser.model import Sentence, VerbalGroup
@@ -47,10 +47,31 @@ class Reading:
 class Interpreter:
     """The KB (for reading) and the language, for interpreting one unit."""
 
-    def __init__(self, k: Gateway, language: Language):
+    def __init__(self, k: Gateway, language: Language, trusted: bool = False):
         self.k = k
         self.language = language
         self.vocab = language.vocab
+        self.trusted = trusted          # a speaker who may say who is who and what agents are (a scene option)
+
+    # ------------------------------------------------------------ what a speaker may say
+    def guard(self, stmts: Sequence[Statement]) -> Optional[NotAllowed]:
+        """Statements that would rewrite who someone is: identity with or of an agent ("I am Tom", "Tom is
+        Jerry"), or an agent typed by a class that is no kind of agent ("you are a table"). Refused unless the
+        speaker is trusted."""
+        if self.trusted:
+            return None
+        agent = self.vocab.agent_class
+        for s in stmts:
+            if s.p == "owl:sameAs" and (self._is_agent(s.s) or self._is_agent(s.o)):
+                return NotAllowed(s, "identity")
+            if s.p == "rdf:type" and self._is_agent(s.s) and s.o != agent \
+                    and agent not in self.k.superclasses(s.o) and not self.k.is_instance_of(s.s, s.o):
+                return NotAllowed(s, "type")
+        return None
+
+    def _is_agent(self, term: str) -> bool:
+        return term in (self.k.speaker, self.k.robot) or self.k.is_instance_of(term, self.vocab.agent_class) \
+            or self.k.is_instance_of(term, self.vocab.agent_class, models=[self.k.robot])
 
     # ------------------------------------------------------------ copula complements
     def attribute_facts(self, r: Reading, subject: str, vg: VerbalGroup, key: str,

@@ -132,6 +132,7 @@ class GroundingFile(_Strict):
     special_adjectives: dict[Literal["other", "ordinal", "same"], Words]
     personal_pronouns: Words
     agent_prepositions: Words
+    max_created: int = Field(gt=0)
     agent_class: str
     prepositions: dict[str, str]
     directions: Words

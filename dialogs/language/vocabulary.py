@@ -47,6 +47,7 @@ class Vocabulary:
     theme_predicate: str
     personal_pronouns: frozenset
     agent_prepositions: frozenset
+    max_created: int
     agent_class: str
     tense_times: dict
     capability_verbs: frozenset
@@ -126,6 +127,7 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         theme_predicate=g.theme_predicate,
         personal_pronouns=lower(g.personal_pronouns),
         agent_prepositions=lower(g.agent_prepositions),
+        max_created=g.max_created,
         agent_class=g.agent_class,
         tense_times=dict(g.tense_times),
         capability_verbs=lower(g.capability_verbs),

@@ -342,6 +342,17 @@ def _cannot_act(c: d.CannotAct, w: Describer) -> str:
             f"{w.en.plural(w.class_name(kind))} are {w.class_name(c.clash)}, not {w.en.plural(w.class_name(c.range))}.")
 
 
+def _not_allowed(c: d.NotAllowed, w: Describer) -> str:
+    """"I can't take your word for who Tom is." / "...for what I am"."""
+    s, _, o = c.statement
+    if c.what == "identity":
+        who = o if o not in (w.k.speaker, w.k.robot) and s in (w.k.speaker, w.k.robot) else s
+        return f"I can't take your word for who {w.name(who, 'subject') if who != w.k.speaker else 'you'} " \
+               f"{'am' if who == w.k.robot else 'are' if who == w.k.speaker else 'is'}."
+    return f"I can't take your word for what {w.name(s, 'subject')} " \
+           f"{'am' if s == w.k.robot else 'are' if s == w.k.speaker else 'is'}."
+
+
 def _not_understood(c: d.NotUnderstood, w: Describer) -> str:
     return "Sorry, I didn't understand what you mean" + (f" by \"{c.text}\"." if c.text else ".")
 
@@ -381,6 +392,8 @@ FAILURES: dict[type, Callable] = {
     d.Unanswerable: _unanswerable,
     d.GaveUp: lambda c, w: f"Sorry, I still don't know which {c.noun} you mean, so I'll leave it.",
     d.Unavailable: lambda c, w: "Sorry, I can't reach my knowledge base right now, so I did nothing.",
+    d.TooMany: lambda c, w: f"That makes {c.count} new things, more than I can note at once (at most {c.cap}).",
+    d.NotAllowed: _not_allowed,
 }
 
 ACTS: dict[str, Callable[[d.Speech, Describer], str]] = {

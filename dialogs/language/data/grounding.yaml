@@ -30,6 +30,8 @@ generic_referent_cap: 10
 # Personal pronouns stand for agents only ("give him the cup"); the other anaphoric pronouns ("it",
 # "this", "that") for things that are not agents.
 personal_pronouns: [he, him, she, her, himself, herself]
+# At most this many new individuals from one sentence ("there are 100000 cups on the table" is refused)
+max_created: 100
 # The preposition of the performer of a passive verb ("the cup was taken *by* Tom")
 agent_prepositions: [by]
 agent_class: Agent

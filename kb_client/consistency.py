@@ -36,7 +36,7 @@ class Clash:
         parts = []
         for t in self.statements:
             txt = "'%s'" % statement(t)
-            if t not in model.asserted:
+            if not model.is_asserted(t):
                 txt += " (inferred%s)" % _support(model, t)
             parts.append(txt)
         return "%s contradict each other: %s" % (" and ".join(parts), self.reason)
@@ -48,7 +48,7 @@ def _support(model, t) -> str:
     if p != RDF_TYPE:
         return ""
     for c in sorted(model.store.objects(s, RDF_TYPE)):
-        if (s, RDF_TYPE, c) in model.asserted and (c, "rdfs:subClassOf", o) in model.store:
+        if model.is_asserted((s, RDF_TYPE, c)) and (c, "rdfs:subClassOf", o) in model.store:
             return " from '%s'" % statement((s, RDF_TYPE, c))
     return ""
 

@@ -1,32 +1,29 @@
 """EmbeddedKB: the in-process knowledge base (ORO semantics, knowledge_core method names).
 
-One :class:`~kb_client.model.Model` per agent, all cloned (copy-on-write) from
-a base model holding the initial ontologies and their closure. A single lock
-serialises calls; an expiry thread forgets statements whose lifespan is over;
-an event thread delivers subscription callbacks.
+One :class:`~kb_client.model.Model` (the reasoner over a :class:`~kb_client.store.Store`)
+per agent, all cloned (copy-on-write) from a base model holding the initial ontologies
+and their closure. A single lock serialises calls; lifespans are ``expiry.Expiry``'s
+business and subscriptions ``events.Events``'s, each with its own thread.
 """
 
 from __future__ import annotations
 
-import heapq
 import inspect
-import itertools
 import logging
 import os
-import queue
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Callable, Optional
 
-from kb_client import consistency, taxonomy
+from kb_client import consistency, sparql, taxonomy
 from kb_client.api import (KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds)
+from kb_client.events import Events, row_key, select
+from kb_client.expiry import Expiry
+from kb_client.files import read_rdf, write_rdf
 from kb_client.model import Model, unify
 from kb_client.query import apply_filters, solve
 from kb_client.rules import parse_rule
-from kb_client.terms import (PREFIXES, RDF_TYPE, RDFS_LABEL, from_rdflib,
-                             literal_value, parse_pattern, parse_statement, parse_term,
-                             split_literal, statement, to_rdflib, to_value)
+from kb_client.terms import (RDF_TYPE, RDFS_LABEL, parse_pattern, parse_statement, parse_term,
+                             split_literal, statement, to_value)
 
 log = logging.getLogger("kb_client")
 
@@ -34,38 +31,8 @@ VERSION = "0.1.0"
 AGENT_CLASS = "Agent"
 COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense.ttl")
 
-_FORMATS = {".ttl": "turtle", ".turtle": "turtle", ".owl": "xml", ".rdf": "xml", ".xml": "xml",
-            ".nt": "nt", ".n3": "n3", ".jsonld": "json-ld", ".json": "json-ld", ".trig": "trig"}
-
 _BASE_CACHE: dict = {}
 _BASE_LOCK = threading.Lock()
-
-
-def read_rdf(path: str) -> list:
-    """Parse an RDF file into internal triples (format by extension, else sniffed)."""
-    from rdflib import Graph
-    if not isinstance(path, str) or not path:
-        raise KbError(f"invalid path {path!r}")
-    if not os.path.isfile(path):
-        raise KbError(f"cannot load '{path}': no such file")
-    fmt = _FORMATS.get(os.path.splitext(path)[1].lower())
-    tried = [fmt] if fmt else []
-    tried += [f for f in ("turtle", "xml", "nt", "n3", "json-ld") if f not in tried]
-    errors = []
-    for f in tried:
-        g = Graph()
-        try:
-            g.parse(path, format=f)
-        except Exception as err:  # rdflib raises many different exception types
-            errors.append(f"{f}: {err}")
-            continue
-        prefix = "l%d_" % next(_LOAD_COUNTER)
-        return [(from_rdflib(s, prefix), from_rdflib(p, prefix), from_rdflib(o, prefix))
-                for s, p, o in g]
-    raise KbError(f"cannot load '{path}': not a readable RDF file ({errors[0] if errors else ''})")
-
-
-_LOAD_COUNTER = itertools.count()
 
 
 def build_base(paths: tuple) -> Model:
@@ -81,57 +48,6 @@ def build_base(paths: tuple) -> Model:
             base.assert_triples(triples)
             _BASE_CACHE[key] = base
         return base
-
-
-@dataclass(eq=False)
-class Subscription:
-    """A registered event: patterns, selected variables, and what was already delivered."""
-    id: str
-    atoms: tuple
-    variables: tuple          # internal ?names, selected
-    names: tuple              # public names
-    models: tuple
-    one_shot: bool
-    callback: Optional[Callable]
-    seen: dict = field(default_factory=dict)    # model -> set of value tuples
-    active: bool = True
-
-
-def _select(atoms, vars_) -> tuple:
-    """Selected variables (internal ?names) and their public names."""
-    order = []
-    for a in atoms:
-        for t in a:
-            if t[0] == "?" and t not in order:
-                order.append(t)
-    if vars_:
-        chosen = []
-        for v in as_list(vars_, "variables"):
-            name = v if v.startswith("?") else "?" + v
-            if name not in order:
-                raise KbError(f"variable {v} does not appear in the patterns")
-            chosen.append(name)
-        return tuple(chosen), tuple(c[1:] for c in chosen)
-    named = [v for v in order if not v.startswith("?__")]
-    if named:
-        return tuple(named), tuple(v[1:] for v in named)
-    anon = [v for v in order if v.startswith("?__")]
-    return tuple(anon), tuple("var%d" % (i + 1) for i in range(len(anon)))
-
-
-def _term_key(t: str):
-    """Sort key of a term: resources by id, then literals by value (numbers numerically)."""
-    if t[0] != '"':
-        return (0, 0, 0, t)
-    v = literal_value(t)
-    if isinstance(v, (int, float)):
-        return (1, 0, v, t)
-    return (1, 1, 0, str(v))
-
-
-def _row_key(row):
-    """Sort key of a result row."""
-    return tuple(_term_key(t) for t in row)
 
 
 class EmbeddedKB(KB):
@@ -153,20 +69,13 @@ class EmbeddedKB(KB):
         self._initial = build_base(tuple(paths))
         self._base = self._initial          # what new models start from (empty after clear())
         self._models: dict = {}
-        self._subs: dict = {}
-        self._evt_counter = itertools.count(1)
-        self._expiry: list = []
-        self._expiry_seq = itertools.count()
-        self.events: queue.Queue = queue.Queue()
-        self._deliveries: queue.Queue = queue.Queue()
-        self._stop = threading.Event()
+        self._graphs = sparql.GraphCache()
         self._closed = False
         with self._lock:
             self._init_models()
-        self._event_thread = threading.Thread(target=self._event_loop, name="kb-events", daemon=True)
-        self._expiry_thread = threading.Thread(target=self._expiry_loop, name="kb-expiry", daemon=True)
-        self._event_thread.start()
-        self._expiry_thread.start()
+        self._events = Events()
+        self.events = self._events.queue    # (event id, bindings) of subscriptions without a callback
+        self._expiry = Expiry(self._lock, self._expire)
 
     # ------------------------------------------------------------ plumbing
     def _init_models(self) -> None:
@@ -209,13 +118,13 @@ class EmbeddedKB(KB):
     def _change(self, model_id: str, fn) -> None:
         """Run a mutation on a model, then fire events and create agent models."""
         model = self._models[model_id]
-        model.begin()
+        delta = None
         try:
-            fn(model)
+            with model.track() as delta:
+                fn(model)
         finally:
-            added, removed = model.end()
-            if added or removed:
-                self._after_change(model_id, model, added, removed)
+            if delta is not None and (delta.added or delta.removed):
+                self._after_change(model_id, model, delta.added, delta.removed)
 
     def _after_change(self, model_id, model, added, removed) -> None:
         """Create models for new agents and match subscriptions against the delta."""
@@ -223,15 +132,21 @@ class EmbeddedKB(KB):
             agents = [t[0] for t in added if t[1] == RDF_TYPE and t[2] == AGENT_CLASS]
             if agents:
                 self._create_agent_models(agents)
-        for sub in list(self._subs.values()):
-            if sub.active and model_id in sub.models:
-                self._match_subscription(sub, model_id, model, added, removed)
+        self._events.changed(model_id, model.store, added, removed)
 
     def _schedule(self, model_id: str, triples, expiry: float) -> None:
         """Queue statements for expiry."""
-        if expiry:
-            for t in triples:
-                heapq.heappush(self._expiry, (expiry, next(self._expiry_seq), model_id, t))
+        self._expiry.schedule(model_id, triples, expiry)
+
+    def _expire(self, due: dict) -> None:
+        """Expiry callback (lock held): retract what is due, unless a re-add extended its lifespan."""
+        for m, entries in due.items():
+            model = self._models.get(m)
+            if model is None:
+                continue
+            triples = [t for t, exp in entries if model.expiry(t) == exp]
+            if triples:
+                self._change(m, lambda model: model.retract_triples(triples))
 
     @staticmethod
     def _expiry_time(lifespan) -> float:
@@ -261,11 +176,8 @@ class EmbeddedKB(KB):
         if self._closed:
             return
         self._closed = True
-        self._stop.set()
-        self._deliveries.put(None)
-        for th in (self._event_thread, self._expiry_thread):
-            if th is not threading.current_thread():
-                th.join(timeout=2)
+        self._expiry.stop()
+        self._events.stop()
 
     # ------------------------------------------------------ changing knowledge
     def add(self, stmts, models=None, lifespan=0) -> bool:
@@ -283,12 +195,12 @@ class EmbeddedKB(KB):
         found = []
         for pat in patterns:
             if all(t[0] != "?" for t in pat):
-                if pat in model.asserted:
+                if model.is_asserted(pat):
                     found.append(pat)
                 continue
             q = tuple(None if t[0] == "?" else t for t in pat)
             for t in model.store.match(*q):
-                if t in model.asserted and unify(pat, t) is not None:
+                if model.is_asserted(t) and unify(pat, t) is not None:
                     found.append(t)
         return list(dict.fromkeys(found))
 
@@ -310,7 +222,7 @@ class EmbeddedKB(KB):
         for s, p, o in triples:
             if self._functional(model, p):
                 old.extend((s, p, x) for x in model.store.objects(s, p)
-                           if x != o and (s, p, x) in model.asserted)
+                           if x != o and model.is_asserted((s, p, x)))
         return old
 
     def update(self, stmts, models=None, lifespan=0) -> bool:
@@ -354,7 +266,7 @@ class EmbeddedKB(KB):
                     def op(model):
                         self._safe_add(model, triples, expiry, replace, added, removed, rejected, m)
                 self._change(m, op)
-                self._schedule(m, [t for t in added if t in model.asserted], expiry)
+                self._schedule(m, [t for t in added if model.is_asserted(t)], expiry)
         return {"added": [statement(t) for t in added],
                 "removed": [statement(t) for t in removed if t not in added],
                 "rejected": [[statement(t), r] for t, r in rejected.items()]}
@@ -362,24 +274,17 @@ class EmbeddedKB(KB):
     def _safe_add(self, model, triples, expiry, replace, added, removed, rejected, model_id) -> None:
         """Add statements one at a time, undoing those that create a clash."""
         for t in triples:
-            if t in model.asserted or t in model.store and not replace:
+            if model.is_asserted(t) or t in model.store and not replace:
                 model.assert_triples([t], expiry)
                 added[t] = None
                 continue
             old = self._old_values(model, [t]) if replace else []
             before = consistency.clash_keys(model) if consistency.is_tbox_check(t) else frozenset()
-            journal = model._journal
-            model._journal = {}
-            try:
+            with model.track() as delta:
                 if old:
                     model.retract_triples(old)
                 model.assert_triples([t], expiry)
-                new = [x for x, was in model._journal.items() if not was and x in model.store]
-            finally:
-                sub, model._journal = model._journal, journal
-                for x, was in sub.items():
-                    journal.setdefault(x, was)
-            clashes = consistency.delta_clashes(model, new, before)
+            clashes = consistency.delta_clashes(model, delta.added, before)
             if clashes:
                 model.retract_triples([t])
                 if old:
@@ -405,9 +310,9 @@ class EmbeddedKB(KB):
         atoms = [parse_pattern(p) for p in as_list(patterns, "patterns")]
         if not atoms:
             raise KbError("find needs at least one pattern")
-        selected, names = _select(atoms, vars)
+        selected, names = select(atoms, vars)
         filters = as_list(constraints, "constraints") if constraints else []
-        allvars = _select(atoms, None)[0] + tuple(v for a in atoms for v in a
+        allvars = select(atoms, None)[0] + tuple(v for a in atoms for v in a
                                                    if v.startswith("?__"))
         allvars = tuple(dict.fromkeys(allvars))
         with self._lock:
@@ -422,7 +327,7 @@ class EmbeddedKB(KB):
                     rows.update(tuple(r[i] for i in idx) for r in full)
                 else:
                     rows.update(tuple(sol[v] for v in selected) for sol in solve(store, atoms))
-        return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=_row_key)]
+        return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=row_key)]
 
     def exist(self, stmts, models=None) -> bool:
         atoms = [parse_pattern(p) for p in as_list(stmts)]
@@ -446,18 +351,16 @@ class EmbeddedKB(KB):
             ok = True
             for m in self._model_ids(models):
                 model = self._models[m]
-                fresh = [t for t in triples if t not in model.asserted]
+                fresh = [t for t in triples if not model.is_asserted(t)]
                 before = consistency.clash_keys(model) if any(map(consistency.is_tbox_check, fresh)) \
                     else frozenset()
-                model.begin()
                 try:
-                    model.assert_triples(fresh)
-                    new = [x for x, was in model._journal.items() if not was and x in model.store]
-                    if consistency.delta_clashes(model, new, before):
+                    with model.track() as delta:
+                        model.assert_triples(fresh)
+                    if consistency.delta_clashes(model, delta.added, before):
                         ok = False
                 finally:
                     model.retract_triples(fresh)
-                    model.end()
             return ok
 
     def check_consistency(self, models=None) -> dict:
@@ -483,7 +386,7 @@ class EmbeddedKB(KB):
             return "datatype_property"
         if taxonomy.is_class(store, t) and not (ts - taxonomy.META_CLASSES):
             return "class"
-        uses = store.pos.get(t)
+        uses = store.predicate_values(t)
         if uses:
             return "datatype_property" if all(o[0] == '"' for o in uses) else "object_property"
         if "rdf:Property" in ts or "owl:FunctionalProperty" in ts:
@@ -510,10 +413,10 @@ class EmbeddedKB(KB):
                 model = self._models[m]
                 store = model.store
                 for k in keys:
-                    for t in model.ids.get(k, ()):
-                        if t in store.spo or t in store.pos or t in store.osp:
+                    for t in model.named(k):
+                        if store.mentions(t):
                             found.setdefault(t, self._kind(model, t))
-                    for t in model.labels.get(k, ()):
+                    for t in model.labelled(k):
                         found.setdefault(t, self._kind(model, t))
         return [[t, k] for t, k in sorted(found.items())]
 
@@ -558,7 +461,7 @@ class EmbeddedKB(KB):
             ids = self._model_ids(models)
             model = self._models[ids[0]]
             store = model.store
-            exists = t in store.spo or t in store.pos or t in store.osp
+            exists = store.mentions(t)
             kind = self._kind(model, t) if exists else "undecided"
 
             def entries(ts):
@@ -658,11 +561,8 @@ class EmbeddedKB(KB):
             if model_id not in self._models:
                 raise KbError(f"unknown model '{model_id}'")
             del self._models[model_id]
-            for sub in list(self._subs.values()):
-                if model_id in sub.models:
-                    sub.models = tuple(m for m in sub.models if m != model_id)
-                    if not sub.models:
-                        self._subs.pop(sub.id, None)
+            self._graphs.forget(model_id)
+            self._events.model_removed(model_id)
         return True
 
     def reset(self, models=None) -> bool:
@@ -676,13 +576,8 @@ class EmbeddedKB(KB):
                 ids = self._model_ids(models)
                 for m in ids:
                     self._models[m] = self._base.clone(m)
-            self._expiry = [e for e in self._expiry if e[2] not in ids]
-            heapq.heapify(self._expiry)
-            for sub in list(self._subs.values()):
-                sub.models = tuple(m for m in sub.models if m in self._models)
-                for m in sub.models:
-                    if m in ids:
-                        sub.seen[m] = self._current(sub, self._models[m].store)
+            self._expiry.forget(ids)
+            self._events.models_reset({m: model.store for m, model in self._models.items()}, set(ids))
         return True
 
     def clear(self) -> bool:
@@ -690,105 +585,26 @@ class EmbeddedKB(KB):
             self._check_open()
             self._base = Model("__empty__")
             self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
-            self._subs.clear()
-            self._expiry = []
+            self._events.clear()
+            self._expiry.clear()
         return True
 
     # ---------------------------------------------------------------- events
-    def _current(self, sub, store) -> set:
-        """Current value tuples of a subscription in a store."""
-        return {tuple(sol[v] for v in sub.variables) for sol in solve(store, sub.atoms)}
-
     def subscribe(self, patterns, callback=None, one_shot=False, models=None) -> str:
         atoms = tuple(parse_pattern(p) for p in as_list(patterns, "patterns"))
         if not atoms:
             raise KbError("subscribe needs at least one pattern")
         if callback is not None and not callable(callback):
             raise KbError(f"invalid callback {callback!r}: not callable")
-        variables, names = _select(atoms, None)
         with self._lock:
             self._check_open()
             ids = tuple(self._model_ids(models))
-            sub = Subscription("evt_%d" % next(self._evt_counter), atoms, variables, names, ids,
-                               bool(one_shot), callback)
-            for m in ids:
-                sub.seen[m] = self._current(sub, self._models[m].store)
-            self._subs[sub.id] = sub
-        return sub.id
+            stores = {m: self._models[m].store for m in ids}
+            return self._events.add(atoms, ids, stores, bool(one_shot), callback)
 
     def unsubscribe(self, event_id) -> bool:
         with self._lock:
-            sub = self._subs.pop(event_id, None) if isinstance(event_id, str) else None
-            if sub is not None:
-                sub.active = False
-            return sub is not None
-
-    def _match_subscription(self, sub, model_id, model, added, removed) -> None:
-        """Find bindings made new by an update (and forget those that stopped holding)."""
-        store = model.store
-        seen = sub.seen.setdefault(model_id, set())
-        if removed and seen:
-            if any(unify(a, t) is not None for t in removed for a in sub.atoms):
-                still = set()
-                for row in seen:
-                    b = dict(zip(sub.variables, row))
-                    if next(iter(solve(store, sub.atoms, b)), None) is not None:
-                        still.add(row)
-                seen.intersection_update(still)
-        if not added:
-            return
-        new = []
-        for i, atom in enumerate(sub.atoms):
-            rest = sub.atoms[:i] + sub.atoms[i + 1:]
-            for t in added:
-                b = unify(atom, t)
-                if b is None:
-                    continue
-                for sol in solve(store, rest, b):
-                    row = tuple(sol[v] for v in sub.variables)
-                    if row not in seen:
-                        seen.add(row)
-                        new.append(row)
-        if new:
-            bindings = [dict(zip(sub.names, map(to_value, r))) for r in sorted(new, key=_row_key)]
-            self._deliveries.put((sub, bindings))
-            if sub.one_shot:
-                sub.active = False
-                self._subs.pop(sub.id, None)
-
-    def _event_loop(self) -> None:
-        """Deliver events to callbacks (or the events queue), one at a time."""
-        while True:
-            item = self._deliveries.get()
-            if item is None:
-                return
-            sub, bindings = item
-            try:
-                if sub.callback is not None:
-                    sub.callback(bindings)
-                else:
-                    self.events.put((sub.id, bindings))
-            except Exception:  # a faulty callback must not kill event delivery
-                log.exception("event callback for %s failed", sub.id)
-
-    def _expiry_loop(self) -> None:
-        """Every 50 ms, retract the statements whose lifespan is over."""
-        while not self._stop.wait(0.05):
-            if not self._expiry:
-                continue
-            now = time.time()
-            with self._lock:
-                due: dict = {}
-                while self._expiry and self._expiry[0][0] <= now:
-                    exp, _, m, t = heapq.heappop(self._expiry)
-                    model = self._models.get(m)
-                    if model is not None and model.asserted.get(t) == exp:
-                        due.setdefault(m, []).append(t)
-                for m, triples in due.items():
-                    try:
-                        self._change(m, lambda model: model.retract_triples(triples))
-                    except Exception:
-                        log.exception("expiring statements in model %s failed", m)
+            return self._events.cancel(event_id)
 
     # -------------------------------------------------------------------- I/O
     def load(self, path, models=None) -> bool:
@@ -800,55 +616,19 @@ class EmbeddedKB(KB):
         return True
 
     def save(self, path, model=None) -> bool:
-        from rdflib import Graph
         if not isinstance(path, str) or not path:
             raise KbError(f"invalid path {path!r}")
-        fmt = _FORMATS.get(os.path.splitext(path)[1].lower(), "turtle")
         with self._lock:
             self._check_open()
             m = self._model_ids(model)[0]
-            g = Graph()
-            for p, ns in PREFIXES.items():
-                g.bind(p, ns)
-            for t in self._models[m].asserted:
-                g.add(tuple(to_rdflib(x) for x in t))
-        try:
-            g.serialize(destination=path, format=fmt, encoding="utf-8")
-        except OSError as err:
-            raise KbError(f"cannot save to '{path}': {err}") from None
+            triples = list(self._models[m].store.asserted)
+        write_rdf(path, triples)
         return True
 
     def sparql(self, query, model=None) -> object:
-        from rdflib import Graph
         if not isinstance(query, str) or not query.strip():
             raise KbError("invalid SPARQL query: empty")
-        from kb_client.query import SPARQL_PROLOGUE
         with self._lock:
             self._check_open()
             m = self._model_ids(model)[0]
-            mod = self._models[m]
-            cache = getattr(mod, "_rdflib_cache", None)
-            if cache is None or cache[0] != mod.version or cache[1] is not mod.store:
-                g = Graph()
-                for t in mod.store:
-                    g.add(tuple(to_rdflib(x) for x in t))
-                mod._rdflib_cache = (mod.version, mod.store, g)
-            g = mod._rdflib_cache[2]
-            try:
-                text = query if "prefix" in query.lower()[:2000] and query.lstrip().lower().startswith("prefix") \
-                    else SPARQL_PROLOGUE + query
-                res = g.query(text)
-                if res.type == "ASK":
-                    return bool(res.askAnswer)
-                if res.type == "SELECT":
-                    names = [str(v) for v in res.vars]
-                    rows = []
-                    for r in res:
-                        rows.append({n: (to_value(from_rdflib(v)) if v is not None else None)
-                                     for n, v in zip(names, r)})
-                    return rows
-                return sorted(statement(tuple(from_rdflib(x) for x in t)) for t in res)
-            except KbError:
-                raise
-            except Exception as err:
-                raise KbError(f"invalid SPARQL query: {err}") from None
+            return sparql.run(self._graphs.graph(self._models[m]), query)

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import gc
 from collections import defaultdict
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 
 from kb_client.query import join, order_atoms, solve
 from kb_client.rules import (COMPILE_PREDICATES, COMPILE_TYPES, OWL_RL_RULES, Compiled,
                              compile_tbox)
-from kb_client.store import TripleStore
+from kb_client.store import MemoryStore, Store
 from kb_client.terms import RDF_TYPE, RDFS_LABEL, literal_value
 
 TBOX_PREFIXES = ("rdfs:", "owl:", "rdf:")
@@ -32,6 +34,7 @@ SKIP_AFTER = {
     "prp-spo1": frozenset({"prp-spo1", "prp-dom", "prp-rng"}),
 }
 _NO_SKIP = frozenset()
+_NONE = frozenset()
 
 
 def _is_tbox_pred(p: str) -> bool:
@@ -70,13 +73,22 @@ def _neq_ok(rule, sol: dict) -> bool:
     return True
 
 
-class Model:
-    """Asserted triples (with expiry), their closure, the rule set and lookup indexes."""
+@dataclass
+class Delta:
+    """What a block of edits changed in a model: triples that appeared and disappeared (net)."""
+    added: list = field(default_factory=list)
+    removed: list = field(default_factory=list)
 
-    def __init__(self, name: str) -> None:
+
+class Model:
+    """A store's triples (asserted, with expiry, and inferred), the rule set and lookup indexes.
+
+    The reasoner: it reads and writes the closure through the :class:`Store` protocol only.
+    """
+
+    def __init__(self, name: str, store: Store = None) -> None:
         self.name = name
-        self.store = TripleStore()
-        self.asserted: dict = {}            # triple -> expiry timestamp (0 = never)
+        self.store = store if store is not None else MemoryStore()
         self.user_rules: tuple = ()
         self.compiled = Compiled()
         self.labels: dict = {}              # lower-case label -> set of subjects
@@ -104,7 +116,6 @@ class Model:
         """Copy shared structures before the first write."""
         if self._shared:
             self.store = self.store.copy()
-            self.asserted = dict(self.asserted)
             self.labels = {k: set(v) for k, v in self.labels.items()}
             self.ids = {k: set(v) for k, v in self.ids.items()}
             self._cands = {}
@@ -274,21 +285,43 @@ class Model:
                 subjects.discard(s)
 
     # ------------------------------------------------------------ journal
-    def begin(self) -> None:
-        """Start recording which triples appear/disappear (for events and agents)."""
-        self._own()
-        if self._journal is None:
-            self._journal = {}
+    @contextmanager
+    def track(self):
+        """Record the triples that appear/disappear in the block; yields a Delta filled on exit.
 
-    def end(self) -> tuple:
-        """Stop recording; return (appeared, disappeared) net triple lists."""
-        j, self._journal = self._journal or {}, None
-        store = self.store
-        added = [t for t, before in j.items() if not before and t in store]
-        removed = [t for t, before in j.items() if before and t not in store]
-        if added or removed:
-            self.version += 1
-        return added, removed
+        Blocks nest: an inner block sees only its own changes, the outer one sees all."""
+        self._own()
+        outer, self._journal = self._journal, {}
+        delta = Delta()
+        try:
+            yield delta
+        finally:
+            inner, self._journal = self._journal, outer
+            store = self.store
+            delta.added = [t for t, before in inner.items() if not before and t in store]
+            delta.removed = [t for t, before in inner.items() if before and t not in store]
+            if outer is not None:
+                for t, before in inner.items():
+                    outer.setdefault(t, before)
+            if delta.added or delta.removed:
+                self.version += 1
+
+    # ------------------------------------------------------------ lookup
+    def named(self, key: str) -> set:
+        """Terms whose id (or local name) is ``key``, lower-case; do not mutate."""
+        return self.ids.get(key, _NONE)
+
+    def labelled(self, key: str) -> set:
+        """Subjects having an rdfs:label equal to ``key`` once stripped and lower-cased; do not mutate."""
+        return self.labels.get(key, _NONE)
+
+    def is_asserted(self, t: tuple) -> bool:
+        """True if the triple was asserted (not only inferred)."""
+        return t in self.store.asserted
+
+    def expiry(self, t: tuple):
+        """Expiry time of an asserted triple (0 = never), None if it is not asserted."""
+        return self.store.asserted.get(t)
 
     # -------------------------------------------------------- reasoning
     def _propagate(self, seeds: list) -> None:
@@ -312,7 +345,8 @@ class Model:
 
     def _dred(self, seeds) -> None:
         """Delete ``seeds`` and everything derived only from them (DRed)."""
-        store, asserted = self.store, self.asserted
+        store = self.store
+        asserted = store.asserted
         od, queue = set(), []
         for t in seeds:
             if t not in asserted and t in store and t not in od:
@@ -375,14 +409,15 @@ class Model:
     def assert_triples(self, triples, expiry: float = 0.0) -> None:
         """Assert triples (expiry: absolute time, 0 = never) and materialise consequences."""
         self._own()
-        store, asserted = self.store, self.asserted
+        store = self.store
+        asserted = store.asserted
         seeds = []
         for t in triples:
             cur = asserted.get(t)
             if cur is None:
-                asserted[t] = expiry
+                store.set_asserted(t, expiry)
             elif cur != 0:
-                asserted[t] = 0 if expiry == 0 else max(cur, expiry)
+                store.set_asserted(t, 0 if expiry == 0 else max(cur, expiry))
             if t not in store:
                 self._add(t)
                 seeds.append(t)
@@ -392,11 +427,7 @@ class Model:
     def retract_triples(self, triples) -> list:
         """Un-assert triples and withdraw what followed only from them; returns those un-asserted."""
         self._own()
-        gone = []
-        for t in triples:
-            if t in self.asserted:
-                del self.asserted[t]
-                gone.append(t)
+        gone = [t for t in triples if self.store.unassert(t)]
         if gone:
             self._dred(gone)
             self._recompile()
@@ -415,14 +446,9 @@ class Model:
     def clear(self) -> None:
         """Remove everything (facts, rules) from this model."""
         self._shared = False
-        self.store = TripleStore()
-        self.asserted = {}
+        self.store = MemoryStore()
         self.user_rules = ()
         self.compiled = Compiled()
         self.labels, self.ids = {}, {}
         self._index_rules()
         self.version += 1
-
-    def is_asserted(self, t: tuple) -> bool:
-        """True if the triple was asserted (not only inferred)."""
-        return t in self.asserted

@@ -700,7 +700,12 @@ class ServerThread:
         asyncio.set_event_loop(self._loop)
         try:
             self._loop.run_until_complete(self.server.start())
-        except BaseException as e:  # port in use...
+        except OSError as e:  # port in use...: start() reports it
+            self._error = e
+            self._ready.set()
+            return
+        except BaseException as e:  # a bug: logged here, and start() fails
+            log.exception("dialogs-kb could not start")
             self._error = e
             self._ready.set()
             return

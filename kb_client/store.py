@@ -1,20 +1,78 @@
-"""An in-memory triple store with SPO / POS / OSP dict-of-dict-of-set indexes.
+"""Storage of one model's triples, behind a narrow :class:`Store` protocol.
 
-Every access pattern (any combination of bound positions) is one or two dict
-lookups; per-predicate counts let the query planner estimate selectivity.
+A store holds every triple of a model, asserted or inferred (the reasoner adds
+and removes the inferred ones), and remembers which were asserted and until when
+(their expiry). The reasoner (``model.py``), queries and taxonomy use only the
+protocol, so another store (an on-disk one, for persistence) can go behind it.
+:class:`MemoryStore` is the in-memory implementation: SPO / POS / OSP
+dict-of-dict-of-set indexes with per-predicate counts, so every pattern shape
+is one or two dict lookups.
 """
 
 from __future__ import annotations
 
-from typing import Iterator, Optional
+from types import MappingProxyType
+from typing import Iterable, Iterator, Mapping, Optional, Protocol
 
+Triple = tuple  # (s, p, o) of interned term strings
 
 _EMPTY: frozenset = frozenset()  # the answer for a missing key: a set, like the real ones
 
-class TripleStore:
-    """A set of (s, p, o) triples of interned strings, indexed three ways."""
 
-    __slots__ = ("spo", "pos", "osp", "pcount", "size")
+class Store(Protocol):
+    """What the reasoner and the queries need from storage (one model)."""
+
+    #: asserted triple -> expiry timestamp (0 = never); read-only for callers
+    asserted: Mapping
+
+    def __len__(self) -> int: ...
+    def __contains__(self, t: Triple) -> bool: ...
+    def __iter__(self) -> Iterator[Triple]: ...
+
+    def match(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> list:
+        """Every triple (asserted or inferred) matching the pattern (None = any)."""
+
+    def exists(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> bool:
+        """True if at least one triple matches."""
+
+    def objects(self, s: str, p: str) -> frozenset:
+        """Values o of (s, p, o); do not mutate."""
+
+    def subjects(self, p: str, o: str) -> frozenset:
+        """Subjects s of (s, p, o); do not mutate."""
+
+    def estimate(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> int:
+        """Cheap estimate of the number of matches (the join planner's statistics)."""
+
+    def properties(self, s: str) -> Mapping:
+        """predicate -> set of values, for one subject; do not mutate."""
+
+    def predicate_values(self, p: str) -> Iterable[str]:
+        """Distinct objects used with predicate p."""
+
+    def mentions(self, term: str) -> bool:
+        """True if the term occurs in some triple, in any position."""
+
+    def add(self, s: str, p: str, o: str) -> bool:
+        """Insert a triple (inferred unless also asserted); False if it was there."""
+
+    def remove(self, s: str, p: str, o: str) -> bool:
+        """Delete a triple; False if it was absent."""
+
+    def set_asserted(self, t: Triple, expiry: float) -> None:
+        """Record that t is asserted until ``expiry`` (0 = forever); t must be added too."""
+
+    def unassert(self, t: Triple) -> bool:
+        """Forget that t was asserted (it stays while the reasoner keeps it); False if it was not."""
+
+    def copy(self) -> "Store":
+        """An independent copy."""
+
+
+class MemoryStore:
+    """A set of (s, p, o) triples of interned strings, indexed three ways, plus the asserted ones."""
+
+    __slots__ = ("spo", "pos", "osp", "pcount", "size", "asserted")
 
     def __init__(self) -> None:
         self.spo: dict = {}
@@ -22,16 +80,40 @@ class TripleStore:
         self.osp: dict = {}
         self.pcount: dict = {}
         self.size = 0
+        self.asserted: dict = {}
 
-    def copy(self) -> "TripleStore":
+    def copy(self) -> "MemoryStore":
         """Independent deep copy (sets and inner dicts are copied)."""
-        new = TripleStore()
+        new = MemoryStore()
         new.spo = {s: {p: set(os) for p, os in d.items()} for s, d in self.spo.items()}
         new.pos = {p: {o: set(ss) for o, ss in d.items()} for p, d in self.pos.items()}
         new.osp = {o: {s: set(ps) for s, ps in d.items()} for o, d in self.osp.items()}
         new.pcount = dict(self.pcount)
         new.size = self.size
+        new.asserted = dict(self.asserted)
         return new
+
+    # ------------------------------------------------------------ asserted
+    def set_asserted(self, t: Triple, expiry: float) -> None:
+        """Record that t is asserted until ``expiry`` (0 = forever)."""
+        self.asserted[t] = expiry
+
+    def unassert(self, t: Triple) -> bool:
+        """Forget that t was asserted; False if it was not."""
+        return self.asserted.pop(t, None) is not None
+
+    # ------------------------------------------------------------ reading
+    def properties(self, s: str) -> Mapping:
+        """predicate -> set of values of one subject (do not mutate)."""
+        return self.spo.get(s, _EMPTY_MAP)
+
+    def predicate_values(self, p: str) -> Iterable[str]:
+        """Distinct objects used with predicate p."""
+        return self.pos.get(p, _EMPTY_MAP).keys()
+
+    def mentions(self, term: str) -> bool:
+        """True if the term occurs in some triple."""
+        return term in self.spo or term in self.pos or term in self.osp
 
     def __len__(self) -> int:
         return self.size
@@ -193,3 +275,6 @@ class TripleStore:
 
     def __iter__(self):
         return iter(self.match(None, None, None))
+
+
+_EMPTY_MAP: Mapping = MappingProxyType({})

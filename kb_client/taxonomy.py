@@ -132,7 +132,7 @@ def first_different_ancestors(store, a: str, b: str) -> list:
 
 def direct_properties(store, x: str, exclude=()) -> dict:
     """Predicate -> set of values of x, without super-properties explained by a sub-property."""
-    preds = {p: set(os) for p, os in store.spo.get(x, {}).items()
+    preds = {p: set(os) for p, os in store.properties(x).items()
              if p not in NON_DESCRIPTIVE and p not in exclude}
     out = {}
     for p, vals in preds.items():

@@ -20,7 +20,11 @@ Conventions (they hold for every method):
 * ``models``: ``None`` is the robot's own model ``myself`` (``"default"`` is an
   alias); ``["all"]`` (or ``"all"``) is every model; a single id string is
   accepted for one model. A model is created, with the initial ontologies,
-  the first time it is named. Write methods apply to every listed model;
+  by ``create_model`` or by the first write (``add``, ``update``, ``revise``,
+  ``addrules``, ``load``) that names it (as in knowledge_core and pykb), and
+  for every new ``Agent`` of the robot's model; a read naming an unknown
+  model raises :class:`KbError`, and ``remove`` skips it. ``release_model``
+  lets an ended dialogue's model go. Write methods apply to every listed model;
   ``find`` returns the union of the per-model results, ``exist`` is true only
   if true in every listed model.
 * ``lifespan``: seconds (``0`` = forever) or a memory profile name:
@@ -43,6 +47,7 @@ ROBOT_MODEL = "myself"
 
 #: Named memory profiles (thesis 3.2.3), in seconds; 0 means "never expires".
 MEMORY_PROFILES = {"short_term": 10.0, "episodic": 300.0, "long_term": 0.0}
+MAX_LIFESPAN = 100 * 365 * 86400.0  # a century: longer is a mistake (0 means forever)
 
 Statements = Union[str, Sequence[str]]
 Models = Union[None, str, Sequence[str]]
@@ -62,12 +67,14 @@ def lifespan_seconds(lifespan: Lifespan) -> float:
         if key in MEMORY_PROFILES:
             return MEMORY_PROFILES[key]
         try:
-            lifespan = float(key)
+            lifespan = float(key[:64])
         except ValueError:
             raise KbError(f"unknown lifespan {lifespan!r}: give seconds or one of "
                           f"{', '.join(MEMORY_PROFILES)}") from None
-    if isinstance(lifespan, bool) or not isinstance(lifespan, (int, float)) or lifespan < 0:
-        raise KbError(f"invalid lifespan {lifespan!r}: expected seconds >= 0 or a profile name")
+    if isinstance(lifespan, bool) or not isinstance(lifespan, (int, float)) or not lifespan >= 0:
+        raise KbError(f"invalid lifespan {str(lifespan)[:40]!r}: expected seconds >= 0 or a profile name")
+    if lifespan > MAX_LIFESPAN:
+        raise KbError(f"invalid lifespan {str(lifespan)[:40]!r}: at most {MAX_LIFESPAN:.0f} s (0 means forever)")
     return float(lifespan)
 
 
@@ -273,11 +280,18 @@ class KB(abc.ABC):
 
     @abc.abstractmethod
     def create_model(self, model_id: str) -> bool:
-        """Create a model holding the initial ontologies (no-op if it exists). Returns True."""
+        """Create a model holding the initial ontologies (no-op if it exists), e.g. for the speaker of
+        a new dialogue. Returns True."""
 
     @abc.abstractmethod
     def remove_model(self, model_id: str) -> bool:
         """Delete a model (not the robot's); its subscriptions end. Returns True."""
+
+    @abc.abstractmethod
+    def release_model(self, model_id: str) -> bool:
+        """Say the dialogue with an agent ended: its model is dropped once unused for the KB's idle
+        time (60 s by default), unless the agent is in the scene (``rdf:type Agent`` in the robot's
+        model) or a write or ``create_model`` names it again first. Returns True."""
 
     @abc.abstractmethod
     def reset(self, models: Models = None) -> bool:

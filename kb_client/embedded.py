@@ -20,15 +20,19 @@ from kb_client.events import Events, row_key, select
 from kb_client.expiry import Expiry
 from kb_client.files import read_rdf, write_rdf
 from kb_client.model import Model, unify
-from kb_client.query import apply_filters, solve
+from kb_client.query import Budget, TooLong, apply_filters, solve
+from kb_client.protocol import valid_text
 from kb_client.rules import parse_rule
-from kb_client.terms import (RDF_TYPE, RDFS_LABEL, parse_pattern, parse_statement, parse_term,
+from kb_client.terms import (RDF_TYPE, RDFS_LABEL, check_text, parse_pattern, parse_statement, parse_term,
                              split_literal, statement, to_value)
 
 log = logging.getLogger("kb_client")
 
 VERSION = "0.1.0"
 AGENT_CLASS = "Agent"
+QUERY_TIMEOUT = 2.0   # seconds a find, exist or SPARQL query may take
+MAX_ROWS = 100_000    # solutions a find may build (before its constraints are applied)
+IDLE_TIMEOUT = 60.0   # a released model unused for so long is dropped (unless its agent is in the scene)
 COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense.ttl")
 
 _BASE_CACHE: dict = {}
@@ -53,7 +57,8 @@ def build_base(paths: tuple) -> Model:
 class EmbeddedKB(KB):
     """In-process knowledge base; see :class:`kb_client.api.KB` for every method."""
 
-    def __init__(self, ontologies=None, commonsense: bool = True) -> None:
+    def __init__(self, ontologies=None, commonsense: bool = True, query_timeout: float = QUERY_TIMEOUT,
+                 max_rows: int = MAX_ROWS, idle_timeout: float = IDLE_TIMEOUT, persist: str = None) -> None:
         paths = []
         if commonsense:
             if not os.path.isfile(COMMONSENSE):
@@ -71,11 +76,15 @@ class EmbeddedKB(KB):
         self._models: dict = {}
         self._graphs = sparql.GraphCache()
         self._closed = False
+        self.query_timeout, self.max_rows, self.idle_timeout = query_timeout, max_rows, idle_timeout
+        self._used: dict = {}               # model -> time.monotonic() of its last use
+        self._released: set = set()         # models whose sessions ended (dropped once idle)
+        self._next_sweep = 0.0
         with self._lock:
             self._init_models()
         self._events = Events()
         self.events = self._events.queue    # (event id, bindings) of subscriptions without a callback
-        self._expiry = Expiry(self._lock, self._expire)
+        self._expiry = Expiry(self._lock, self._expire, self._sweep)
 
     # ------------------------------------------------------------ plumbing
     def _init_models(self) -> None:
@@ -89,8 +98,9 @@ class EmbeddedKB(KB):
             if a[0] != '"' and not a.startswith("_:") and a not in self._models:
                 self._models[a] = self._base.clone(a)
 
-    def _model_ids(self, models, create: bool = True) -> list:
-        """Normalise a ``models`` argument into existing model ids (creating named ones)."""
+    def _model_ids(self, models, create: bool = False, skip_unknown: bool = False) -> list:
+        """Normalise a ``models`` argument into existing model ids; an unknown one is a KbError,
+        unless ``create`` (writes create the models they name) or ``skip_unknown``."""
         if models is None or models == [] or models == ():
             return [ROBOT_MODEL]
         if isinstance(models, str):
@@ -101,19 +111,50 @@ class EmbeddedKB(KB):
         for m in models:
             if m is None or m == "":
                 m = ROBOT_MODEL
-            if not isinstance(m, str) or any(c.isspace() for c in m):
-                raise KbError(f"invalid model id {m!r}")
+            if not isinstance(m, str) or len(m) > 200 or any(c.isspace() for c in m) or not valid_text(m):
+                raise KbError(f"invalid model id {str(m)[:80]!r}")
             if m == "all":
                 return self.models()
             if m == "default":
                 m = ROBOT_MODEL
             if m not in self._models:
+                if skip_unknown:
+                    continue
                 if not create:
-                    raise KbError(f"unknown model '{m}'")
+                    raise KbError(f"unknown model '{m[:80]}' (models are created by a write or create_model)")
                 self._models[m] = self._base.clone(m)
+            if create:
+                self._released.discard(m)
+            self._used[m] = time.monotonic()
             if m not in out:
                 out.append(m)
         return out
+
+    def _drop_model(self, model_id: str) -> None:
+        """Forget a model and everything attached to it (lock held)."""
+        self._models.pop(model_id, None)
+        self._used.pop(model_id, None)
+        self._released.discard(model_id)
+        self._graphs.forget(model_id)
+        self._events.model_removed(model_id)
+        self._expiry.forget([model_id])
+
+    def _in_scene(self, agent: str) -> bool:
+        """Is the agent known to the robot (asserted or inferred ``rdf:type Agent``)?"""
+        return (agent, RDF_TYPE, AGENT_CLASS) in self._models[ROBOT_MODEL].store
+
+    def _sweep(self, _now: float) -> None:
+        """Expiry-thread tick (lock held): once a second, drop the released models idle for too long."""
+        mono = time.monotonic()
+        if mono < self._next_sweep or not self._released:
+            return
+        self._next_sweep = mono + 1.0
+        for m in list(self._released):
+            if m not in self._models:
+                self._released.discard(m)
+            elif not self._in_scene(m) and mono - self._used.get(m, 0.0) >= self.idle_timeout:
+                log.info("dropping the model of %s: released and idle for %.0f s", m, self.idle_timeout)
+                self._drop_model(m)
 
     def _change(self, model_id: str, fn) -> None:
         """Run a mutation on a model, then fire events and create agent models."""
@@ -185,7 +226,7 @@ class EmbeddedKB(KB):
         expiry = self._expiry_time(lifespan)
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.assert_triples(triples, expiry))
                 self._schedule(m, triples, expiry)
         return True
@@ -208,7 +249,7 @@ class EmbeddedKB(KB):
         patterns = [parse_pattern(s) for s in as_list(stmts)]
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, skip_unknown=True):  # nothing to remove from a missing model
                 self._change(m, lambda model: model.retract_triples(self._matching_asserted(model, patterns)))
         return True
 
@@ -244,7 +285,7 @@ class EmbeddedKB(KB):
         added, removed, rejected = {}, {}, {}
         with self._lock:
             self._check_open()
-            for m in self._model_ids(policy.get("models")):
+            for m in self._model_ids(policy.get("models"), create=True):
                 model = self._models[m]
                 if method == "retract":
                     def op(model):
@@ -301,7 +342,7 @@ class EmbeddedKB(KB):
         parsed = [parse_rule(r) for r in as_list(rules, "rules")]
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.add_rules(parsed))
         return True
 
@@ -315,24 +356,39 @@ class EmbeddedKB(KB):
         allvars = select(atoms, None)[0] + tuple(v for a in atoms for v in a
                                                    if v.startswith("?__"))
         allvars = tuple(dict.fromkeys(allvars))
+        budget = Budget(self.query_timeout)
         with self._lock:
             self._check_open()
             rows = set()
-            for m in self._model_ids(models):
-                store = self._models[m].store
-                if filters:
-                    full = list({tuple(sol.get(v) for v in allvars) for sol in solve(store, atoms)})
-                    full = apply_filters(full, list(allvars), filters)
-                    idx = [allvars.index(v) for v in selected]
-                    rows.update(tuple(r[i] for i in idx) for r in full)
-                else:
-                    rows.update(tuple(sol[v] for v in selected) for sol in solve(store, atoms))
+            try:
+                for m in self._model_ids(models):
+                    store = self._models[m].store
+                    if filters:
+                        full = list(self._rows(store, atoms, allvars, budget))
+                        full = apply_filters(full, list(allvars), filters, budget)
+                        idx = [allvars.index(v) for v in selected]
+                        rows.update(tuple(r[i] for i in idx) for r in full)
+                    else:
+                        rows.update(self._rows(store, atoms, selected, budget))
+            except TooLong:
+                raise budget.error() from None
         return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=row_key)]
+
+    def _rows(self, store, atoms, variables, budget) -> set:
+        """Distinct value tuples of ``variables`` solving the atoms; KbError past ``max_rows``."""
+        rows, limit = set(), self.max_rows
+        for sol in solve(store, atoms, None, budget):
+            rows.add(tuple(sol.get(v) for v in variables))
+            if len(rows) > limit:
+                raise KbError(f"query has more than {limit:,} results: add patterns or constraints "
+                              "that bind its variables")
+        return rows
 
     def exist(self, stmts, models=None) -> bool:
         atoms = [parse_pattern(p) for p in as_list(stmts)]
         if not atoms:
             return True
+        budget = Budget(self.query_timeout)
         with self._lock:
             self._check_open()
             for m in self._model_ids(models):
@@ -340,8 +396,12 @@ class EmbeddedKB(KB):
                 if all(t[0] != "?" for a in atoms for t in a):
                     if not all(a in store for a in atoms):
                         return False
-                elif next(iter(solve(store, atoms)), None) is None:
-                    return False
+                    continue
+                try:
+                    if next(iter(solve(store, atoms, None, budget)), None) is None:
+                        return False
+                except TooLong:
+                    raise budget.error() from None
         return True
 
     def check(self, stmts, models=None) -> bool:
@@ -396,7 +456,7 @@ class EmbeddedKB(KB):
     def lookup(self, text, models=None) -> list:
         if not isinstance(text, str):
             raise KbError(f"invalid lookup text {text!r}")
-        key = text.strip().lower()
+        key = check_text(text, "lookup text").strip().lower()
         keys = {key}
         try:
             term = parse_term(text)
@@ -549,20 +609,31 @@ class EmbeddedKB(KB):
     def create_model(self, model_id) -> bool:
         with self._lock:
             self._check_open()
-            self._model_ids([model_id])
+            self._model_ids([model_id], create=True)
+        return True
+
+    @staticmethod
+    def _agent_model(model_id, verb: str) -> str:
+        """Check the id of an agent's model (not the robot's) given to remove/release_model."""
+        if not isinstance(model_id, str) or not model_id:
+            raise KbError(f"invalid model id {str(model_id)[:80]!r}")
+        if model_id in (ROBOT_MODEL, "default", "all"):
+            raise KbError(f"the model '{model_id}' cannot be {verb}")
+        return model_id
+
+    def release_model(self, model_id) -> bool:
+        self._agent_model(model_id, "released")
+        with self._lock:
+            if model_id in self._models:
+                self._released.add(model_id)
         return True
 
     def remove_model(self, model_id) -> bool:
-        if not isinstance(model_id, str) or not model_id:
-            raise KbError(f"invalid model id {model_id!r}")
+        self._agent_model(model_id, "removed")
         with self._lock:
-            if model_id in (ROBOT_MODEL, "default", "all"):
-                raise KbError(f"the model '{model_id}' cannot be removed")
             if model_id not in self._models:
                 raise KbError(f"unknown model '{model_id}'")
-            del self._models[model_id]
-            self._graphs.forget(model_id)
-            self._events.model_removed(model_id)
+            self._drop_model(model_id)
         return True
 
     def reset(self, models=None) -> bool:
@@ -573,7 +644,7 @@ class EmbeddedKB(KB):
                 self._init_models()
                 ids = list(self._models)
             else:
-                ids = self._model_ids(models)
+                ids = self._model_ids(models, create=True)
                 for m in ids:
                     self._models[m] = self._base.clone(m)
             self._expiry.forget(ids)
@@ -585,6 +656,8 @@ class EmbeddedKB(KB):
             self._check_open()
             self._base = Model("__empty__")
             self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+            self._used.clear()
+            self._released.clear()
             self._events.clear()
             self._expiry.clear()
         return True
@@ -598,9 +671,13 @@ class EmbeddedKB(KB):
             raise KbError(f"invalid callback {callback!r}: not callable")
         with self._lock:
             self._check_open()
-            ids = tuple(self._model_ids(models))
+            ids = tuple(self._model_ids(models, create=True))  # one may watch an agent yet to speak
             stores = {m: self._models[m].store for m in ids}
-            return self._events.add(atoms, ids, stores, bool(one_shot), callback)
+            budget = Budget(self.query_timeout)
+            try:
+                return self._events.add(atoms, ids, stores, bool(one_shot), callback, budget, self.max_rows)
+            except TooLong:
+                raise budget.error() from None
 
     def unsubscribe(self, event_id) -> bool:
         with self._lock:
@@ -611,7 +688,7 @@ class EmbeddedKB(KB):
         triples = read_rdf(path)
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.assert_triples(triples))
         return True
 
@@ -626,9 +703,9 @@ class EmbeddedKB(KB):
         return True
 
     def sparql(self, query, model=None) -> object:
-        if not isinstance(query, str) or not query.strip():
-            raise KbError("invalid SPARQL query: empty")
-        with self._lock:
+        sparql.prepare(query)  # refuse a bad or outreaching query before any work
+        with self._lock:       # the graph is a snapshot: the query runs without holding the KB
             self._check_open()
-            m = self._model_ids(model)[0]
-            return sparql.run(self._graphs.graph(self._models[m]), query)
+            m = self._model_ids(model, create=False)[0]
+            graph = self._graphs.graph(self._models[m])
+        return sparql.run(graph, query, self.query_timeout)

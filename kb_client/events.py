@@ -36,9 +36,15 @@ class Subscription:
     seen: dict = field(default_factory=dict)    # model -> set of value tuples
     active: bool = True
 
-    def current(self, store) -> set:
-        """Value tuples of the selected variables that hold now in a store."""
-        return {tuple(sol[v] for v in self.variables) for sol in solve(store, self.atoms)}
+    def current(self, store, budget=None, limit: int = 0) -> set:
+        """Value tuples of the selected variables that hold now in a store (at most ``limit``)."""
+        out = set()
+        for sol in solve(store, self.atoms, None, budget):
+            out.add(tuple(sol[v] for v in self.variables))
+            if limit and len(out) > limit:
+                raise KbError(f"the patterns match more than {limit:,} bindings already: "
+                              "too broad to watch (bind more variables)")
+        return out
 
 
 def select(atoms, vars_) -> tuple:
@@ -89,13 +95,14 @@ class Events:
         self._thread = threading.Thread(target=self._loop, name="kb-events", daemon=True)
         self._thread.start()
 
-    def add(self, atoms: tuple, models: tuple, stores: dict, one_shot: bool, callback) -> str:
+    def add(self, atoms: tuple, models: tuple, stores: dict, one_shot: bool, callback,
+            budget=None, limit: int = 0) -> str:
         """Register a subscription; ``stores`` (model -> store) give what already holds."""
         variables, names = select(atoms, None)
         sub = Subscription("evt_%d" % next(self._counter), atoms, variables, names, models,
                            bool(one_shot), callback)
         for m in models:
-            sub.seen[m] = sub.current(stores[m])
+            sub.seen[m] = sub.current(stores[m], budget, limit)
         self.subs[sub.id] = sub
         return sub.id
 

@@ -13,7 +13,7 @@ import os
 import xml.sax
 
 from kb_client.api import KbError
-from kb_client.terms import PREFIXES, from_rdflib, to_rdflib
+from kb_client.terms import PREFIXES, from_rdflib, statement, to_rdflib
 
 log = logging.getLogger("kb_client")
 
@@ -39,22 +39,27 @@ def read_rdf(path: str) -> list:
     fmt = FORMATS.get(os.path.splitext(path)[1].lower())
     tried = [fmt] if fmt else []
     tried += [f for f in ("turtle", "xml", "nt", "n3", "json-ld") if f not in tried]
-    errors = []
     for f in tried:
         g = Graph()
         try:
             g.parse(path, format=f)
-        except _parse_errors() as err:
-            errors.append(f"{f}: {err}")
+        except _parse_errors() as err:  # its message quotes the file: logged, never replied
+            log.debug("%s is not %s: %s", path, f, err)
             continue
         except Exception:  # noqa: BLE001 - a crash inside rdflib's parser on this input
             log.exception("rdflib's %s parser failed on %s", f, path)
-            errors.append(f"{f}: the parser failed")
             continue
         prefix = "l%d_" % next(_LOAD_COUNTER)
         return [(from_rdflib(s, prefix), from_rdflib(p, prefix), from_rdflib(o, prefix))
                 for s, p, o in g]
-    raise KbError(f"cannot load '{path}': not a readable RDF file ({errors[0] if errors else ''})")
+    raise KbError(f"cannot load '{path}': not a readable RDF file (tried {', '.join(tried)}; "
+                  "the parsers' messages are in the KB's debug log)")
+
+
+def read_statements(path: str) -> list:
+    """An RDF file's content as infix statements, for a client to send (a server reads no
+    client's files): ``kb.add(read_statements("scene.ttl"), models=["all"])``."""
+    return [statement(t) for t in read_rdf(path)]
 
 
 def write_rdf(path: str, triples) -> None:

@@ -13,6 +13,8 @@ from __future__ import annotations
 import re
 from functools import lru_cache
 
+import re2
+
 from kb_client.api import DEFAULT_NAMESPACE, KbError
 from kb_client.terms import (PREFIXES, expand, literal_value, make_literal, shorten_iri,
                              split_literal, unescape)
@@ -345,10 +347,7 @@ def _call(name: str, args: tuple, row: dict) -> str:
         flags = 0
         for f in (_string(vals[2]) if n == 3 else ""):
             flags |= {"i": re.IGNORECASE, "s": re.DOTALL, "m": re.MULTILINE, "x": re.VERBOSE}.get(f, 0)
-        try:
-            return _bool(re.search(_string(vals[1]), _lex(vals[0]), flags) is not None)
-        except re.error as err:
-            raise EvalError(str(err))
+        return _bool(_regex(_string(vals[1]), flags).search(_lex(vals[0])) is not None)
     if name in ("isliteral",) and n == 1:
         return _bool(vals[0][0] == '"')
     if name in ("isuri", "isiri") and n == 1:
@@ -382,6 +381,27 @@ def _call(name: str, args: tuple, row: dict) -> str:
     raise EvalError(f"bad call to {name}")
 
 
+@lru_cache(maxsize=256)
+def _regex(pattern: str, flags: int):
+    """A compiled regex in a linear-time engine (RE2), so no pattern can take exponential time.
+
+    RE2 refuses backtracking constructs (backreferences, look-around): a clear KbError."""
+    if len(pattern) > 1000:
+        raise KbError("regex longer than 1000 characters")
+    options = re2.Options()
+    options.case_sensitive = not flags & re.IGNORECASE
+    options.dot_nl = bool(flags & re.DOTALL)
+    options.never_nl = False
+    options.log_errors = False
+    if flags & re.MULTILINE:
+        pattern = "(?m)" + pattern
+    try:
+        return re2.compile(pattern, options)
+    except re2.error as err:
+        raise KbError(f"regex '{pattern[:80]}' is not supported (no backreferences or look-around): {err}") \
+            from None
+
+
 def _lex(t: str) -> str:
     """Lexical form of a plain or language-tagged literal (string functions)."""
     if t[0] != '"':
@@ -402,8 +422,8 @@ def holds(node, row: dict) -> bool:
         return False
 
 
-def native_filter(rows: list, variables: list, exprs: list):
-    """Filter rows natively; None if an expression is not supported."""
+def native_filter(rows: list, variables: list, exprs: list, budget=None):
+    """Filter rows natively (within the query's budget); None if an expression is not supported."""
     try:
         nodes = [compile_filter(e) for e in exprs]
     except Unsupported:
@@ -412,6 +432,10 @@ def native_filter(rows: list, variables: list, exprs: list):
         raise KbError("constraint too deeply nested") from None
     out = []
     for row in rows:
+        if budget is not None:
+            budget.left -= 1
+            if not budget.left:
+                budget.tick()
         binding = dict(zip(variables, row))
         if all(holds(n, binding) for n in nodes):
             out.append(row)

@@ -5,7 +5,10 @@ A request is the method name, then one JSON argument per line, optionally a last
 ``error\\n<ErrorType>\\n<message>#end#`` and, unsolicited, ``event\\n<event id>\\n<json>#end#``,
 each followed by a newline as knowledge_core sends them (pyoro reads line by line).
 The protocol has no escaping, so our encoders write a ``#end#`` that occurs inside a JSON
-string as ``#\\u0065nd#`` (same string once decoded, never a false terminator).
+string as ``#\\u0065nd#`` (same string once decoded, never a false terminator), and the
+server's framer does not take a ``#end#`` inside a JSON string (as pykb sends it) for the
+end of the request: a literal holding the delimiter never desynchronises a connection.
+Text must be valid Unicode (no lone surrogates) and JSON at most ``MAX_DEPTH`` deep.
 
 The older pyoro client (oro-server's) sends ``str(arg)`` instead of JSON: bare strings
 (``?x``, ``myself``) and Python list reprs (``['a b c']``); :func:`decode_request` accepts
@@ -17,11 +20,13 @@ from __future__ import annotations
 
 import ast
 import json
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 TERMINATOR = b"#end#"
 MAX_MESSAGE_BYTES = 1 << 20  # 1 MiB: larger requests get an error reply and are discarded
+MAX_DEPTH = 32               # nesting of a request's JSON arguments
 DEFAULT_PORT = 6969
 
 OK, ERROR, EVENT = "ok", "error", "event"
@@ -83,7 +88,11 @@ def encode_request(method: str, *args: Any, **kwargs: Any) -> bytes:
     lines = [method] + [_dumps(a) for a in args]
     if kwargs:
         lines.append(_dumps({"kwargs": kwargs}))
-    return ("\n".join(lines) + "\n").encode("utf-8") + TERMINATOR
+    try:
+        return ("\n".join(lines) + "\n").encode("utf-8") + TERMINATOR
+    except UnicodeEncodeError:
+        raise ProtocolError(f"<{method}>: invalid text (a lone surrogate) in the arguments",
+                            kind="InvalidText") from None
 
 
 def decode_request(raw: bytes) -> Request:
@@ -100,6 +109,8 @@ def decode_request(raw: bytes) -> Request:
     if not method.replace("_", "").isalnum():
         raise ProtocolError(f"invalid method name {method[:80]!r}")
     args = [_argument(method, number, line) for number, line in enumerate(lines[1:], start=1)]
+    for number, arg in enumerate(args, start=1):
+        _check_value(method, number, arg, 0)
     kwargs: dict = {}
     if args and isinstance(args[-1], dict) and set(args[-1]) == {"kwargs"}:
         kwargs = args.pop()["kwargs"]
@@ -112,6 +123,8 @@ def _argument(method: str, number: int, line: str) -> Any:
     """One argument line: JSON, or what pyoro sends (a Python literal, or a bare string)."""
     try:
         return json.loads(line)
+    except RecursionError:
+        raise ProtocolError(f"argument {number} of <{method}> is nested too deeply", kind="InvalidJSON") from None
     except ValueError as e:
         error = e
     if line[0] in "[{\"'(":
@@ -121,6 +134,33 @@ def _argument(method: str, number: int, line: str) -> Any:
             raise ProtocolError(f"argument {number} of <{method}> is not valid JSON ({error}): {line[:80]}",
                                 kind="InvalidJSON") from None
     return line  # pyoro: a string sent without quotes
+
+
+def _check_value(method: str, number: int, value: Any, depth: int) -> None:
+    """Refuse arguments nested deeper than MAX_DEPTH and text that is not valid Unicode."""
+    if depth > MAX_DEPTH:
+        raise ProtocolError(f"argument {number} of <{method}> is nested deeper than {MAX_DEPTH} levels",
+                            kind="InvalidJSON")
+    if isinstance(value, str):
+        if not value.isascii() and not valid_text(value):
+            raise ProtocolError(f"argument {number} of <{method}> holds invalid text (a lone surrogate)",
+                                kind="InvalidText")
+    elif isinstance(value, (list, tuple)):
+        for v in value:
+            _check_value(method, number, v, depth + 1)
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            _check_value(method, number, k, depth + 1)
+            _check_value(method, number, v, depth + 1)
+
+
+def valid_text(text: str) -> bool:
+    """False for a string holding lone surrogates (it cannot be written as UTF-8)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def encode_ok(value: Any = None) -> bytes:
@@ -161,42 +201,77 @@ def decode_reply(raw: bytes) -> Reply:
     raise ProtocolError(f"unexpected message from the server: {raw[:80]!r}")
 
 
+_ESCAPE = re.compile(rb"\\.")
+_JSON_LINE = re.compile(rb"^[\s\[{]*\"")
+
+
 class FrameBuffer:
     """Accumulates received bytes and cuts them into messages at ``#end#``.
 
-    A message growing past ``limit`` bytes is dropped (up to its terminator) and reported once
-    as an oversized frame, so one bad request never blocks the connection or eats memory.
+    A ``#end#`` inside a double-quoted JSON string of the current line is text, not the end
+    of the message. A message growing past ``limit`` bytes is dropped (up to its terminator)
+    and reported once as an oversized frame, so one bad request never blocks the connection
+    or eats memory. With ``report_empty`` an empty message is reported (the server replies
+    an error to it rather than leave the client waiting).
     """
 
     OVERSIZED = object()  # marker yielded in place of a dropped frame
+    EMPTY = object()      # marker yielded for an empty frame (report_empty only)
 
-    def __init__(self, limit: int = MAX_MESSAGE_BYTES):
+    def __init__(self, limit: int = MAX_MESSAGE_BYTES, report_empty: bool = False):
         self.limit = limit
+        self.report_empty = report_empty
         self._buf = bytearray()
         self._discarding = False
+        self._scan = 0         # where to look for the next terminator
+        self._line = 0         # start of the current line (for the JSON string check)
+        self._inside = False   # between _line and _scan, an open JSON string?
+
+    def _in_string(self, end: int) -> bool:
+        """Is position ``end`` inside a JSON string of its line? (scans each byte once)"""
+        seg = bytes(self._buf[self._scan:end])
+        nl = seg.rfind(b"\n")
+        if nl >= 0:
+            self._inside = False
+            self._line = self._scan + nl + 1
+            seg = seg[nl + 1:]
+        if not _JSON_LINE.match(bytes(self._buf[self._line:self._line + 64])):
+            return False
+        if _ESCAPE.sub(b"", seg).count(b'"') % 2:
+            self._inside = not self._inside
+        return self._inside
 
     def feed(self, data: bytes) -> list:
-        """Add received bytes; return the complete frames (bytes, or OVERSIZED markers)."""
+        """Add received bytes; return the complete frames (bytes, or OVERSIZED/EMPTY markers)."""
         self._buf += data
         frames: list = []
         while True:
-            end = self._buf.find(TERMINATOR)
+            end = self._buf.find(TERMINATOR, self._scan)
             if end < 0:
                 break
+            if not self._discarding and self._in_string(end):
+                self._scan = end + len(TERMINATOR)
+                continue
             frame = bytes(self._buf[:end])
             del self._buf[: end + len(TERMINATOR)]
+            self._scan = self._line = 0
+            self._inside = False
             if self._discarding:
                 self._discarding = False
             elif len(frame) > self.limit:
                 frames.append(self.OVERSIZED)
             elif frame.strip():
                 frames.append(frame)
+            elif self.report_empty:
+                frames.append(self.EMPTY)
         if len(self._buf) > self.limit:
             if not self._discarding:
                 frames.append(self.OVERSIZED)
                 self._discarding = True
             # keep only what could be the start of a terminator
             del self._buf[: len(self._buf) - (len(TERMINATOR) - 1)]
+            self._scan = self._line = 0
+            self._inside = False
         return frames
 
     @property

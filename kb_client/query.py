@@ -6,10 +6,37 @@ SPARQL FILTER constraints are evaluated by rdflib's SPARQL engine on the binding
 
 from __future__ import annotations
 
-from typing import Iterator
+import time
+from typing import Iterator, Optional
 
 from kb_client.api import DEFAULT_NAMESPACE, KbError
 from kb_client.terms import PREFIXES, to_sparql
+
+
+class TooLong(Exception):
+    """A query's deadline passed (turned into KbError("query took too long") by the caller)."""
+
+
+class Budget:
+    """A query's allowance of time: the deadline is checked every 1,024 triples scanned."""
+
+    __slots__ = ("timeout", "end", "left")
+
+    def __init__(self, timeout: float):
+        self.timeout = timeout
+        self.end = time.monotonic() + timeout
+        self.left = 1024
+
+    def tick(self) -> None:
+        """Called when ``left`` reaches 0: raise TooLong past the deadline, else refill."""
+        self.left = 1024
+        if time.monotonic() > self.end:
+            raise TooLong()
+
+    def error(self) -> KbError:
+        """The error a client gets when its query is stopped."""
+        return KbError(f"query took too long (over {self.timeout:g} s): stopped; "
+                       "add patterns that bind its variables, or constraints")
 
 
 def extend(binding: dict, atom: tuple, triple: tuple):
@@ -34,8 +61,8 @@ def _resolve(t: str, binding: dict):
     return t
 
 
-def join(store, atoms: tuple, binding: dict) -> Iterator[dict]:
-    """All extensions of ``binding`` satisfying every atom, in the given order."""
+def join(store, atoms: tuple, binding: dict, budget: Optional[Budget] = None) -> Iterator[dict]:
+    """All extensions of ``binding`` satisfying every atom, in the given order (within the budget)."""
     if not atoms:
         yield binding
         return
@@ -47,13 +74,17 @@ def join(store, atoms: tuple, binding: dict) -> Iterator[dict]:
     rest = atoms[1:]
     if rs is not None and rp is not None and ro is not None:
         if (rs, rp, ro) in store:
-            yield from join(store, rest, binding)
+            yield from join(store, rest, binding, budget)
         return
     for triple in store.match(rs, rp, ro):
+        if budget is not None:
+            budget.left -= 1
+            if not budget.left:
+                budget.tick()
         b = extend(binding, atom, triple)
         if b is not None:
             if rest:
-                yield from join(store, rest, b)
+                yield from join(store, rest, b, budget)
             else:
                 yield b
 
@@ -85,10 +116,10 @@ def order_atoms(atoms, bound: set, store=None) -> tuple:
     return tuple(ordered)
 
 
-def solve(store, atoms, binding=None) -> Iterator[dict]:
+def solve(store, atoms, binding=None, budget: Optional[Budget] = None) -> Iterator[dict]:
     """Solutions of a conjunction of patterns (planned against the store's statistics)."""
     binding = binding or {}
-    return join(store, order_atoms(atoms, set(binding), store), binding)
+    return join(store, order_atoms(atoms, set(binding), store), binding, budget)
 
 
 # ---------------------------------------------------------------- FILTERs
@@ -108,15 +139,25 @@ def check_constraint(c: str) -> str:
     return text
 
 
-def apply_filters(rows: list, variables: list, constraints: list) -> list:
+#: Rows at most handed to rdflib's (slow, uninterruptible) FILTER engine.
+MAX_FALLBACK_ROWS = 20000
+
+
+def apply_filters(rows: list, variables: list, constraints: list, budget: Optional[Budget] = None) -> list:
     """Keep the binding tuples (over ``variables``) that satisfy every FILTER."""
     if not rows:
         return rows
     exprs = [check_constraint(c) for c in constraints]
     from kb_client.filters import native_filter
-    fast = native_filter(rows, variables, exprs)
+    fast = native_filter(rows, variables, exprs, budget)
     if fast is not None:
         return fast
+    if any("regex" in e.lower() for e in exprs):
+        raise KbError(f"constraints {constraints!r}: regex can only be combined with the functions "
+                      "the KB evaluates itself (see kb_client/filters.py)")
+    if len(rows) > MAX_FALLBACK_ROWS:
+        raise KbError(f"constraints {constraints!r} need rdflib's engine, which takes at most "
+                      f"{MAX_FALLBACK_ROWS} rows (this query has {len(rows)}): add patterns")
     from rdflib import Graph  # fallback: full SPARQL engine, slow on many rows
     header = " ".join(variables)
     values = "\n".join("(%d " % i + " ".join(to_sparql(t) if t is not None else "UNDEF" for t in row) + ")"

@@ -44,8 +44,9 @@ class RemoteKB(KB):
     """A :class:`~kb_client.api.KB` whose knowledge lives in a KB-API server."""
 
     def __init__(self, host: str = "127.0.0.1", port: int = protocol.DEFAULT_PORT,
-                 connect_timeout: float = 5.0, timeout: float = 60.0):
+                 connect_timeout: float = 5.0, timeout: float = 60.0, token: Optional[str] = None):
         self.host, self.port = host, int(port)
+        self.token = token  # sent first on every connection when the server has a --token-file
         self.connect_timeout, self.timeout = connect_timeout, timeout
         self.events: queue.Queue = queue.Queue()
         self._lock = threading.RLock()  # one request/reply exchange at a time
@@ -80,6 +81,8 @@ class RemoteKB(KB):
         self._replies = queue.Queue()
         threading.Thread(target=self._read, args=(sock, self._replies), name="remote-kb-reader",
                          daemon=True).start()
+        if self.token is not None:
+            self._exchange("auth", (self.token,), {})
         hello = self._exchange("hello", (), {})
         self.peer = "knowledge_core" if "knowledgecore" in str(hello).lower() else "dialogs-kb"
         with self._subs_lock:
@@ -118,7 +121,10 @@ class RemoteKB(KB):
 
     def _exchange(self, method: str, args: tuple, kwargs: dict) -> Any:
         """Send one request and wait for its reply (lock held, socket open)."""
-        data = protocol.encode_request(method, *args, **kwargs)
+        try:
+            data = protocol.encode_request(method, *args, **kwargs)
+        except protocol.ProtocolError as e:
+            raise KbError(f"{e.kind}: {e}") from None
         try:
             self._sock.sendall(data)
         except OSError as e:
@@ -267,7 +273,7 @@ class RemoteKB(KB):
         """add/update/remove; lists too big for one request (1 MiB) go in chunks, after every
         statement was checked here, so a bad one still fails the whole call before anything is sent."""
         stmts = as_list(stmts)
-        size = sum(len(s.encode("utf-8")) + 4 for s in stmts)
+        size = sum(len(s.encode("utf-8", "replace")) + 4 for s in stmts)
         if size < protocol.MAX_MESSAGE_BYTES // 2:
             return self._call(method, stmts, *rest)
         check = parse_pattern if method == "remove" else parse_statement
@@ -276,7 +282,7 @@ class RemoteKB(KB):
         chunk, chunk_size = [], 0
         for s in stmts:
             chunk.append(s)
-            chunk_size += len(s.encode("utf-8")) + 4
+            chunk_size += len(s.encode("utf-8", "replace")) + 4
             if chunk_size > protocol.MAX_MESSAGE_BYTES // 4:
                 self._call(method, chunk, *rest)
                 chunk, chunk_size = [], 0
@@ -444,6 +450,11 @@ class RemoteKB(KB):
         if self._kc():
             raise self._unsupported("way to remove a model (remove_model)")
         return self._call("remove_model", model_id)
+
+    def release_model(self, model_id) -> bool:
+        if self._kc():
+            return True  # knowledge_core never drops a model: nothing to release
+        return self._call("release_model", model_id)
 
     def reset(self, models=None) -> bool:
         if self._kc():

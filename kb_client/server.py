@@ -3,10 +3,11 @@
 Speaks the knowledge_core / pykb method names (plus the rest of our Python API) and the legacy
 oro-server names of thesis appendix D with oro-server's result shapes, so pykb, pyoro-style
 clients, the original Dialogs and our RemoteKB all work against it. The methods are a dispatch
-table (``build_table``); KB calls run one at a time on a worker thread, the asyncio loop only
-moves bytes, so a slow request never stops event delivery.
+table (``build_table``); KB calls run one at a time on a worker thread (SPARQL on a pool of its
+own), the asyncio loop only moves bytes, so a slow request never stops event delivery.
+What clients may do (files, token, read-only) is ``access.Policy``'s business.
 
-    dialogs-kb [--host 127.0.0.1] [--port 6969] [--no-commonsense] [-v] [ONTOLOGY...]
+    dialogs-kb [--host 127.0.0.1] [--port 6969] [--data-dir DIR] [--token-file FILE] [ONTOLOGY...]
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import logging
 import os
 import re
 import signal
+import socket
 import sys
 import threading
 import time
@@ -27,12 +29,17 @@ from dataclasses import dataclass
 from typing import Any, Callable, Optional
 
 from kb_client import protocol
+from kb_client.access import Policy, is_loopback, looks_like_http, read_token
 from kb_client.api import KB, MEMORY_PROFILES, KbError, lifespan_seconds
 
 log = logging.getLogger("kb_client.server")
 
 VERSION = "0.1.0"
 MAX_WRITE_BUFFER = 64 << 20  # a client that stops reading its events is dropped past 64 MiB
+MAX_CONNECTIONS = 64         # default connection limit (--max-connections)
+SLOW_METHODS = frozenset({"sparql", "query"})  # run on their own pool: they never hold the others up
+HTTP_REFUSAL = (b"HTTP/1.1 400 Bad Request\r\nContent-Type: text/plain\r\nConnection: close\r\n"
+                b"Content-Length: 52\r\n\r\nthis is a KB-API socket server, not an HTTP server\r\n")
 KINDS = ("instance", "class", "object_property", "datatype_property")
 _VAR = re.compile(r"^\?\w+$")
 
@@ -43,6 +50,14 @@ class WrongArguments(KbError):
 
 class CloseConnection(Exception):
     """Raised by the ``close`` method: the connection ends without a reply (as knowledge_core)."""
+
+
+class Refused(KbError):
+    """The server's policy does not allow this call (token missing, read-only client, files)."""
+
+
+class AuthenticationFailed(KbError):
+    """Wrong token: the error is replied, then the connection is closed."""
 
 
 # ------------------------------------------------------------------ connections
@@ -59,6 +74,8 @@ class Connection:
         self.peer = "%s:%s" % peer[:2] if peer else "?"
         self.subscriptions: set = set()
         self.closed = False
+        self.authenticated = False
+        self.hang_up = False  # close once the current reply is written (wrong token)
 
     def write(self, data: bytes) -> None:
         """Queue bytes for the client (event-loop thread only); drop hopeless readers."""
@@ -87,10 +104,30 @@ class Method:
 
     def call(self, service: "KBService", conn: Optional[Connection], args: tuple, kwargs: dict) -> Any:
         try:
-            self.signature.bind(*args, **kwargs)
+            bound = self.signature.bind(*args, **kwargs)
         except TypeError as e:
             raise WrongArguments(f"{self.name}{self.signature}: {e}") from None
-        return self.handler(service, conn, *args, **kwargs)
+        for name, value in bound.arguments.items():
+            if name in MODEL_PARAMETERS:
+                bound.arguments[name] = legacy_models(value)
+            elif name == "policy" and isinstance(value, dict) and "models" in value:
+                bound.arguments[name] = dict(value, models=legacy_models(value["models"]))
+        return self.handler(service, conn, *bound.args, **bound.kwargs)
+
+
+#: Wire parameters naming models (mapped from the legacy ``<agent>_model`` names).
+MODEL_PARAMETERS = frozenset({"models", "model", "agent", "model_id"})
+
+
+def legacy_models(value: Any) -> Any:
+    """oro-server / Dialogs 1.0 model names -> ours: ``default_model`` (and ``default``) is the
+    robot's model, ``<agent>_model`` the agent's (Dialogs 1.0's ``get_model_mapping``)."""
+    if isinstance(value, list):
+        return [legacy_models(v) for v in value]
+    if isinstance(value, str) and value.endswith("_model") and len(value) > 6:
+        agent = value[:-6]
+        return "myself" if agent == "default" else agent
+    return value
 
 
 # ------------------------------------------------------------------ helpers
@@ -147,8 +184,9 @@ def _pykb_anonymous(kb: KB, patterns: Any, vars: Any, models: Any, constraints: 
 class KBService:
     """The methods the server answers, over one KB shared by every connection."""
 
-    def __init__(self, kb: KB):
+    def __init__(self, kb: KB, policy: Optional[Policy] = None):
         self.kb = kb
+        self.policy = policy or Policy()
         self.started = time.time()
         self.requests = 0
         self.clients: set = set()
@@ -160,6 +198,9 @@ class KBService:
         method = self.table.get(request.method)
         if method is None:
             raise UnknownMethod(f"unknown method '{request.method}' (call 'methods' or 'help' for the list)")
+        refusal = self.policy.may_call(request.method, conn is None or conn.authenticated)
+        if refusal:
+            raise Refused(refusal)
         return method.call(self, conn, request.args, request.kwargs)
 
     # --- subscriptions, shared by subscribe and registerEvent
@@ -228,9 +269,27 @@ def _passthrough(name: str) -> Callable:
     return handler
 
 
-def h_hello(service, conn):
-    """Server name and version (checks the connection)."""
+def h_hello(service, conn, token=None):
+    """Server name and version (checks the connection); ``hello(token)`` also authenticates."""
+    if token is not None:
+        h_auth(service, conn, token)
     return f"dialogs-kb {VERSION}: {service.kb.hello()}"
+
+
+def h_auth(service, conn, token):
+    """Give the server's shared token (needed first when it has one); a wrong one closes the connection."""
+    if service.policy.token is None:
+        return True
+    if not service.policy.check_token(token):
+        raise AuthenticationFailed("wrong token: closing the connection")
+    if conn is not None:
+        conn.authenticated = True
+    return True
+
+
+def h_load(service, conn, path, models=None):
+    """Add an RDF file's statements; the file must be under one of the server's ``--data-dir``."""
+    return service.kb.load(service.policy.file(path, for_writing=False), models)
 
 
 def h_version(service, conn):
@@ -286,13 +345,14 @@ def h_find(service, conn, *args, **kwargs):
         var, rest = args[0], args[1:]
         names = ("patterns", "filters", "models")
         call = _bind("find", names, rest, kwargs, required=1)
-        return _column(kb.find(call["patterns"], [var], call.get("models"), call.get("filters")))
+        return _column(kb.find(call["patterns"], [var], legacy_models(call.get("models")), call.get("filters")))
     if len(args) >= 2 and _is_var_list(args[0]) and not _is_var_list(args[1]):
         call = _bind("find", ("patterns", "constraints", "models"), args[1:], kwargs, required=1)
-        rows = kb.find(call["patterns"], args[0], call.get("models"), call.get("constraints"))
+        rows = kb.find(call["patterns"], args[0], legacy_models(call.get("models")), call.get("constraints"))
         return _column(rows) if len(args[0]) == 1 else rows
     call = _bind("find", ("patterns", "vars", "models", "constraints"), args, kwargs, required=1)
-    return _pykb_anonymous(kb, call["patterns"], call.get("vars"), call.get("models"), call.get("constraints"))
+    return _pykb_anonymous(kb, call["patterns"], call.get("vars"), legacy_models(call.get("models")),
+                           call.get("constraints"))
 
 
 def _bind(name: str, names: tuple, args: tuple, kwargs: dict, required: int) -> dict:
@@ -323,7 +383,7 @@ def h_check(service, conn, stmts, *args, **kwargs):
     if not args and not kwargs:
         return service.kb.exist(stmts)
     call = _bind("check", ("models",), args, kwargs, required=0)
-    return service.kb.check(stmts, call.get("models"))
+    return service.kb.check(stmts, legacy_models(call.get("models")))
 
 
 def h_discriminate(service, conn, individuals, *args, **kwargs):
@@ -332,7 +392,7 @@ def h_discriminate(service, conn, individuals, *args, **kwargs):
     if not args and not kwargs:
         return _oro_discriminants(service.kb.discriminate(individuals))
     call = _bind("discriminate", ("models", "exclude"), args, kwargs, required=0)
-    return service.kb.discriminate(individuals, call.get("models"), call.get("exclude", ()))
+    return service.kb.discriminate(individuals, legacy_models(call.get("models")), call.get("exclude", ()))
 
 
 def _oro_discriminants(ranked: list) -> list:
@@ -350,15 +410,15 @@ def h_clear(service, conn, stmts=None):
 
 
 def h_save(service, conn, path=None, model=None):
-    """Save a model's asserted statements (``save()`` picks a file in the server's directory;
-    oro's ``save(agent, path)`` order is accepted)."""
+    """Save a model's asserted statements under the server's ``--data-dir`` (``save()`` picks a
+    file name there; oro's ``save(agent, path)`` order is accepted)."""
     if path is None:
-        path = os.path.abspath(time.strftime("dialogs-kb-%Y%m%d-%H%M%S.ttl"))
+        path = service.policy.file(time.strftime("dialogs-kb-%Y%m%d-%H%M%S.ttl"), for_writing=True)
         service.kb.save(path, model)
         return path
     if isinstance(model, str) and os.path.splitext(model)[1] and not os.path.splitext(str(path))[1]:
         path, model = model, path
-    return service.kb.save(path, model)
+    return service.kb.save(service.policy.file(path, for_writing=True), model)
 
 
 def h_subscribe(service, conn, patterns, one_shot=False, models=None):
@@ -541,11 +601,12 @@ def _params(sig: inspect.Signature) -> str:
 PASSTHROUGH = ("remove", "update", "revise", "safe_add", "addrules", "exist", "check_consistency",
                "about", "label", "details", "classesof", "instancesof", "subclassesof",
                "superclassesof", "common_ancestors", "first_different_ancestors", "differences",
-               "similarities", "models", "create_model", "remove_model", "load", "sparql")
+               "similarities", "models", "create_model", "remove_model", "release_model", "sparql")
 
 # Every other wire name -> handler. Aliases from the thesis' Knowledge API (appendix C) included.
 HANDLERS = {
-    "hello": h_hello, "version": h_version, "methods": h_methods, "close": h_close,
+    "hello": h_hello, "auth": h_auth, "load": h_load, "version": h_version, "methods": h_methods,
+    "close": h_close,
     "add": h_add, "find": h_find, "findmpe": h_find, "lookup": h_lookup, "check": h_check,
     "discriminate": h_discriminate, "clear": h_clear, "save": h_save, "reset": h_reset,
     "subscribe": h_subscribe, "unsubscribe": h_unsubscribe, "retract": _passthrough("remove"),
@@ -587,15 +648,23 @@ def build_table() -> dict:
 class KBServer:
     """asyncio front-end: frames requests, runs them on one worker thread, writes replies."""
 
-    def __init__(self, kb: KB, host: str = "127.0.0.1", port: int = protocol.DEFAULT_PORT):
-        self.service = KBService(kb)
+    def __init__(self, kb: KB, host: str = "127.0.0.1", port: int = protocol.DEFAULT_PORT,
+                 policy: Optional[Policy] = None, max_connections: int = MAX_CONNECTIONS,
+                 sock: Optional[socket.socket] = None):
+        self.service = KBService(kb, policy)
         self.host, self.port = host, port
+        self.max_connections = max_connections
+        self._sock = sock  # already bound (main binds before loading the ontologies)
         self._worker = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="kb-worker")
+        self._slow = concurrent.futures.ThreadPoolExecutor(max_workers=2, thread_name_prefix="kb-sparql")
         self._server: Optional[asyncio.base_events.Server] = None
         self._tasks: set = set()
 
     async def start(self) -> None:
-        self._server = await asyncio.start_server(self._serve, self.host, self.port, limit=1 << 16)
+        if self._sock is not None:
+            self._server = await asyncio.start_server(self._serve, sock=self._sock, limit=1 << 16)
+        else:
+            self._server = await asyncio.start_server(self._serve, self.host, self.port, limit=1 << 16)
         self.port = self._server.sockets[0].getsockname()[1]
 
     async def stop(self) -> None:
@@ -609,29 +678,24 @@ class KBServer:
             task.cancel()
         await asyncio.gather(*self._tasks, return_exceptions=True)
         self._worker.shutdown(wait=True)
+        self._slow.shutdown(wait=True)
 
     async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         loop = asyncio.get_running_loop()
         task = asyncio.current_task()
         self._tasks.add(task)
         conn = Connection(loop, writer)
+        if len(self.service.clients) >= self.max_connections:
+            log.warning("refusing client %s: %d connections already", conn.peer, self.max_connections)
+            writer.write(protocol.encode_error("TooManyConnections",
+                                               f"this server accepts at most {self.max_connections} connections"))
+            writer.close()
+            self._tasks.discard(task)
+            return
         self.service.clients.add(conn)
-        frames = protocol.FrameBuffer()
         log.debug("client %s connected", conn.peer)
         try:
-            while not conn.closed:
-                data = await reader.read(1 << 16)
-                if not data:
-                    if frames.pending:
-                        log.debug("client %s left in the middle of a request (%d bytes dropped)",
-                                  conn.peer, frames.pending)
-                    break
-                for frame in frames.feed(data):
-                    reply = await self._answer(conn, frame)
-                    if reply is None:  # 'close'
-                        return
-                    conn.write(reply)
-                await writer.drain()
+            await self._read_requests(conn, reader, writer)
         except (ConnectionError, asyncio.CancelledError):
             pass
         finally:
@@ -641,6 +705,37 @@ class KBServer:
             self._tasks.discard(task)
             log.debug("client %s disconnected", conn.peer)
 
+    async def _read_requests(self, conn: Connection, reader, writer) -> None:
+        """Answer the connection's frames in order until it closes (or must be closed)."""
+        frames = protocol.FrameBuffer(report_empty=True)
+        first = True
+        while not conn.closed:
+            data = await reader.read(1 << 16)
+            if not data:
+                if frames.pending:
+                    log.debug("client %s left in the middle of a request (%d bytes dropped)",
+                              conn.peer, frames.pending)
+                return
+            if first and looks_like_http(data):
+                return self._refuse_http(conn)
+            first = False
+            for frame in frames.feed(data):
+                if isinstance(frame, bytes) and looks_like_http(frame):
+                    return self._refuse_http(conn)
+                reply = await self._answer(conn, frame)
+                if reply is None:  # 'close'
+                    return
+                conn.write(reply)
+                if conn.hang_up:
+                    await writer.drain()
+                    return
+            await writer.drain()
+
+    def _refuse_http(self, conn: Connection) -> None:
+        """An HTTP request (perhaps a web page's): answer 400 and hang up, run nothing."""
+        log.warning("client %s sent an HTTP request: refused, connection closed", conn.peer)
+        conn.write(HTTP_REFUSAL)
+
     async def _answer(self, conn: Connection, frame) -> Optional[bytes]:
         """One frame -> the encoded reply (None to close the connection)."""
         start = time.perf_counter()
@@ -649,11 +744,14 @@ class KBServer:
             if frame is protocol.FrameBuffer.OVERSIZED:
                 raise protocol.ProtocolError(f"request larger than {protocol.MAX_MESSAGE_BYTES} bytes: ignored",
                                              kind="RequestTooLarge")
+            if frame is protocol.FrameBuffer.EMPTY:
+                raise protocol.ProtocolError("empty request: a method name was expected")
             request = protocol.decode_request(frame)
             method = request.method
             self.service.requests += 1
             loop = asyncio.get_running_loop()
-            result = await loop.run_in_executor(self._worker, self.service.call, conn, request)
+            pool = self._slow if method in SLOW_METHODS else self._worker
+            result = await loop.run_in_executor(pool, self.service.call, conn, request)
             reply, status = protocol.encode_ok(result), "ok"
         except CloseConnection:
             log.debug("%s close()", conn.peer)
@@ -661,8 +759,9 @@ class KBServer:
         except protocol.ProtocolError as e:
             reply, status = protocol.encode_error(e.kind, str(e)), e.kind
         except KbError as e:
-            kind = type(e).__name__ if type(e) in (WrongArguments, UnknownMethod) else "KbError"
+            kind = type(e).__name__ if type(e) in _ERROR_KINDS else "KbError"
             reply, status = protocol.encode_error(kind, str(e) or kind), kind
+            conn.hang_up = type(e) is AuthenticationFailed
         except Exception as e:  # a bug must cost one request, never the server
             log.exception("request %s from %s failed", method, conn.peer)
             reply, status = protocol.encode_error("InternalError", f"{type(e).__name__}: {e}"), "InternalError"
@@ -670,12 +769,16 @@ class KBServer:
         return reply
 
 
+_ERROR_KINDS = (WrongArguments, UnknownMethod, Refused, AuthenticationFailed)
+
+
 class ServerThread:
     """Run a KBServer on its own event-loop thread (tests, benchmarks, embedding in a program)."""
 
-    def __init__(self, kb: KB, host: str = "127.0.0.1", port: int = 0):
+    def __init__(self, kb: KB, host: str = "127.0.0.1", port: int = 0, policy: Optional[Policy] = None,
+                 max_connections: int = MAX_CONNECTIONS):
         self.kb = kb
-        self.server = KBServer(kb, host, port)
+        self.server = KBServer(kb, host, port, policy, max_connections)
         self._loop = asyncio.new_event_loop()
         self._ready = threading.Event()
         self._thread = threading.Thread(target=self._run, name="dialogs-kb", daemon=True)
@@ -728,9 +831,8 @@ class ServerThread:
         self.stop()
 
 
-async def serve(kb: KB, host: str, port: int) -> None:
+async def serve(server: KBServer) -> None:
     """Serve until SIGINT/SIGTERM."""
-    server = KBServer(kb, host, port)
     await server.start()
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
@@ -754,30 +856,106 @@ def _port(text: str) -> int:
     return value
 
 
-def main(argv: Optional[list] = None) -> int:
-    parser = argparse.ArgumentParser(prog="dialogs-kb", description=(
+def _positive(text: str) -> float:
+    """argparse type: a number of seconds > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"{text} must be > 0")
+    return value
+
+
+EXIT_CODES = """exit codes:
+  0  stopped by SIGINT or SIGTERM
+  1  the address or port cannot be used (e.g. the port is busy)
+  2  bad command line or configuration (unreadable ontology, token file, data or persist directory)"""
+
+
+def parser() -> argparse.ArgumentParser:
+    """The command line of dialogs-kb."""
+    ap = argparse.ArgumentParser(prog="dialogs-kb", epilog=EXIT_CODES,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, description=(
         "Serve the Dialogs knowledge base over the KB-API socket protocol "
         "(knowledge_core/pykb and oro-server method names)."))
-    parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: 127.0.0.1, local only)")
-    parser.add_argument("--port", type=_port, default=protocol.DEFAULT_PORT,
-                        help="TCP port (default: %(default)s; 0 picks a free one)")
-    parser.add_argument("--no-commonsense", action="store_true", help="do not load the shipped common-sense ontology")
-    parser.add_argument("-v", "--verbose", action="store_true", help="log every request (debug level)")
-    parser.add_argument("ontology", nargs="*", help="extra ontologies (Turtle, RDF/XML, N-Triples) to load")
-    args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
-                        format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    from kb_client.embedded import EmbeddedKB
+    ap.add_argument("--version", action="version", version=f"dialogs-kb {VERSION}")
+    ap.add_argument("--host", default="127.0.0.1",
+                    help="address to bind (default: 127.0.0.1, local only; others need --token-file)")
+    ap.add_argument("--port", type=_port, default=protocol.DEFAULT_PORT,
+                    help="TCP port (default: %(default)s; 0 picks a free one)")
+    ap.add_argument("--data-dir", action="append", default=[], metavar="DIR",
+                    help="directory whose files clients may load and save (repeatable; default: none, "
+                         "so load and save are refused)")
+    ap.add_argument("--token-file", metavar="FILE",
+                    help="file holding a shared secret (>= 16 characters) that clients send first (auth)")
+    ap.add_argument("--allow-read-only", action="store_true",
+                    help="with --token-file: clients without the token may still read (not write)")
+    ap.add_argument("--max-connections", type=int, default=MAX_CONNECTIONS, metavar="N",
+                    help="connection limit (default: %(default)s)")
+    ap.add_argument("--query-timeout", type=_positive, default=None, metavar="SECONDS",
+                    help="a query taking longer is stopped with an error (default: 2)")
+    ap.add_argument("--idle-timeout", type=_positive, default=None, metavar="SECONDS",
+                    help="released models of agents not in the scene are dropped after this idle time "
+                         "(default: 60)")
+    ap.add_argument("--persist", metavar="DIR",
+                    help="journal every acknowledged change in DIR and restore it on start")
+    ap.add_argument("--no-commonsense", action="store_true", help="do not load the shipped common-sense ontology")
+    ap.add_argument("--log-level", default=None, type=str.upper,
+                    choices=["DEBUG", "INFO", "WARNING", "ERROR"], help="log level (default: INFO)")
+    ap.add_argument("-v", "--verbose", action="store_true", help="log every request (same as --log-level DEBUG)")
+    ap.add_argument("ontology", nargs="*", help="extra ontologies (Turtle, RDF/XML, N-Triples) to load")
+    return ap
+
+
+def _policy(args) -> Policy:
+    """The access policy from the command line (KbError for a bad configuration)."""
+    for d in args.data_dir:
+        if not os.path.isdir(d):
+            raise KbError(f"--data-dir {d}: no such directory")
+    token = read_token(args.token_file) if args.token_file else None
+    if token is None and not is_loopback(args.host):
+        raise KbError(f"--host {args.host} is reachable from other machines: give --token-file too")
+    if args.allow_read_only and token is None:
+        raise KbError("--allow-read-only needs --token-file (read-only is for clients without the token)")
+    return Policy(tuple(args.data_dir), token, args.allow_read_only)
+
+
+def _kb_options(args) -> dict:
+    """EmbeddedKB keyword arguments from the command line."""
+    options = {"ontologies": args.ontology or None, "commonsense": not args.no_commonsense}
+    if args.query_timeout:
+        options["query_timeout"] = args.query_timeout
+    if args.idle_timeout:
+        options["idle_timeout"] = args.idle_timeout
+    if args.persist:
+        options["persist"] = args.persist
+    return options
+
+
+def main(argv: Optional[list] = None) -> int:
+    args = parser().parse_args(argv)
+    level = "DEBUG" if args.verbose else (args.log_level or "INFO")
+    logging.basicConfig(level=getattr(logging, level), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     try:
-        kb = EmbeddedKB(ontologies=args.ontology or None, commonsense=not args.no_commonsense)
+        policy = _policy(args)
     except KbError as e:
         print(f"dialogs-kb: {e}", file=sys.stderr)
         return 2
-    try:
-        asyncio.run(serve(kb, args.host, args.port))
+    try:  # bind first: a busy port is reported at once, before the ontologies are loaded
+        sock = socket.create_server((args.host, args.port), reuse_port=False)
     except OSError as e:
         print(f"dialogs-kb: cannot listen on {args.host}:{args.port}: {e.strerror or e}", file=sys.stderr)
         return 1
+    from kb_client.embedded import EmbeddedKB
+    try:
+        kb = EmbeddedKB(**_kb_options(args))
+    except KbError as e:
+        sock.close()
+        print(f"dialogs-kb: {e}", file=sys.stderr)
+        return 2
+    try:
+        asyncio.run(serve(KBServer(kb, args.host, args.port, policy, args.max_connections, sock=sock)))
     finally:
         kb.close()
     return 0

@@ -225,7 +225,7 @@ def _token_to_term(kind: str, text: str, stmt: str) -> str:
         return intern(text)
     if kind == "num":
         if re.fullmatch(r"[+-]?\d+", text):
-            return make_literal(str(int(text)), datatype=XSD_INTEGER)
+            return make_literal(_canonical_integer(text), datatype=XSD_INTEGER)
         if "e" in text or "E" in text:
             return make_literal(text, datatype="xsd:double")
         return make_literal(text, datatype="xsd:decimal")
@@ -237,6 +237,23 @@ def _token_to_term(kind: str, text: str, stmt: str) -> str:
     if ":" in text:
         return _prefixed(text, stmt)
     return intern(text)
+
+
+def _canonical_integer(text: str) -> str:
+    """``"+007"`` -> ``"7"``, without int() (which refuses more than 4,300 digits)."""
+    sign = "-" if text[0] == "-" else ""
+    digits = text.lstrip("+-").lstrip("0") or "0"
+    return ("" if digits == "0" else sign) + digits
+
+
+def check_text(text: str, what: str = "text") -> str:
+    """The text itself, or KbError if it is not valid Unicode (a lone surrogate, as JSON allows)."""
+    if not text.isascii():
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            raise KbError(f"invalid {what}: it holds a lone surrogate (not valid Unicode)") from None
+    return text
 
 
 def _prefixed(text: str, stmt: str) -> str:
@@ -252,6 +269,7 @@ def tokenize(text: str) -> list:
     """Split a statement into internal terms; raise KbError on anything unexpected."""
     if not isinstance(text, str):
         raise KbError(f"invalid statement {text!r}: expected a string")
+    check_text(text, "statement")
     terms, pos, n = [], 0, len(text)
     while True:
         while pos < n and text[pos].isspace():

@@ -271,6 +271,7 @@ def test_reset_and_clear(kb):
     assert kb.models() == ["myself"]
     assert not kb.exist(["Bottle rdfs:subClassOf Container"])
     assert kb.find(["?s ?p ?o"]) == []
+    kb.create_model("newcomer")
     assert kb.find(["?s ?p ?o"], models=["newcomer"]) == []   # new models start empty too
     kb.reset()                                                # reset: initial ontologies again
     assert kb.exist(["Bottle rdfs:subClassOf Container"])

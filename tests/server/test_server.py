@@ -179,7 +179,7 @@ def test_unsubscribe_and_disconnect_end_subscriptions(server, raw):
     (b'add\n["a b \\"c\\" } . <x> <y> <z>"]\n#end#', "KbError"),
     (b'add\n[42]\n#end#', "KbError"),
     (b'find\n["?x isOn ?y"]\n["?x"]\n["no such model with spaces"]\n#end#', "KbError"),
-    (b"\n\n#end#", None),  # empty frame: ignored
+    (b"\n\n#end#", "ProtocolError"),  # empty frame: an error reply, not silence (the client would hang)
     (b"bad method!\n#end#", "ProtocolError"),
 ])
 def test_each_bad_request_gets_an_error_and_changes_nothing(raw, request_bytes, kind):

@@ -201,7 +201,9 @@ def reset_kb(kb: Any, ontology: str = "commonsense", agents: Iterable[str] = ())
         kb.create_model(agent)
     if ontology not in ("commonsense", "none"):
         # Models made after clear() start empty: the file goes into every model explicitly.
-        kb.load(ontology, models=["all"])
+        # Read here and sent as statements: a KB server reads no client's files.
+        from kb_client.files import read_statements
+        kb.add(read_statements(ontology), models=["all"])
 
 
 def prepare(kb: Any, mapping_list: Iterable[KBMapping], robot: str, agents: Iterable[str]) -> None:

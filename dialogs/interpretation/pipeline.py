@@ -68,11 +68,11 @@ class Pipeline:
         self._ensure_model()
 
     def _ensure_model(self) -> None:
-        """The speaker's model is created on first use (the KB creates it when named)."""
+        """The speaker's model is created explicitly (the KB creates none for a read)."""
         try:
-            self.k.kb.exist([f"{self.k.speaker} rdf:type owl:Thing"], models=[self.k.speaker])
+            self.k.kb.create_model(self.k.speaker)
         except Exception:
-            log.debug("could not touch the speaker's model", exc_info=True)
+            log.debug("could not create the speaker's model", exc_info=True)
 
     # ------------------------------------------------------------ session contract
     @property

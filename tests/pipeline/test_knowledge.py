@@ -11,6 +11,7 @@ def test_queries_default_to_the_speakers_model(kb):
 
 
 def test_find_class_by_label_plural_and_compound(kb):
+    kb.create_model("human")
     k = Knowledge(kb, "human")
     assert k.find_class("video tapes") == "VideoTape"
     assert k.find_class("Boxes") == "Box"

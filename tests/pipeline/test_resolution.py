@@ -21,6 +21,7 @@ def group(text, where="object"):
 
 
 def resolver(kb, speaker="human", context=None, **kw):
+    kb.create_model(speaker)  # as a session does: the KB creates no model for a read
     return Resolver(Knowledge(kb, speaker), context or DialogueContext(), **kw)
 
 

@@ -20,7 +20,7 @@ def test_reply_is_frozen_and_serialisable(session_for, kb):
     with pytest.raises(dataclasses.FrozenInstanceError):
         reply.text = "x"
     data = json.loads(json.dumps(reply.to_json()))
-    assert set(data) == {"text", "kind", "added", "removed", "answer", "clarification"}
+    assert set(data) == {"text", "kind", "added", "removed", "answer", "clarification", "closing"}
     assert "human desires" in " ".join(data["added"]["human"])
 
 
@@ -43,8 +43,9 @@ def test_history_and_pending(session_for, kb):
 @pytest.mark.parametrize("text", ["", "   ", "?!?", "}{ \" ' <x> . ; DROP", "a" * 30000, "ça va? 你好 🙂",
                                   "give me the \"bottle\" {now}", "\x00\x07\n\t"])
 def test_handle_never_raises_and_changes_nothing(session_for, kb, text):
+    session = session_for()  # creates the speaker's model
     before = kb.about("human", models=["human"])
-    reply = session_for().handle(text)
+    reply = session.handle(text)
     assert isinstance(reply, Reply) and reply.text
     assert reply.kind in ("failure", "social", "answer", "ack")
     assert kb.about("human", models=["human"]) == before

@@ -7,13 +7,19 @@ agent models each hold a third of the scene. Measures bulk load, add-one-fact
 inference, lookup by label, event delivery latency and resident memory.
 
 ``run_workload(kb, n)`` takes any KB object (embedded or remote).
+
+Then the journal (``persist=DIR``): acknowledgement latency of one write (fsync'ed),
+and start-up after 100,000 journaled statements (goal < 5 s), against pyoxigraph's
+RocksDB store holding the same statements (``--no-journal`` skips this part).
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import sys
+import tempfile
 import threading
 import time
 
@@ -142,6 +148,8 @@ def main(argv=None) -> int:
                     help="also run it against a knowledge_core 2.8.10 server and print the ratios")
     ap.add_argument("--peer-repeats", type=int, default=30, help="repeats for the (slow) peer")
     ap.add_argument("--peer-sizes", default="1000", help="scene sizes also run on the peer")
+    ap.add_argument("--no-journal", action="store_true", help="skip the journal / pyoxigraph measurements")
+    ap.add_argument("--journal-statements", type=int, default=100_000)
     args = ap.parse_args(argv)
     if args.remote or args.peer:
         return remote_main(args)
@@ -154,7 +162,123 @@ def main(argv=None) -> int:
             print(row(run_workload(kb, n, args.repeats)), flush=True)
         finally:
             kb.close()
+    if not args.no_journal:
+        journal_main(args.journal_statements)
     return 0
+
+
+# ---------------------------------------------------------------- the journal (issue 12, point 6)
+def _ack_latency(write, repeats: int = 200) -> tuple:
+    """p50 / p95 (ms) of ``write(i)``, one acknowledged 4-statement write each."""
+    lat = []
+    for i in range(repeats):
+        t = time.perf_counter()
+        write(i)
+        lat.append(time.perf_counter() - t)
+    return pct(lat, .5), pct(lat, .95)
+
+
+def _timed(fn):
+    t = time.perf_counter()
+    value = fn()
+    return time.perf_counter() - t, value
+
+
+def journal_ours(n_statements: int, where: str) -> dict:
+    """Our journal: fill, then restart as after a crash (no clean close) and after a clean stop."""
+    path = tempfile.mkdtemp(dir=where)
+    try:
+        kb = kb_client.connect("embedded", persist=path)
+        res = {}
+        res["ack_p50"], res["ack_p95"] = _ack_latency(lambda i: kb.add(scene(i + 1, i)))
+        stmts = scene(n_statements // 4, 200)
+        res["fill_s"], _ = _timed(lambda: [kb.add(stmts[i:i + 100]) for i in range(0, len(stmts), 100)])
+        kb._journal.close()          # a crash: no snapshot at exit, the journal just stops
+        kb._journal = None
+        kb.close()
+        res["restart_crash_s"], kb = _timed(lambda: kb_client.connect("embedded", persist=path))
+        assert kb.exist([stmts[-1]]), "the last write did not come back"
+        kb.close()
+        res["restart_clean_s"], kb = _timed(lambda: kb_client.connect("embedded", persist=path))
+        kb.close()
+        res["disk_mib"] = sum(os.path.getsize(os.path.join(path, f)) for f in os.listdir(path)) / 2 ** 20
+        return res
+    finally:
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def journal_oxigraph(n_statements: int, where: str) -> dict:
+    """pyoxigraph's RocksDB store for the asserted triples: the same writes, and a start-up that reads
+    them back and rebuilds the closure (the reasoner's work) into an embedded KB."""
+    import pyoxigraph as ox
+    from kb_client.terms import expand, parse_statement, shorten_iri
+    path = tempfile.mkdtemp(dir=where)
+
+    def node(t):
+        if t[0] == '"':
+            from kb_client.terms import split_literal
+            lexical, lang, dtype = split_literal(t)
+            return ox.Literal(lexical, language=lang, datatype=ox.NamedNode(expand(dtype)) if dtype else None)
+        return ox.NamedNode(expand(t))
+
+    def quads(stmts):
+        return [ox.Quad(*(node(x) for x in parse_statement(s)), ox.DefaultGraph()) for s in stmts]
+
+    try:
+        store = ox.Store(path)
+        res = {}
+
+        def write(i):
+            store.extend(quads(scene(i + 1, i)))
+            store.flush()
+        res["ack_p50"], res["ack_p95"] = _ack_latency(write)
+        stmts = scene(n_statements // 4, 200)
+        res["fill_s"], _ = _timed(lambda: [(store.extend(quads(stmts[i:i + 100])), store.flush())
+                                           for i in range(0, len(stmts), 100)])
+        del store
+
+        def restart():
+            st = ox.Store(path)
+            triples = []
+            for q in st.quads_for_pattern(None, None, None, None):
+                terms = []
+                for x in (q.subject, q.predicate, q.object):
+                    if isinstance(x, ox.Literal):
+                        from kb_client.terms import make_literal
+                        dt = shorten_iri(x.datatype.value) if x.datatype is not None else None
+                        terms.append(make_literal(x.value, lang=x.language, datatype=dt))
+                    else:
+                        terms.append(shorten_iri(x.value))
+                triples.append(tuple(terms))
+            kb = kb_client.connect("embedded")
+            kb._models["myself"].assert_triples(triples)   # the closure, rebuilt
+            return kb
+        res["restart_crash_s"], kb = _timed(restart)
+        kb.close()
+        res["restart_clean_s"] = res["restart_crash_s"]
+        res["disk_mib"] = sum(os.path.getsize(os.path.join(dp, f)) for dp, _, fs in os.walk(path) for f in fs) / 2 ** 20
+        return res
+    finally:
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def journal_main(n_statements: int) -> None:
+    """Print the journal rows: ours and pyoxigraph's."""
+    where = os.path.dirname(os.path.abspath(__file__))  # the project's disk, not a tmpfs
+    print(f"\npersistence, {n_statements:,} statements (ms unless noted; goal: restart < 5 s)")
+    print("%16s %9s %9s %9s %14s %14s %9s" % ("store", "ack p50", "ack p95", "fill s", "restart crash s",
+                                             "restart clean s", "disk MiB"))
+    rows = [("journal (ours)", journal_ours)]
+    try:
+        import pyoxigraph  # noqa: F401
+        rows.append(("pyoxigraph", journal_oxigraph))
+    except ImportError:
+        print("(pyoxigraph is not installed: pip install pyoxigraph for the comparison)")
+    for name, fn in rows:
+        r = fn(n_statements, where)
+        print("%16s %9.2f %9.2f %9.1f %14.2f %14.2f %9.1f" % (name, r["ack_p50"], r["ack_p95"], r["fill_s"],
+                                                          r["restart_crash_s"], r["restart_clean_s"],
+                                                          r["disk_mib"]), flush=True)
 
 
 # ---------------------------------------------------------------- remote and peer (issue 3)

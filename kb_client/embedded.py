@@ -8,6 +8,8 @@ business and subscriptions ``events.Events``'s, each with its own thread.
 
 from __future__ import annotations
 
+import functools
+import gc
 import inspect
 import logging
 import os
@@ -19,6 +21,7 @@ from kb_client.api import (KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds)
 from kb_client.events import Events, row_key, select
 from kb_client.expiry import Expiry
 from kb_client.files import read_rdf, write_rdf
+from kb_client.journal import Journal, triples_json, triples_of
 from kb_client.model import Model, unify
 from kb_client.query import Budget, TooLong, apply_filters, solve
 from kb_client.protocol import valid_text
@@ -37,6 +40,22 @@ COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense
 
 _BASE_CACHE: dict = {}
 _BASE_LOCK = threading.Lock()
+
+
+def durable(method):
+    """A write method whose changes are journaled (one line per call) before it returns."""
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        if self._journal is None:
+            return method(self, *args, **kwargs)
+        with self._lock:  # the call's ops and its journal line are one: no other call in between
+            try:
+                result = method(self, *args, **kwargs)
+            finally:
+                seq = self._commit()
+        self._settle(seq)
+        return result
+    return wrapper
 
 
 def build_base(paths: tuple) -> Model:
@@ -80,23 +99,37 @@ class EmbeddedKB(KB):
         self._used: dict = {}               # model -> time.monotonic() of its last use
         self._released: set = set()         # models whose sessions ended (dropped once idle)
         self._next_sweep = 0.0
-        with self._lock:
-            self._init_models()
+        self._journal = None
+        self.sync_writes = True             # fsync before returning (dialogs-kb batches them: False)
+        self._pending = threading.local()   # journal line of this thread's last write (for dialogs-kb)
         self._events = Events()
         self.events = self._events.queue    # (event id, bindings) of subscriptions without a callback
         self._expiry = Expiry(self._lock, self._expire, self._sweep)
+        with self._lock:
+            self._init_models()
+            if persist:
+                self._restore(persist)
 
     # ------------------------------------------------------------ plumbing
     def _init_models(self) -> None:
         """Robot model plus one model per Agent of the initial ontologies."""
-        self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+        self._models = {}
+        self._new_model(ROBOT_MODEL)
         self._create_agent_models(self._models[ROBOT_MODEL].store.subjects(RDF_TYPE, AGENT_CLASS))
+
+    def _new_model(self, name: str) -> Model:
+        """A new model (cloned from the base), its writes journaled."""
+        model = self._models[name] = self._base.clone(name)
+        if self._journal is not None:
+            model.on_write = self._journal_write
+            self._journal.record("c", name)
+        return model
 
     def _create_agent_models(self, agents) -> None:
         """Create a model (cloned from the base) for each new agent."""
         for a in sorted(agents):
             if a[0] != '"' and not a.startswith("_:") and a not in self._models:
-                self._models[a] = self._base.clone(a)
+                self._new_model(a)
 
     def _model_ids(self, models, create: bool = False, skip_unknown: bool = False) -> list:
         """Normalise a ``models`` argument into existing model ids; an unknown one is a KbError,
@@ -122,7 +155,7 @@ class EmbeddedKB(KB):
                     continue
                 if not create:
                     raise KbError(f"unknown model '{m[:80]}' (models are created by a write or create_model)")
-                self._models[m] = self._base.clone(m)
+                self._new_model(m)
             if create:
                 self._released.discard(m)
             self._used[m] = time.monotonic()
@@ -132,7 +165,8 @@ class EmbeddedKB(KB):
 
     def _drop_model(self, model_id: str) -> None:
         """Forget a model and everything attached to it (lock held)."""
-        self._models.pop(model_id, None)
+        if self._models.pop(model_id, None) is not None and self._journal is not None:
+            self._journal.record("x", model_id)
         self._used.pop(model_id, None)
         self._released.discard(model_id)
         self._graphs.forget(model_id)
@@ -155,6 +189,7 @@ class EmbeddedKB(KB):
             elif not self._in_scene(m) and mono - self._used.get(m, 0.0) >= self.idle_timeout:
                 log.info("dropping the model of %s: released and idle for %.0f s", m, self.idle_timeout)
                 self._drop_model(m)
+        self._settle(self._commit())
 
     def _change(self, model_id: str, fn) -> None:
         """Run a mutation on a model, then fire events and create agent models."""
@@ -188,6 +223,7 @@ class EmbeddedKB(KB):
             triples = [t for t, exp in entries if model.expiry(t) == exp]
             if triples:
                 self._change(m, lambda model: model.retract_triples(triples))
+        self._settle(self._commit())
 
     @staticmethod
     def _expiry_time(lifespan) -> float:
@@ -200,6 +236,97 @@ class EmbeddedKB(KB):
         if self._closed:
             raise KbError("this knowledge base is closed")
 
+    # ----------------------------------------------------------- persistence
+    def _record(self, *op) -> None:
+        """Journal a model-level op (reset, clear) when persisting."""
+        if self._journal is not None:
+            self._journal.record(*op)
+
+    def _journal_write(self, op: str, model: str, payload, expiry: float) -> None:
+        """Model hook: a write to journal (triples, or rule texts for 'r')."""
+        if op == "r":
+            self._journal.record(op, model, list(payload))
+        elif op == "a":
+            self._journal.record(op, model, triples_json(payload), expiry)
+        else:
+            self._journal.record(op, model, triples_json(payload))
+
+    def _commit(self) -> int:
+        """Write the current call's journal line (lock held); snapshot when due. Its number, or 0."""
+        if self._journal is None:
+            return 0
+        seq = self._journal.commit()
+        if self._journal.due():
+            self._journal.snapshot(self._state())
+        return seq
+
+    def _settle(self, seq: int) -> None:
+        """Make line ``seq`` durable now, or leave it to the server (``sync_writes = False``)."""
+        if not seq:
+            return
+        if self.sync_writes:
+            self._journal.sync(seq)
+        else:
+            self._pending.seq = seq
+
+    def journal_seq(self) -> int:
+        """The journal line of this thread's last write not yet made durable (0: none); then forgets it."""
+        seq = getattr(self._pending, "seq", 0)
+        self._pending.seq = 0
+        return seq
+
+    def sync(self, seq: int) -> None:
+        """Return once journal line ``seq`` is on disk (one fsync serves every line written so far)."""
+        if self._journal is not None and seq:
+            self._journal.sync(seq)
+
+    def _state(self) -> dict:
+        """What a snapshot holds: each model's closure, asserted triples and rules (a model still
+        sharing the base's content is just named), and whether new models start from the ontologies."""
+        models = {}
+        for name, model in self._models.items():
+            if model.store is self._base.store:
+                models[name] = None
+            else:
+                models[name] = (list(model.store), dict(model.store.asserted), [r.text for r in model.user_rules])
+        return {"initial": self._base is self._initial, "models": models}
+
+    def _load_state(self, state: dict) -> None:
+        """Rebuild the models of a snapshot (their closure is loaded, not recomputed)."""
+        self._base = self._initial if state["initial"] else Model("__empty__")
+        self._models = {}
+        for name, content in state["models"].items():
+            model = self._new_model(name)
+            if content is not None:
+                closure, asserted, rules = content
+                model.load(triples_of(closure), {tuple(t): e for t, e in asserted.items()},
+                           [parse_rule(r) for r in rules])
+
+    def _restore(self, directory: str) -> None:
+        """Load the snapshot and replay the journal of ``directory``, then journal from now on."""
+        journal = Journal(directory)
+        was_enabled = gc.isenabled()
+        gc.disable()  # the cyclic GC is pure overhead while building millions of small containers
+        try:
+            state, covers = journal.snapshot_state()
+            if state is not None:
+                self._load_state(state)
+            replay = Replay(self)
+            for ops in journal.replay(covers):
+                replay.apply(ops)
+            replay.flush()
+        finally:
+            if was_enabled:
+                gc.enable()
+        self._journal = journal
+        for model in self._models.values():
+            model.on_write = self._journal_write
+            for t, exp in model.store.asserted.items():
+                if exp:
+                    self._expiry.schedule(model.name, [t], exp)
+        journal.start(covers)
+        log.info("restored %d models from %s", len(self._models), directory)
+
     # --------------------------------------------------------------- service
     def hello(self) -> str:
         return f"kb_client {VERSION} (embedded)"
@@ -207,7 +334,7 @@ class EmbeddedKB(KB):
     def methods(self) -> list:
         out = []
         for name, fn in inspect.getmembers(type(self), inspect.isfunction):
-            if name.startswith("_"):
+            if name.startswith("_") or not hasattr(KB, name):  # the API, not the server's helpers
                 continue
             params = [p for p in inspect.signature(fn).parameters if p != "self"]
             out.append("%s(%s)" % (name, ", ".join(params)))
@@ -219,8 +346,13 @@ class EmbeddedKB(KB):
         self._closed = True
         self._expiry.stop()
         self._events.stop()
+        with self._lock:
+            if self._journal is not None:
+                self._journal.snapshot(self._state())  # a clean stop restarts from the snapshot alone
+                self._journal.close()
 
     # ------------------------------------------------------ changing knowledge
+    @durable
     def add(self, stmts, models=None, lifespan=0) -> bool:
         triples = [parse_statement(s) for s in as_list(stmts)]
         expiry = self._expiry_time(lifespan)
@@ -245,6 +377,7 @@ class EmbeddedKB(KB):
                     found.append(t)
         return list(dict.fromkeys(found))
 
+    @durable
     def remove(self, stmts, models=None) -> bool:
         patterns = [parse_pattern(s) for s in as_list(stmts)]
         with self._lock:
@@ -270,6 +403,7 @@ class EmbeddedKB(KB):
         self.revise(stmts, {"method": "update", "models": models, "lifespan": lifespan})
         return True
 
+    @durable
     def revise(self, stmts, policy) -> dict:
         if not isinstance(policy, dict):
             raise KbError(f"invalid policy {policy!r}: expected a dict with a 'method' key")
@@ -338,6 +472,7 @@ class EmbeddedKB(KB):
                 added[t] = None
                 removed.update(dict.fromkeys(old))
 
+    @durable
     def addrules(self, rules, models=None) -> bool:
         parsed = [parse_rule(r) for r in as_list(rules, "rules")]
         with self._lock:
@@ -414,6 +549,7 @@ class EmbeddedKB(KB):
                 fresh = [t for t in triples if not model.is_asserted(t)]
                 before = consistency.clash_keys(model) if any(map(consistency.is_tbox_check, fresh)) \
                     else frozenset()
+                hook, model.on_write = model.on_write, None  # a trial: nothing to journal
                 try:
                     with model.track() as delta:
                         model.assert_triples(fresh)
@@ -421,6 +557,7 @@ class EmbeddedKB(KB):
                         ok = False
                 finally:
                     model.retract_triples(fresh)
+                    model.on_write = hook
             return ok
 
     def check_consistency(self, models=None) -> dict:
@@ -606,6 +743,7 @@ class EmbeddedKB(KB):
         with self._lock:
             return [ROBOT_MODEL] + sorted(m for m in self._models if m != ROBOT_MODEL)
 
+    @durable
     def create_model(self, model_id) -> bool:
         with self._lock:
             self._check_open()
@@ -628,6 +766,7 @@ class EmbeddedKB(KB):
                 self._released.add(model_id)
         return True
 
+    @durable
     def remove_model(self, model_id) -> bool:
         self._agent_model(model_id, "removed")
         with self._lock:
@@ -636,26 +775,32 @@ class EmbeddedKB(KB):
             self._drop_model(model_id)
         return True
 
+    @durable
     def reset(self, models=None) -> bool:
         with self._lock:
             self._check_open()
             if models is None:
+                self._record("R", None)
                 self._base = self._initial
                 self._init_models()
                 ids = list(self._models)
             else:
                 ids = self._model_ids(models, create=True)
+                self._record("R", ids)
                 for m in ids:
-                    self._models[m] = self._base.clone(m)
+                    self._new_model(m)
             self._expiry.forget(ids)
             self._events.models_reset({m: model.store for m, model in self._models.items()}, set(ids))
         return True
 
+    @durable
     def clear(self) -> bool:
         with self._lock:
             self._check_open()
+            self._record("C")
             self._base = Model("__empty__")
-            self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+            self._models = {}
+            self._new_model(ROBOT_MODEL)
             self._used.clear()
             self._released.clear()
             self._events.clear()
@@ -684,6 +829,7 @@ class EmbeddedKB(KB):
             return self._events.cancel(event_id)
 
     # -------------------------------------------------------------------- I/O
+    @durable
     def load(self, path, models=None) -> bool:
         triples = read_rdf(path)
         with self._lock:
@@ -709,3 +855,65 @@ class EmbeddedKB(KB):
             m = self._model_ids(model, create=False)[0]
             graph = self._graphs.graph(self._models[m])
         return sparql.run(graph, query, self.query_timeout)
+
+
+class Replay:
+    """Applies journal lines to a KB being restored; consecutive asserts into one model go in one batch."""
+
+    def __init__(self, kb: EmbeddedKB):
+        self.kb = kb
+        self.batch: list = []
+        self.key = None          # (model, expiry) of the batch
+        self.now = time.time()
+
+    def flush(self) -> None:
+        """Assert the pending batch."""
+        if self.batch:
+            model, expiry = self.key
+            self.kb._models[model].assert_triples(self.batch, expiry)
+            self.batch, self.key = [], None
+
+    def apply(self, ops: list) -> None:
+        """One journal line."""
+        kb = self.kb
+        for op in ops:
+            kind = op[0]
+            if kind == "a":
+                _, model, triples, expiry = op
+                if expiry and expiry <= self.now:
+                    continue  # expired while the KB was down
+                if self.key != (model, expiry):
+                    self.flush()
+                    self.key = (model, expiry)
+                if model not in kb._models:
+                    kb._new_model(model)
+                self.batch.extend(triples_of(triples))
+                continue
+            self.flush()
+            if kind == "d":
+                if op[1] in kb._models:
+                    kb._models[op[1]].retract_triples(triples_of(op[2]))
+            elif kind == "r":
+                if op[1] not in kb._models:
+                    kb._new_model(op[1])
+                kb._models[op[1]].add_rules([parse_rule(r) for r in op[2]])
+            elif kind == "c":
+                if op[1] not in kb._models:
+                    kb._new_model(op[1])
+            elif kind == "x":
+                kb._models.pop(op[1], None)
+            elif kind == "R":
+                self._reset(op[1])
+            elif kind == "C":
+                kb._base = Model("__empty__")
+                kb._models = {}
+                kb._new_model(ROBOT_MODEL)
+
+    def _reset(self, models) -> None:
+        kb = self.kb
+        if models is None:
+            kb._base = kb._initial
+            kb._init_models()
+        else:
+            for m in models:
+                kb._new_model(m)

@@ -97,7 +97,14 @@ class Model:
         self._shared = False
         self._journal = None
         self._tbox_dirty = False
+        self.on_write = None                # op, model name, payload, expiry -> None (the KB's journal)
         self._index_rules()
+
+    def __getstate__(self) -> dict:
+        """Pickled (snapshots): the content, not the caches nor the journal hook."""
+        state = dict(self.__dict__)
+        state.update(_journal=None, on_write=None, _cands={}, _hcands={})
+        return state
 
     # ------------------------------------------------------- copy-on-write
     def clone(self, name: str) -> "Model":
@@ -254,18 +261,22 @@ class Model:
             self._tbox_dirty = True
         if p == RDFS_LABEL and o[0] == '"':
             self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
-        ids = self.ids
         for x in (s, p, o):
             if x[0] != '"':
-                k = x.lower()
-                e = ids.get(k)
-                if e is None:
-                    ids[k] = {x}
-                    if ":" in x or x[0] == "<":
-                        local = x.rstrip(">").replace("#", "/").rsplit("/", 1)[-1].rsplit(":", 1)[-1]
-                        ids.setdefault(local.lower(), set()).add(x)
-                elif x not in e:
-                    e.add(x)
+                self._index_id(x)
+
+    def _index_id(self, x: str) -> None:
+        """Make a resource findable by its id (and local name), case-insensitively."""
+        ids = self.ids
+        k = x.lower()
+        e = ids.get(k)
+        if e is None:
+            ids[k] = {x}
+            if ":" in x or x[0] == "<":
+                local = x.rstrip(">").replace("#", "/").rsplit("/", 1)[-1].rsplit(":", 1)[-1]
+                ids.setdefault(local.lower(), set()).add(x)
+        elif x not in e:
+            e.add(x)
 
     def _remove(self, t: tuple) -> None:
         """Delete a triple and keep the journal, rule caches and label index in step."""
@@ -409,6 +420,8 @@ class Model:
     def assert_triples(self, triples, expiry: float = 0.0) -> None:
         """Assert triples (expiry: absolute time, 0 = never) and materialise consequences."""
         self._own()
+        if self.on_write is not None:
+            self.on_write("a", self.name, triples, expiry)
         store = self.store
         asserted = store.asserted
         seeds = []
@@ -428,6 +441,8 @@ class Model:
         """Un-assert triples and withdraw what followed only from them; returns those un-asserted."""
         self._own()
         gone = [t for t in triples if self.store.unassert(t)]
+        if gone and self.on_write is not None:
+            self.on_write("d", self.name, gone, 0)
         if gone:
             self._dred(gone)
             self._recompile()
@@ -439,9 +454,34 @@ class Model:
         fresh = [r for r in rules if r not in self.user_rules]
         if not fresh:
             return
+        if self.on_write is not None:
+            self.on_write("r", self.name, [r.text for r in fresh], 0)
         self.user_rules = self.user_rules + tuple(fresh)
         self._index_rules()
         self._fire_rules(fresh)
+
+    def load(self, closure, asserted: dict, rules) -> None:
+        """Replace the content by a saved closure (a snapshot): indexes rebuilt, nothing re-derived."""
+        self._shared = False
+        self.store = MemoryStore()
+        self.labels, self.ids = {}, {}
+        self.user_rules = tuple(rules)
+        store, terms = self.store, set()
+        for t in closure:
+            store.add(*t)
+            terms.update(t)
+        for x in terms:
+            if x[0] != '"':
+                self._index_id(x)
+        for s, _, o in store.match(None, RDFS_LABEL, None):
+            if o[0] == '"':
+                self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
+        for t, expiry in asserted.items():
+            self.store.set_asserted(t, expiry)
+        self.compiled = compile_tbox(self.store)
+        self._tbox_dirty = False
+        self._index_rules()
+        self.version += 1
 
     def clear(self) -> None:
         """Remove everything (facts, rules) from this model."""

@@ -657,6 +657,11 @@ class KBServer:
         self._sock = sock  # already bound (main binds before loading the ontologies)
         self._worker = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="kb-worker")
         self._slow = concurrent.futures.ThreadPoolExecutor(max_workers=2, thread_name_prefix="kb-sparql")
+        # a persistent KB: fsyncs run here, one covering every write made meanwhile (group commit)
+        self._syncer = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="kb-fsync")
+        self._journaled = getattr(kb, "_journal", None) is not None
+        if self._journaled:
+            kb.sync_writes = False
         self._server: Optional[asyncio.base_events.Server] = None
         self._tasks: set = set()
 
@@ -679,6 +684,7 @@ class KBServer:
         await asyncio.gather(*self._tasks, return_exceptions=True)
         self._worker.shutdown(wait=True)
         self._slow.shutdown(wait=True)
+        self._syncer.shutdown(wait=True)
 
     async def _serve(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         loop = asyncio.get_running_loop()
@@ -731,6 +737,17 @@ class KBServer:
                     return
             await writer.drain()
 
+    def _call(self, conn: Connection, request) -> tuple:
+        """Worker thread: the result, and the journal line to make durable before replying (0: none)."""
+        try:
+            return self.service.call(conn, request), (self.service.kb.journal_seq() if self._journaled else 0)
+        except BaseException:
+            if self._journaled:
+                seq = self.service.kb.journal_seq()  # a failed call may have written some ops
+                if seq:
+                    self.service.kb.sync(seq)
+            raise
+
     def _refuse_http(self, conn: Connection) -> None:
         """An HTTP request (perhaps a web page's): answer 400 and hang up, run nothing."""
         log.warning("client %s sent an HTTP request: refused, connection closed", conn.peer)
@@ -751,7 +768,9 @@ class KBServer:
             self.service.requests += 1
             loop = asyncio.get_running_loop()
             pool = self._slow if method in SLOW_METHODS else self._worker
-            result = await loop.run_in_executor(pool, self.service.call, conn, request)
+            result, seq = await loop.run_in_executor(pool, self._call, conn, request)
+            if seq:  # acknowledged only once on disk
+                await loop.run_in_executor(self._syncer, self.service.kb.sync, seq)
             reply, status = protocol.encode_ok(result), "ok"
         except CloseConnection:
             log.debug("%s close()", conn.peer)

@@ -3,6 +3,9 @@
 It runs in its own virtual environment ``.venv-dialogs1`` (its package name clashes with ours),
 created once from PyPI by ``dialogs1_env.py``. Scene of the thesis' figure 5.4: in the human's
 model ``banana_01`` is a yellow Banana; "The yellow banana is big" must add ``banana_01 hasSize big``.
+Then a small corpus of thesis examples (``dialogs1_corpus.json``: a where-question, "what is on
+the table?", discrimination "the yellow one or the green one?"), which needs the legacy model
+names (``default_model``, ``<agent>_model``) mapped as oro-server does.
 """
 
 import json
@@ -60,3 +63,19 @@ def test_unknown_object_gets_a_question_not_a_statement(dialogs1_python, kb_serv
         assert kb.find(["?x hasSize big"], models=["human_model"]) == []
     finally:
         kb.close()
+
+
+def test_thesis_corpus(dialogs1_python, kb_server):
+    corpus = os.path.join(HERE, "dialogs1_corpus.json")
+    done = subprocess.run([dialogs1_python, os.path.join(HERE, "dialogs1_corpus.py"), "127.0.0.1",
+                           str(kb_server.port), corpus], capture_output=True, text=True, timeout=300, cwd=HERE)
+    assert done.returncode == 0, done.stderr[-3000:]
+    results = {c["id"]: c["turns"] for c in json.loads(done.stdout.strip().splitlines()[-1])}
+    with open(corpus) as f:
+        cases = json.load(f)
+    for case in cases:
+        for turn, got in zip(case["turns"], results[case["id"]]):
+            for field, wanted in turn["expect"].items():
+                text = " ".join(got[field]) if isinstance(got[field], list) else got[field]
+                for piece in wanted:
+                    assert piece.lower() in text.lower(), (case["id"], turn["say"], field, got)

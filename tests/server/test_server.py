@@ -385,3 +385,17 @@ def test_pyoro_wire_style(server):
     finally:
         f.close()
         sock.close()
+
+
+def test_legacy_model_names_map_as_dialogs_1_names_them(raw):
+    """Dialogs 1.0's get_model_mapping: 'default' -> default_model (the robot's), agent -> <agent>_model."""
+    c = raw()
+    c.call("add", ["cup1 rdf:type Bottle"])
+    assert c.call("findForAgent", "default_model", "?x", ["?x rdf:type Bottle"]).value == ["cup1"]
+    assert c.call("addForAgent", "human_model", ["cup2 rdf:type Bottle"]).value is True
+    assert c.call("find", ["?x rdf:type Bottle"], None, ["human"]).value == [{"x": "cup2"}]
+    assert c.call("revise", ["cup3 rdf:type Bottle"], {"method": "add", "models": ["human_model"]}).status == "ok"
+    assert c.call("findForAgent", "human_model", "?x", ["?x rdf:type Bottle"]).value == ["cup2", "cup3"]
+    assert c.call("discriminateForAgent", "human_model", ["cup2", "cup3"]).value == [[], []]
+    assert "human" in c.call("listAgents").value
+    assert c.call("findForAgent", "nobody_model", "?x", ["?x rdf:type Bottle"]).status == "error"

@@ -202,7 +202,7 @@ def decode_reply(raw: bytes) -> Reply:
 
 
 _ESCAPE = re.compile(rb"\\.")
-_JSON_LINE = re.compile(rb"^[\s\[{]*\"")
+_JSON_LINE = re.compile(rb"^[\[{\"]\s*[^\s']")  # JSON (a pyoro Python repr starts with ['...)
 
 
 class FrameBuffer:

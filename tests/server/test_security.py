@@ -208,7 +208,7 @@ def test_the_delimiter_inside_a_literal_keeps_pykb_in_step(server):
 
 @pytest.mark.parametrize("request_bytes, kind", [
     (b"#end#", "ProtocolError"),                                        # empty frame: the client would hang
-    (b"add\n[\"a b c\"]\n10" + b"0" * 400 + b"\n#end#", "KbError"),     # lifespan=10**400: InternalError before
+    (b"add\n[\"a b c\"]\nnull\n1" + b"0" * 400 + b"\n#end#", "KbError"),  # lifespan=10**400: InternalError before
     (b"add\n" + b"[" * 5000 + b"]" * 5000 + b"\n#end#", "InvalidJSON"),  # deep JSON: InternalError before
     (b"add\n[\"a b " + b"7" * 5000 + b"\"]\n#end#", None),              # a 5,000-digit number is fine
 ])

@@ -299,7 +299,8 @@ class EmbeddedKB(KB):
             model = self._new_model(name)
             if content is not None:
                 closure, asserted, rules = content
-                model.load(triples_of(closure), {tuple(t): e for t, e in asserted.items()},
+                expiries = list(asserted.values())
+                model.load(triples_of(closure), dict(zip(triples_of(asserted), expiries)),
                            [parse_rule(r) for r in rules])
 
     def _restore(self, directory: str) -> None:

@@ -6,6 +6,7 @@ both return a :class:`KB` (see ``kb_client/api.py`` for the contract).
 
 from __future__ import annotations
 
+import os
 from typing import Optional, Sequence
 
 from kb_client.api import KB, KbError, MEMORY_PROFILES, DEFAULT_NAMESPACE, ROBOT_MODEL
@@ -20,8 +21,11 @@ def connect(address: str = "embedded", ontologies: Optional[Sequence[str]] = Non
 
     ``"embedded"``: an in-process :class:`EmbeddedKB` loaded with the shipped
     common-sense ontology (unless ``commonsense=False``) plus ``ontologies``
-    (paths). ``"host:port"``: a ``RemoteKB`` talking the KB-API socket protocol
-    (``ontologies``/``commonsense`` are then the server's business and ignored).
+    (paths); ``persist=DIR`` journals every change there and restores it.
+    ``"host:port"``: a ``RemoteKB`` talking the KB-API socket protocol
+    (``ontologies``/``commonsense`` are then the server's business and ignored);
+    ``token=`` is the server's shared secret, by default read from the file named
+    by ``$DIALOGS_KB_TOKEN_FILE`` when that is set (so every front end can use it).
     """
     if address in ("embedded", "", None):
         from kb_client.embedded import EmbeddedKB
@@ -38,6 +42,9 @@ def connect(address: str = "embedded", ontologies: Optional[Sequence[str]] = Non
     except ImportError as err:
         raise KbError(f"remote knowledge bases are not available ({err}); "
                       "use connect('embedded')") from None
+    if kwargs.get("token") is None and os.environ.get("DIALOGS_KB_TOKEN_FILE"):
+        from kb_client.access import read_token
+        kwargs["token"] = read_token(os.environ["DIALOGS_KB_TOKEN_FILE"])
     return RemoteKB(host or "127.0.0.1", port_number, **kwargs)
 
 

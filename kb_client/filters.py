@@ -16,7 +16,7 @@ from functools import lru_cache
 import re2
 
 from kb_client.api import DEFAULT_NAMESPACE, KbError
-from kb_client.terms import (PREFIXES, expand, literal_value, make_literal, shorten_iri,
+from kb_client.terms import (PREFIXES, expand, literal_value, make_literal, shorten_iri, short_cache,
                              split_literal, unescape)
 
 
@@ -184,7 +184,7 @@ def _pname(text: str) -> str:
     return shorten_iri(PREFIXES[prefix] + local)
 
 
-@lru_cache(maxsize=1024)
+@short_cache(1024)
 def compile_filter(text: str):
     """Parse one FILTER expression (cached); raises Unsupported."""
     return _Parser(_tokens(text)).parse()

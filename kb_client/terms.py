@@ -9,6 +9,7 @@ a statement string is simply ``" ".join(triple)``.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 import sys
@@ -60,6 +61,23 @@ _FLOAT_TYPES = {"xsd:decimal", "xsd:double", "xsd:float"}
 
 _anon_counter = itertools.count()
 intern = sys.intern
+
+#: Texts longer than this are not cached: the caches stay bounded in bytes, not just in entries.
+CACHED_TEXT = 512
+
+
+def short_cache(maxsize: int):
+    """lru_cache for functions of one string, used only when the string is short (a client's
+    100 kB literals must not be kept by the thousand)."""
+    def decorate(fn):
+        cached = lru_cache(maxsize=maxsize)(fn)
+
+        @functools.wraps(fn)
+        def call(text):
+            return cached(text) if len(text) <= CACHED_TEXT else fn(text)
+        call.cache_clear, call.cache_info = cached.cache_clear, cached.cache_info
+        return call
+    return decorate
 
 
 def is_var(t: str) -> bool:
@@ -119,7 +137,7 @@ def make_literal(lexical: str, lang: str | None = None, datatype: str | None = N
     return intern(body)
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def split_literal(t: str) -> tuple:
     """``'"3"^^xsd:integer'`` -> ``("3", None, "xsd:integer")`` (lexical unescaped)."""
     end = t.rindex('"')
@@ -132,7 +150,7 @@ def split_literal(t: str) -> tuple:
     return lexical, None, None
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def literal_value(t: str):
     """Python value of a literal term (int, float, bool or str)."""
     lexical, _lang, dtype = split_literal(t)
@@ -167,7 +185,7 @@ def value_to_term(value) -> str:
 
 
 # --------------------------------------------------------------------- IRIs
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def shorten_iri(iri: str) -> str:
     """Full IRI -> short term (bare name, prefix:name, or <iri>)."""
     if iri.startswith(DEFAULT_NAMESPACE):
@@ -184,7 +202,7 @@ def shorten_iri(iri: str) -> str:
     return intern("<" + iri + ">")
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def expand(t: str) -> str:
     """Short resource term -> full IRI (blank nodes and literals are not IRIs)."""
     if t[0] == "<":
@@ -290,7 +308,7 @@ def tokenize(text: str) -> list:
     return terms
 
 
-@lru_cache(maxsize=4096)
+@short_cache(4096)
 def _parse_cached(text: str) -> tuple:
     """Parse a statement once (statements repeat a lot); errors are not cached."""
     terms = tokenize(text)

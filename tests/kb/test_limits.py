@@ -165,3 +165,13 @@ def test_numbers_of_any_length(kb):
     assert str(kb.find(["cup1 hasCount ?n"])[0]["n"]) == big
     kb.add("cup1 hasAge -007")
     assert kb.find(["cup1 hasAge ?n"]) == [{"n": -7}]
+
+
+def test_caches_keep_no_long_text(kb):
+    from kb_client import terms
+    before = terms._parse_cached.cache_info().currsize
+    for i in range(50):
+        kb.add(f'cup1 rdfs:comment "{i} {"x" * 100_000}"')  # 5 MB of statements
+    assert terms._parse_cached.cache_info().currsize - before <= 1  # (the find pattern below, at most)
+    assert len(kb.find(["cup1 rdfs:comment ?c"])) == 50
+    assert terms.literal_value.cache_info().currsize < 65536

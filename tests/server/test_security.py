@@ -142,6 +142,18 @@ def test_token_first(served):
         kb_client.connect(srv.address).find(["?x ?p ?o"])
 
 
+def test_the_token_file_from_the_environment(served, tmp_path, monkeypatch):
+    srv = served(Policy(token=TOKEN))
+    path = tmp_path / "token"
+    path.write_text(TOKEN + "\n")
+    monkeypatch.setenv("DIALOGS_KB_TOKEN_FILE", str(path))
+    kb = kb_client.connect(srv.address)  # as `dialogs chat --kb HOST:PORT` does
+    try:
+        assert kb.add(["cup1 rdf:type Bottle"]) is True
+    finally:
+        kb.close()
+
+
 def test_pykb_recipe_with_a_token(served):
     srv = served(Policy(token=TOKEN))
     client = kb_module.KB("127.0.0.1", srv.port)  # the recipe of kb_client/README.md

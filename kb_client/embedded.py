@@ -102,7 +102,7 @@ class EmbeddedKB(KB):
         self._journal = None
         self.sync_writes = True             # fsync before returning (dialogs-kb batches them: False)
         self._pending = threading.local()   # journal line of this thread's last write (for dialogs-kb)
-        self._events = Events()
+        self._events = Events(max_rows)
         self.events = self._events.queue    # (event id, bindings) of subscriptions without a callback
         self._expiry = Expiry(self._lock, self._expire, self._sweep)
         with self._lock:

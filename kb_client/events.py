@@ -87,7 +87,8 @@ def row_key(row):
 class Events:
     """The subscriptions of one knowledge base and the thread that delivers their events."""
 
-    def __init__(self) -> None:
+    def __init__(self, limit: int = 0) -> None:
+        self.limit = limit        # bindings a subscription may accumulate (0: no limit)
         self.subs: dict = {}
         self.queue: queue.Queue = queue.Queue()      # (event id, bindings) without a callback
         self._counter = itertools.count(1)
@@ -166,6 +167,10 @@ class Events:
                     if row not in seen:
                         seen.add(row)
                         new.append(row)
+        if self.limit and len(seen) > self.limit:  # each write would cost it more and more
+            log.warning("subscription %s now matches more than %d bindings: cancelled", sub.id, self.limit)
+            self.cancel(sub.id)
+            return
         if new:
             bindings = [dict(zip(sub.names, map(to_value, r))) for r in sorted(new, key=row_key)]
             self._deliveries.put((sub, bindings))

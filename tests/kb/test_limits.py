@@ -89,12 +89,19 @@ def test_sparql_never_reaches_outside(kb):
         kb.sparql("LOAD <http://127.0.0.1:9/x.ttl>")
 
 
-def test_a_too_broad_subscription_is_refused():
+def test_a_too_broad_subscription_is_refused_or_cancelled(caplog):
     kb = kb_client.connect("embedded", ontologies=[MINI], commonsense=False, max_rows=1000)
     try:
         scene(kb, 100)
         with pytest.raises(KbError, match="too broad"):
             kb.subscribe(["?a rdf:type Bottle", "?b rdf:type Bottle"], lambda rows: None)
+        got = []
+        kb.subscribe(["?a rdf:type Cup", "?b rdf:type Cup"], got.append)  # nothing matches yet
+        kb.add([f"c{i} rdf:type Cup" for i in range(40)])  # 1,600 bindings: past the limit
+        assert "cancelled" in caplog.text
+        kb.add(["c99 rdf:type Cup"])
+        time.sleep(0.2)
+        assert got == []
     finally:
         kb.close()
 

@@ -36,6 +36,7 @@ AGENT_CLASS = "Agent"
 QUERY_TIMEOUT = 2.0   # seconds a find, exist or SPARQL query may take
 MAX_ROWS = 100_000    # solutions a find may build (before its constraints are applied)
 IDLE_TIMEOUT = 60.0   # a released model unused for so long is dropped (unless its agent is in the scene)
+MAX_INFERRED = 1_000_000  # statements one call may make the reasoner derive in a model (else undone)
 COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense.ttl")
 
 _BASE_CACHE: dict = {}
@@ -77,7 +78,8 @@ class EmbeddedKB(KB):
     """In-process knowledge base; see :class:`kb_client.api.KB` for every method."""
 
     def __init__(self, ontologies=None, commonsense: bool = True, query_timeout: float = QUERY_TIMEOUT,
-                 max_rows: int = MAX_ROWS, idle_timeout: float = IDLE_TIMEOUT, persist: str = None) -> None:
+                 max_rows: int = MAX_ROWS, idle_timeout: float = IDLE_TIMEOUT, persist: str = None,
+                 max_inferred: int = MAX_INFERRED) -> None:
         paths = []
         if commonsense:
             if not os.path.isfile(COMMONSENSE):
@@ -96,6 +98,7 @@ class EmbeddedKB(KB):
         self._graphs = sparql.GraphCache()
         self._closed = False
         self.query_timeout, self.max_rows, self.idle_timeout = query_timeout, max_rows, idle_timeout
+        self.max_inferred = max_inferred
         self._used: dict = {}               # model -> time.monotonic() of its last use
         self._released: set = set()         # models whose sessions ended (dropped once idle)
         self._next_sweep = 0.0
@@ -120,6 +123,7 @@ class EmbeddedKB(KB):
     def _new_model(self, name: str) -> Model:
         """A new model (cloned from the base), its writes journaled."""
         model = self._models[name] = self._base.clone(name)
+        model.max_inferred = self.max_inferred
         if self._journal is not None:
             model.on_write = self._journal_write
             self._journal.record("c", name)
@@ -306,6 +310,7 @@ class EmbeddedKB(KB):
     def _restore(self, directory: str) -> None:
         """Load the snapshot and replay the journal of ``directory``, then journal from now on."""
         journal = Journal(directory)
+        limit, self.max_inferred = self.max_inferred, 0  # what was acknowledged once is replayed in full
         was_enabled = gc.isenabled()
         gc.disable()  # the cyclic GC is pure overhead while building millions of small containers
         try:
@@ -320,8 +325,10 @@ class EmbeddedKB(KB):
             if was_enabled:
                 gc.enable()
         self._journal = journal
+        self.max_inferred = limit
         for model in self._models.values():
             model.on_write = self._journal_write
+            model.max_inferred = limit
             for t, exp in model.store.asserted.items():
                 if exp:
                     self._expiry.schedule(model.name, [t], exp)

@@ -14,6 +14,7 @@ from collections import defaultdict
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
+from kb_client.api import KbError
 from kb_client.query import join, order_atoms, solve
 from kb_client.rules import (COMPILE_PREDICATES, COMPILE_TYPES, OWL_RL_RULES, Compiled,
                              compile_tbox)
@@ -73,6 +74,10 @@ def _neq_ok(rule, sol: dict) -> bool:
     return True
 
 
+class TooManyInferences(Exception):
+    """An edit derived more than the model's ``max_inferred`` triples (it is then undone)."""
+
+
 @dataclass
 class Delta:
     """What a block of edits changed in a model: triples that appeared and disappeared (net)."""
@@ -98,6 +103,8 @@ class Model:
         self._journal = None
         self._tbox_dirty = False
         self.on_write = None                # op, model name, payload, expiry -> None (the KB's journal)
+        self.max_inferred = 0               # triples one edit may derive (0: no limit); past it, undone
+        self._room = None                   # what the running edit may still derive
         self._index_rules()
 
     def __getstate__(self) -> dict:
@@ -340,6 +347,7 @@ class Model:
         store = self.store
         queue = [(t, _NO_SKIP) for t in seeds]
         big = len(queue) > 500
+        room = self._room
         if big:  # the cyclic GC is pure overhead while building many small containers
             was_enabled = gc.isenabled()
             gc.disable()
@@ -350,7 +358,13 @@ class Model:
                     if d not in store:
                         self._add(d)
                         queue.append((d, SKIP_AFTER.get(rule.name, _NO_SKIP)))
+                        if room is not None:
+                            room -= 1
+                            if room < 0:
+                                raise TooManyInferences()
         finally:
+            if room is not None:
+                self._room = room
             if big and was_enabled:
                 gc.enable()
 
@@ -406,7 +420,12 @@ class Model:
         """Evaluate new rules over the whole store and propagate their conclusions."""
         new = []
         for rule in rules:
-            for sol in list(solve(self.store, rule.body)):
+            solutions = []
+            for sol in solve(self.store, rule.body):
+                solutions.append(sol)
+                if self._room is not None and len(solutions) > self._room:
+                    raise TooManyInferences()  # before the solutions themselves fill the memory
+            for sol in solutions:
                 if rule.neq and not _neq_ok(rule, sol):
                     continue
                 for h in rule.head:
@@ -418,10 +437,50 @@ class Model:
 
     # ------------------------------------------------------- public edits
     def assert_triples(self, triples, expiry: float = 0.0) -> None:
-        """Assert triples (expiry: absolute time, 0 = never) and materialise consequences."""
+        """Assert triples (expiry: absolute time, 0 = never) and materialise consequences.
+
+        Past ``max_inferred`` new triples the edit is undone and KbError raised."""
         self._own()
+        triples = list(triples)
+        previous = {t: self.store.asserted.get(t) for t in triples} if self.max_inferred else None
+        self._bounded(lambda: self._assert(triples, expiry), previous)
         if self.on_write is not None:
             self.on_write("a", self.name, triples, expiry)
+
+    def _bounded(self, edit, previous: dict) -> None:
+        """Run an edit within ``max_inferred``; past it, put the model back exactly as it was."""
+        if not self.max_inferred:
+            edit()
+            return
+        rules, compiled = self.user_rules, self.compiled
+        self._room = self.max_inferred
+        try:
+            with self.track() as delta:
+                try:
+                    edit()
+                    return
+                except TooManyInferences:
+                    pass
+        finally:
+            self._room = None
+        for t in delta.added:
+            self._remove(t)
+        for t in delta.removed:
+            self._add(t)
+        for t, expiry in previous.items():
+            if expiry is None:
+                self.store.unassert(t)
+            else:
+                self.store.set_asserted(t, expiry)
+        if rules is not self.user_rules or compiled is not self.compiled:
+            self.user_rules, self.compiled = rules, compiled
+            self._index_rules()
+        self._tbox_dirty = False
+        raise KbError(f"this change would infer more than {self.max_inferred:,} statements "
+                      f"in model {self.name}: not applied")
+
+    def _assert(self, triples: list, expiry: float) -> None:
+        """assert_triples without the bound."""
         store = self.store
         asserted = store.asserted
         seeds = []
@@ -454,11 +513,14 @@ class Model:
         fresh = [r for r in rules if r not in self.user_rules]
         if not fresh:
             return
+
+        def edit():
+            self.user_rules = self.user_rules + tuple(fresh)
+            self._index_rules()
+            self._fire_rules(fresh)
+        self._bounded(edit, {})
         if self.on_write is not None:
             self.on_write("r", self.name, [r.text for r in fresh], 0)
-        self.user_rules = self.user_rules + tuple(fresh)
-        self._index_rules()
-        self._fire_rules(fresh)
 
     def load(self, closure, asserted: dict, rules) -> None:
         """Replace the content by a saved closure (a snapshot): indexes rebuilt, nothing re-derived."""

@@ -89,6 +89,25 @@ def test_sparql_never_reaches_outside(kb):
         kb.sparql("LOAD <http://127.0.0.1:9/x.ttl>")
 
 
+def test_a_rule_or_statement_that_would_infer_too_much_is_undone():
+    kb = kb_client.connect("embedded", ontologies=[MINI], commonsense=False, max_inferred=5000)
+    try:
+        scene(kb, 100)
+        before = kb.find(["?s ?p ?o"], models=["myself"])
+        with pytest.raises(KbError, match="would infer more than 5,000"):  # 100 x 100 'near' pairs
+            kb.addrules("Bottle(?a), Bottle(?b) -> near(?a, ?b)")
+        with pytest.raises(KbError, match="would infer more than 5,000"):
+            kb.add([f"o{i} owl:sameAs o{i + 1}" for i in range(99)])  # one clique of 100
+        assert kb.find(["?s ?p ?o"], models=["myself"]) == before  # exactly as it was
+        kb.add(["o1 owl:sameAs o2"])  # a small change still goes through
+        assert kb.exist(["o2 owl:sameAs o1"])
+        kb.addrules("Bottle(?a), likes(?a, ?b) -> near(?a, ?b)")
+        kb.add(["o1 likes o3"])
+        assert kb.exist(["o1 near o3"])
+    finally:
+        kb.close()
+
+
 def test_a_too_broad_subscription_is_refused_or_cancelled(caplog):
     kb = kb_client.connect("embedded", ontologies=[MINI], commonsense=False, max_rows=1000)
     try:

@@ -10,8 +10,7 @@ import json
 
 import pytest
 
-hypothesis = pytest.importorskip("hypothesis", reason="hypothesis is a test dependency")
-from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402 - a test dependency
 
 import kb_client  # noqa: E402
 from kb_client import protocol  # noqa: E402

@@ -11,6 +11,8 @@ import time
 
 import pytest
 
+import kb as kb_module  # pykb, a test dependency: missing, these tests fail rather than skip
+
 import kb_client
 from kb_client import KbError, protocol
 from kb_client.access import Policy
@@ -18,7 +20,6 @@ from kb_client.server import ServerThread
 
 from kbserver_helpers import MINI, Raw, raw, server, start_dialogs_kb  # noqa: F401 - fixtures
 
-kb_module = pytest.importorskip("kb", reason="pykb is a test dependency (pip install pykb)")
 
 pytestmark = pytest.mark.timeout(120)
 TOKEN = "s3cret-token-for-tests-only"

@@ -1,12 +1,9 @@
 """dialogs-kb as attack surface (issue 12, points 1, 3 and 5), on loopback only: files, network, HTTP,
 token, read-only clients, connection limit, text and framing. Each test failed before its fix."""
 
-import json
-import os
 import socket
 import subprocess
 import sys
-import threading
 import time
 
 import pytest

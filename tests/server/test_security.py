@@ -251,3 +251,20 @@ def test_version_log_level_and_exit_codes():
         assert time.monotonic() - start < 20  # refused before loading anything
     finally:
         assert proc.stop() == 0
+
+
+def test_a_sparql_cross_join_blocks_no_one(served):
+    srv = served(query_timeout=1.0)
+    writer = Raw(srv.port)
+    writer.call("add", [f"o{i} rdf:type Bottle" for i in range(300)])
+    slow, other = Raw(srv.port, timeout=30), Raw(srv.port)
+    slow.send(protocol.encode_request(
+        "sparql", "SELECT (COUNT(*) AS ?n) WHERE { ?a a :Bottle . ?b a :Bottle . ?c a :Bottle }"))
+    time.sleep(0.2)
+    start = time.monotonic()
+    assert other.call("find", ["o1 rdf:type ?c"]).status == "ok"  # the single KB worker was free
+    assert time.monotonic() - start < 0.5
+    reply = slow.read()
+    assert reply.status == "error" and "took too long" in reply.message
+    for c in (writer, slow, other):
+        c.close()

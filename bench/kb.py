@@ -186,7 +186,7 @@ def _timed(fn):
 
 def journal_ours(n_statements: int, where: str) -> dict:
     """Our journal: fill, then restart as after a crash (no clean close) and after a clean stop."""
-    path = tempfile.mkdtemp(dir=where)
+    path = tempfile.mkdtemp(prefix="journal-bench-", dir=where)
     try:
         kb = kb_client.connect("embedded", persist=path)
         res = {}
@@ -212,7 +212,7 @@ def journal_oxigraph(n_statements: int, where: str) -> dict:
     them back and rebuilds the closure (the reasoner's work) into an embedded KB."""
     import pyoxigraph as ox
     from kb_client.terms import expand, parse_statement, shorten_iri
-    path = tempfile.mkdtemp(dir=where)
+    path = tempfile.mkdtemp(prefix="journal-bench-", dir=where)
 
     def node(t):
         if t[0] == '"':

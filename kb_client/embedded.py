@@ -1,71 +1,62 @@
 """EmbeddedKB: the in-process knowledge base (ORO semantics, knowledge_core method names).
 
-One :class:`~kb_client.model.Model` per agent, all cloned (copy-on-write) from
-a base model holding the initial ontologies and their closure. A single lock
-serialises calls; an expiry thread forgets statements whose lifespan is over;
-an event thread delivers subscription callbacks.
+One :class:`~kb_client.model.Model` (the reasoner over a :class:`~kb_client.store.Store`)
+per agent, all cloned (copy-on-write) from a base model holding the initial ontologies
+and their closure. A single lock serialises calls; lifespans are ``expiry.Expiry``'s
+business and subscriptions ``events.Events``'s, each with its own thread.
 """
 
 from __future__ import annotations
 
-import heapq
+import functools
+import gc
 import inspect
-import itertools
 import logging
 import os
-import queue
 import threading
 import time
-from dataclasses import dataclass, field
-from typing import Callable, Optional
 
-from kb_client import consistency, taxonomy
+from kb_client import consistency, sparql, taxonomy
 from kb_client.api import (KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds)
+from kb_client.events import Events, row_key, select
+from kb_client.expiry import Expiry
+from kb_client.files import read_rdf, write_rdf
+from kb_client.journal import Journal, triples_json, triples_of
 from kb_client.model import Model, unify
-from kb_client.query import apply_filters, solve
+from kb_client.query import Budget, TooLong, apply_filters, solve
+from kb_client.protocol import valid_text
 from kb_client.rules import parse_rule
-from kb_client.terms import (PREFIXES, RDF_TYPE, RDFS_LABEL, from_rdflib,
-                             literal_value, parse_pattern, parse_statement, parse_term,
-                             split_literal, statement, to_rdflib, to_value)
+from kb_client.terms import (RDF_TYPE, RDFS_LABEL, check_text, parse_pattern, parse_statement, parse_term,
+                             split_literal, statement, to_value)
 
 log = logging.getLogger("kb_client")
 
 VERSION = "0.1.0"
 AGENT_CLASS = "Agent"
+QUERY_TIMEOUT = 2.0   # seconds a find, exist or SPARQL query may take
+MAX_ROWS = 100_000    # solutions a find may build (before its constraints are applied)
+IDLE_TIMEOUT = 60.0   # a released model unused for so long is dropped (unless its agent is in the scene)
+MAX_INFERRED = 1_000_000  # statements one call may make the reasoner derive in a model (else undone)
 COMMONSENSE = os.path.join(os.path.dirname(__file__), "ontologies", "commonsense.ttl")
-
-_FORMATS = {".ttl": "turtle", ".turtle": "turtle", ".owl": "xml", ".rdf": "xml", ".xml": "xml",
-            ".nt": "nt", ".n3": "n3", ".jsonld": "json-ld", ".json": "json-ld", ".trig": "trig"}
 
 _BASE_CACHE: dict = {}
 _BASE_LOCK = threading.Lock()
 
 
-def read_rdf(path: str) -> list:
-    """Parse an RDF file into internal triples (format by extension, else sniffed)."""
-    from rdflib import Graph
-    if not isinstance(path, str) or not path:
-        raise KbError(f"invalid path {path!r}")
-    if not os.path.isfile(path):
-        raise KbError(f"cannot load '{path}': no such file")
-    fmt = _FORMATS.get(os.path.splitext(path)[1].lower())
-    tried = [fmt] if fmt else []
-    tried += [f for f in ("turtle", "xml", "nt", "n3", "json-ld") if f not in tried]
-    errors = []
-    for f in tried:
-        g = Graph()
-        try:
-            g.parse(path, format=f)
-        except Exception as err:  # rdflib raises many different exception types
-            errors.append(f"{f}: {err}")
-            continue
-        prefix = "l%d_" % next(_LOAD_COUNTER)
-        return [(from_rdflib(s, prefix), from_rdflib(p, prefix), from_rdflib(o, prefix))
-                for s, p, o in g]
-    raise KbError(f"cannot load '{path}': not a readable RDF file ({errors[0] if errors else ''})")
-
-
-_LOAD_COUNTER = itertools.count()
+def durable(method):
+    """A write method whose changes are journaled (one line per call) before it returns."""
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        if self._journal is None:
+            return method(self, *args, **kwargs)
+        with self._lock:  # the call's ops and its journal line are one: no other call in between
+            try:
+                result = method(self, *args, **kwargs)
+            finally:
+                seq = self._commit()
+        self._settle(seq)
+        return result
+    return wrapper
 
 
 def build_base(paths: tuple) -> Model:
@@ -83,61 +74,12 @@ def build_base(paths: tuple) -> Model:
         return base
 
 
-@dataclass(eq=False)
-class Subscription:
-    """A registered event: patterns, selected variables, and what was already delivered."""
-    id: str
-    atoms: tuple
-    variables: tuple          # internal ?names, selected
-    names: tuple              # public names
-    models: tuple
-    one_shot: bool
-    callback: Optional[Callable]
-    seen: dict = field(default_factory=dict)    # model -> set of value tuples
-    active: bool = True
-
-
-def _select(atoms, vars_) -> tuple:
-    """Selected variables (internal ?names) and their public names."""
-    order = []
-    for a in atoms:
-        for t in a:
-            if t[0] == "?" and t not in order:
-                order.append(t)
-    if vars_:
-        chosen = []
-        for v in as_list(vars_, "variables"):
-            name = v if v.startswith("?") else "?" + v
-            if name not in order:
-                raise KbError(f"variable {v} does not appear in the patterns")
-            chosen.append(name)
-        return tuple(chosen), tuple(c[1:] for c in chosen)
-    named = [v for v in order if not v.startswith("?__")]
-    if named:
-        return tuple(named), tuple(v[1:] for v in named)
-    anon = [v for v in order if v.startswith("?__")]
-    return tuple(anon), tuple("var%d" % (i + 1) for i in range(len(anon)))
-
-
-def _term_key(t: str):
-    """Sort key of a term: resources by id, then literals by value (numbers numerically)."""
-    if t[0] != '"':
-        return (0, 0, 0, t)
-    v = literal_value(t)
-    if isinstance(v, (int, float)):
-        return (1, 0, v, t)
-    return (1, 1, 0, str(v))
-
-
-def _row_key(row):
-    """Sort key of a result row."""
-    return tuple(_term_key(t) for t in row)
-
-
 class EmbeddedKB(KB):
     """In-process knowledge base; see :class:`kb_client.api.KB` for every method."""
 
-    def __init__(self, ontologies=None, commonsense: bool = True) -> None:
+    def __init__(self, ontologies=None, commonsense: bool = True, query_timeout: float = QUERY_TIMEOUT,
+                 max_rows: int = MAX_ROWS, idle_timeout: float = IDLE_TIMEOUT, persist: str = None,
+                 max_inferred: int = MAX_INFERRED) -> None:
         paths = []
         if commonsense:
             if not os.path.isfile(COMMONSENSE):
@@ -153,35 +95,49 @@ class EmbeddedKB(KB):
         self._initial = build_base(tuple(paths))
         self._base = self._initial          # what new models start from (empty after clear())
         self._models: dict = {}
-        self._subs: dict = {}
-        self._evt_counter = itertools.count(1)
-        self._expiry: list = []
-        self._expiry_seq = itertools.count()
-        self.events: queue.Queue = queue.Queue()
-        self._deliveries: queue.Queue = queue.Queue()
-        self._stop = threading.Event()
+        self._graphs = sparql.GraphCache()
         self._closed = False
+        self.query_timeout, self.max_rows, self.idle_timeout = query_timeout, max_rows, idle_timeout
+        self.max_inferred = max_inferred
+        self._used: dict = {}               # model -> time.monotonic() of its last use
+        self._released: set = set()         # models whose sessions ended (dropped once idle)
+        self._next_sweep = 0.0
+        self._journal = None
+        self.sync_writes = True             # fsync before returning (dialogs-kb batches them: False)
+        self._pending = threading.local()   # journal line of this thread's last write (for dialogs-kb)
+        self._events = Events(max_rows)
+        self.events = self._events.queue    # (event id, bindings) of subscriptions without a callback
+        self._expiry = Expiry(self._lock, self._expire, self._sweep)
         with self._lock:
             self._init_models()
-        self._event_thread = threading.Thread(target=self._event_loop, name="kb-events", daemon=True)
-        self._expiry_thread = threading.Thread(target=self._expiry_loop, name="kb-expiry", daemon=True)
-        self._event_thread.start()
-        self._expiry_thread.start()
+            if persist:
+                self._restore(persist)
 
     # ------------------------------------------------------------ plumbing
     def _init_models(self) -> None:
         """Robot model plus one model per Agent of the initial ontologies."""
-        self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
+        self._models = {}
+        self._new_model(ROBOT_MODEL)
         self._create_agent_models(self._models[ROBOT_MODEL].store.subjects(RDF_TYPE, AGENT_CLASS))
+
+    def _new_model(self, name: str) -> Model:
+        """A new model (cloned from the base), its writes journaled."""
+        model = self._models[name] = self._base.clone(name)
+        model.max_inferred = self.max_inferred
+        if self._journal is not None:
+            model.on_write = self._journal_write
+            self._journal.record("c", name)
+        return model
 
     def _create_agent_models(self, agents) -> None:
         """Create a model (cloned from the base) for each new agent."""
         for a in sorted(agents):
             if a[0] != '"' and not a.startswith("_:") and a not in self._models:
-                self._models[a] = self._base.clone(a)
+                self._new_model(a)
 
-    def _model_ids(self, models, create: bool = True) -> list:
-        """Normalise a ``models`` argument into existing model ids (creating named ones)."""
+    def _model_ids(self, models, create: bool = False, skip_unknown: bool = False) -> list:
+        """Normalise a ``models`` argument into existing model ids; an unknown one is a KbError,
+        unless ``create`` (writes create the models they name) or ``skip_unknown``."""
         if models is None or models == [] or models == ():
             return [ROBOT_MODEL]
         if isinstance(models, str):
@@ -192,30 +148,63 @@ class EmbeddedKB(KB):
         for m in models:
             if m is None or m == "":
                 m = ROBOT_MODEL
-            if not isinstance(m, str) or any(c.isspace() for c in m):
-                raise KbError(f"invalid model id {m!r}")
+            if not isinstance(m, str) or len(m) > 200 or any(c.isspace() for c in m) or not valid_text(m):
+                raise KbError(f"invalid model id {str(m)[:80]!r}")
             if m == "all":
                 return self.models()
             if m == "default":
                 m = ROBOT_MODEL
             if m not in self._models:
+                if skip_unknown:
+                    continue
                 if not create:
-                    raise KbError(f"unknown model '{m}'")
-                self._models[m] = self._base.clone(m)
+                    raise KbError(f"unknown model '{m[:80]}' (models are created by a write or create_model)")
+                self._new_model(m)
+            if create:
+                self._released.discard(m)
+            self._used[m] = time.monotonic()
             if m not in out:
                 out.append(m)
         return out
 
+    def _drop_model(self, model_id: str) -> None:
+        """Forget a model and everything attached to it (lock held)."""
+        if self._models.pop(model_id, None) is not None and self._journal is not None:
+            self._journal.record("x", model_id)
+        self._used.pop(model_id, None)
+        self._released.discard(model_id)
+        self._graphs.forget(model_id)
+        self._events.model_removed(model_id)
+        self._expiry.forget([model_id])
+
+    def _in_scene(self, agent: str) -> bool:
+        """Is the agent known to the robot (asserted or inferred ``rdf:type Agent``)?"""
+        return (agent, RDF_TYPE, AGENT_CLASS) in self._models[ROBOT_MODEL].store
+
+    def _sweep(self, _now: float) -> None:
+        """Expiry-thread tick (lock held): once a second, drop the released models idle for too long."""
+        mono = time.monotonic()
+        if mono < self._next_sweep or not self._released:
+            return
+        self._next_sweep = mono + 1.0
+        for m in list(self._released):
+            if m not in self._models:
+                self._released.discard(m)
+            elif not self._in_scene(m) and mono - self._used.get(m, 0.0) >= self.idle_timeout:
+                log.info("dropping the model of %s: released and idle for %.0f s", m, self.idle_timeout)
+                self._drop_model(m)
+        self._settle(self._commit())
+
     def _change(self, model_id: str, fn) -> None:
         """Run a mutation on a model, then fire events and create agent models."""
         model = self._models[model_id]
-        model.begin()
+        delta = None
         try:
-            fn(model)
+            with model.track() as delta:
+                fn(model)
         finally:
-            added, removed = model.end()
-            if added or removed:
-                self._after_change(model_id, model, added, removed)
+            if delta is not None and (delta.added or delta.removed):
+                self._after_change(model_id, model, delta.added, delta.removed)
 
     def _after_change(self, model_id, model, added, removed) -> None:
         """Create models for new agents and match subscriptions against the delta."""
@@ -223,15 +212,22 @@ class EmbeddedKB(KB):
             agents = [t[0] for t in added if t[1] == RDF_TYPE and t[2] == AGENT_CLASS]
             if agents:
                 self._create_agent_models(agents)
-        for sub in list(self._subs.values()):
-            if sub.active and model_id in sub.models:
-                self._match_subscription(sub, model_id, model, added, removed)
+        self._events.changed(model_id, model.store, added, removed)
 
     def _schedule(self, model_id: str, triples, expiry: float) -> None:
         """Queue statements for expiry."""
-        if expiry:
-            for t in triples:
-                heapq.heappush(self._expiry, (expiry, next(self._expiry_seq), model_id, t))
+        self._expiry.schedule(model_id, triples, expiry)
+
+    def _expire(self, due: dict) -> None:
+        """Expiry callback (lock held): retract what is due, unless a re-add extended its lifespan."""
+        for m, entries in due.items():
+            model = self._models.get(m)
+            if model is None:
+                continue
+            triples = [t for t, exp in entries if model.expiry(t) == exp]
+            if triples:
+                self._change(m, lambda model: model.retract_triples(triples))
+        self._settle(self._commit())
 
     @staticmethod
     def _expiry_time(lifespan) -> float:
@@ -244,6 +240,101 @@ class EmbeddedKB(KB):
         if self._closed:
             raise KbError("this knowledge base is closed")
 
+    # ----------------------------------------------------------- persistence
+    def _record(self, *op) -> None:
+        """Journal a model-level op (reset, clear) when persisting."""
+        if self._journal is not None:
+            self._journal.record(*op)
+
+    def _journal_write(self, op: str, model: str, payload, expiry: float) -> None:
+        """Model hook: a write to journal (triples, or rule texts for 'r')."""
+        if op == "r":
+            self._journal.record(op, model, list(payload))
+        elif op == "a":
+            self._journal.record(op, model, triples_json(payload), expiry)
+        else:
+            self._journal.record(op, model, triples_json(payload))
+
+    def _commit(self) -> int:
+        """Write the current call's journal line (lock held); snapshot when due. Its number, or 0."""
+        if self._journal is None:
+            return 0
+        seq = self._journal.commit()
+        if self._journal.due():
+            self._journal.snapshot(self._state())
+        return seq
+
+    def _settle(self, seq: int) -> None:
+        """Make line ``seq`` durable now, or leave it to the server (``sync_writes = False``)."""
+        if not seq:
+            return
+        if self.sync_writes:
+            self._journal.sync(seq)
+        else:
+            self._pending.seq = seq
+
+    def journal_seq(self) -> int:
+        """The journal line of this thread's last write not yet made durable (0: none); then forgets it."""
+        seq = getattr(self._pending, "seq", 0)
+        self._pending.seq = 0
+        return seq
+
+    def sync(self, seq: int) -> None:
+        """Return once journal line ``seq`` is on disk (one fsync serves every line written so far)."""
+        if self._journal is not None and seq:
+            self._journal.sync(seq)
+
+    def _state(self) -> dict:
+        """What a snapshot holds: each model's closure, asserted triples and rules (a model still
+        sharing the base's content is just named), and whether new models start from the ontologies."""
+        models = {}
+        for name, model in self._models.items():
+            if model.store is self._base.store:
+                models[name] = None
+            else:
+                models[name] = (list(model.store), dict(model.store.asserted), [r.text for r in model.user_rules])
+        return {"initial": self._base is self._initial, "models": models}
+
+    def _load_state(self, state: dict) -> None:
+        """Rebuild the models of a snapshot (their closure is loaded, not recomputed)."""
+        self._base = self._initial if state["initial"] else Model("__empty__")
+        self._models = {}
+        for name, content in state["models"].items():
+            model = self._new_model(name)
+            if content is not None:
+                closure, asserted, rules = content
+                expiries = list(asserted.values())
+                model.load(triples_of(closure), dict(zip(triples_of(asserted), expiries)),
+                           [parse_rule(r) for r in rules])
+
+    def _restore(self, directory: str) -> None:
+        """Load the snapshot and replay the journal of ``directory``, then journal from now on."""
+        journal = Journal(directory)
+        limit, self.max_inferred = self.max_inferred, 0  # what was acknowledged once is replayed in full
+        was_enabled = gc.isenabled()
+        gc.disable()  # the cyclic GC is pure overhead while building millions of small containers
+        try:
+            state, covers = journal.snapshot_state()
+            if state is not None:
+                self._load_state(state)
+            replay = Replay(self)
+            for ops in journal.replay(covers):
+                replay.apply(ops)
+            replay.flush()
+        finally:
+            if was_enabled:
+                gc.enable()
+        self._journal = journal
+        self.max_inferred = limit
+        for model in self._models.values():
+            model.on_write = self._journal_write
+            model.max_inferred = limit
+            for t, exp in model.store.asserted.items():
+                if exp:
+                    self._expiry.schedule(model.name, [t], exp)
+        journal.start(covers)
+        log.info("restored %d models from %s", len(self._models), directory)
+
     # --------------------------------------------------------------- service
     def hello(self) -> str:
         return f"kb_client {VERSION} (embedded)"
@@ -251,7 +342,7 @@ class EmbeddedKB(KB):
     def methods(self) -> list:
         out = []
         for name, fn in inspect.getmembers(type(self), inspect.isfunction):
-            if name.startswith("_"):
+            if name.startswith("_") or not hasattr(KB, name):  # the API, not the server's helpers
                 continue
             params = [p for p in inspect.signature(fn).parameters if p != "self"]
             out.append("%s(%s)" % (name, ", ".join(params)))
@@ -261,19 +352,21 @@ class EmbeddedKB(KB):
         if self._closed:
             return
         self._closed = True
-        self._stop.set()
-        self._deliveries.put(None)
-        for th in (self._event_thread, self._expiry_thread):
-            if th is not threading.current_thread():
-                th.join(timeout=2)
+        self._expiry.stop()
+        self._events.stop()
+        with self._lock:
+            if self._journal is not None:
+                self._journal.snapshot(self._state())  # a clean stop restarts from the snapshot alone
+                self._journal.close()
 
     # ------------------------------------------------------ changing knowledge
+    @durable
     def add(self, stmts, models=None, lifespan=0) -> bool:
         triples = [parse_statement(s) for s in as_list(stmts)]
         expiry = self._expiry_time(lifespan)
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.assert_triples(triples, expiry))
                 self._schedule(m, triples, expiry)
         return True
@@ -283,20 +376,21 @@ class EmbeddedKB(KB):
         found = []
         for pat in patterns:
             if all(t[0] != "?" for t in pat):
-                if pat in model.asserted:
+                if model.is_asserted(pat):
                     found.append(pat)
                 continue
             q = tuple(None if t[0] == "?" else t for t in pat)
             for t in model.store.match(*q):
-                if t in model.asserted and unify(pat, t) is not None:
+                if model.is_asserted(t) and unify(pat, t) is not None:
                     found.append(t)
         return list(dict.fromkeys(found))
 
+    @durable
     def remove(self, stmts, models=None) -> bool:
         patterns = [parse_pattern(s) for s in as_list(stmts)]
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, skip_unknown=True):  # nothing to remove from a missing model
                 self._change(m, lambda model: model.retract_triples(self._matching_asserted(model, patterns)))
         return True
 
@@ -310,13 +404,14 @@ class EmbeddedKB(KB):
         for s, p, o in triples:
             if self._functional(model, p):
                 old.extend((s, p, x) for x in model.store.objects(s, p)
-                           if x != o and (s, p, x) in model.asserted)
+                           if x != o and model.is_asserted((s, p, x)))
         return old
 
     def update(self, stmts, models=None, lifespan=0) -> bool:
         self.revise(stmts, {"method": "update", "models": models, "lifespan": lifespan})
         return True
 
+    @durable
     def revise(self, stmts, policy) -> dict:
         if not isinstance(policy, dict):
             raise KbError(f"invalid policy {policy!r}: expected a dict with a 'method' key")
@@ -332,7 +427,7 @@ class EmbeddedKB(KB):
         added, removed, rejected = {}, {}, {}
         with self._lock:
             self._check_open()
-            for m in self._model_ids(policy.get("models")):
+            for m in self._model_ids(policy.get("models"), create=True):
                 model = self._models[m]
                 if method == "retract":
                     def op(model):
@@ -354,7 +449,7 @@ class EmbeddedKB(KB):
                     def op(model):
                         self._safe_add(model, triples, expiry, replace, added, removed, rejected, m)
                 self._change(m, op)
-                self._schedule(m, [t for t in added if t in model.asserted], expiry)
+                self._schedule(m, [t for t in added if model.is_asserted(t)], expiry)
         return {"added": [statement(t) for t in added],
                 "removed": [statement(t) for t in removed if t not in added],
                 "rejected": [[statement(t), r] for t, r in rejected.items()]}
@@ -362,24 +457,17 @@ class EmbeddedKB(KB):
     def _safe_add(self, model, triples, expiry, replace, added, removed, rejected, model_id) -> None:
         """Add statements one at a time, undoing those that create a clash."""
         for t in triples:
-            if t in model.asserted or t in model.store and not replace:
+            if model.is_asserted(t) or t in model.store and not replace:
                 model.assert_triples([t], expiry)
                 added[t] = None
                 continue
             old = self._old_values(model, [t]) if replace else []
             before = consistency.clash_keys(model) if consistency.is_tbox_check(t) else frozenset()
-            journal = model._journal
-            model._journal = {}
-            try:
+            with model.track() as delta:
                 if old:
                     model.retract_triples(old)
                 model.assert_triples([t], expiry)
-                new = [x for x, was in model._journal.items() if not was and x in model.store]
-            finally:
-                sub, model._journal = model._journal, journal
-                for x, was in sub.items():
-                    journal.setdefault(x, was)
-            clashes = consistency.delta_clashes(model, new, before)
+            clashes = consistency.delta_clashes(model, delta.added, before)
             if clashes:
                 model.retract_triples([t])
                 if old:
@@ -392,11 +480,12 @@ class EmbeddedKB(KB):
                 added[t] = None
                 removed.update(dict.fromkeys(old))
 
+    @durable
     def addrules(self, rules, models=None) -> bool:
         parsed = [parse_rule(r) for r in as_list(rules, "rules")]
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.add_rules(parsed))
         return True
 
@@ -405,29 +494,44 @@ class EmbeddedKB(KB):
         atoms = [parse_pattern(p) for p in as_list(patterns, "patterns")]
         if not atoms:
             raise KbError("find needs at least one pattern")
-        selected, names = _select(atoms, vars)
+        selected, names = select(atoms, vars)
         filters = as_list(constraints, "constraints") if constraints else []
-        allvars = _select(atoms, None)[0] + tuple(v for a in atoms for v in a
+        allvars = select(atoms, None)[0] + tuple(v for a in atoms for v in a
                                                    if v.startswith("?__"))
         allvars = tuple(dict.fromkeys(allvars))
+        budget = Budget(self.query_timeout)
         with self._lock:
             self._check_open()
             rows = set()
-            for m in self._model_ids(models):
-                store = self._models[m].store
-                if filters:
-                    full = list({tuple(sol.get(v) for v in allvars) for sol in solve(store, atoms)})
-                    full = apply_filters(full, list(allvars), filters)
-                    idx = [allvars.index(v) for v in selected]
-                    rows.update(tuple(r[i] for i in idx) for r in full)
-                else:
-                    rows.update(tuple(sol[v] for v in selected) for sol in solve(store, atoms))
-        return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=_row_key)]
+            try:
+                for m in self._model_ids(models):
+                    store = self._models[m].store
+                    if filters:
+                        full = list(self._rows(store, atoms, allvars, budget))
+                        full = apply_filters(full, list(allvars), filters, budget)
+                        idx = [allvars.index(v) for v in selected]
+                        rows.update(tuple(r[i] for i in idx) for r in full)
+                    else:
+                        rows.update(self._rows(store, atoms, selected, budget))
+            except TooLong:
+                raise budget.error() from None
+        return [dict(zip(names, map(to_value, r))) for r in sorted(rows, key=row_key)]
+
+    def _rows(self, store, atoms, variables, budget) -> set:
+        """Distinct value tuples of ``variables`` solving the atoms; KbError past ``max_rows``."""
+        rows, limit = set(), self.max_rows
+        for sol in solve(store, atoms, None, budget):
+            rows.add(tuple(sol.get(v) for v in variables))
+            if len(rows) > limit:
+                raise KbError(f"query has more than {limit:,} results: add patterns or constraints "
+                              "that bind its variables")
+        return rows
 
     def exist(self, stmts, models=None) -> bool:
         atoms = [parse_pattern(p) for p in as_list(stmts)]
         if not atoms:
             return True
+        budget = Budget(self.query_timeout)
         with self._lock:
             self._check_open()
             for m in self._model_ids(models):
@@ -435,8 +539,12 @@ class EmbeddedKB(KB):
                 if all(t[0] != "?" for a in atoms for t in a):
                     if not all(a in store for a in atoms):
                         return False
-                elif next(iter(solve(store, atoms)), None) is None:
-                    return False
+                    continue
+                try:
+                    if next(iter(solve(store, atoms, None, budget)), None) is None:
+                        return False
+                except TooLong:
+                    raise budget.error() from None
         return True
 
     def check(self, stmts, models=None) -> bool:
@@ -446,18 +554,18 @@ class EmbeddedKB(KB):
             ok = True
             for m in self._model_ids(models):
                 model = self._models[m]
-                fresh = [t for t in triples if t not in model.asserted]
+                fresh = [t for t in triples if not model.is_asserted(t)]
                 before = consistency.clash_keys(model) if any(map(consistency.is_tbox_check, fresh)) \
                     else frozenset()
-                model.begin()
+                hook, model.on_write = model.on_write, None  # a trial: nothing to journal
                 try:
-                    model.assert_triples(fresh)
-                    new = [x for x, was in model._journal.items() if not was and x in model.store]
-                    if consistency.delta_clashes(model, new, before):
+                    with model.track() as delta:
+                        model.assert_triples(fresh)
+                    if consistency.delta_clashes(model, delta.added, before):
                         ok = False
                 finally:
                     model.retract_triples(fresh)
-                    model.end()
+                    model.on_write = hook
             return ok
 
     def check_consistency(self, models=None) -> dict:
@@ -483,7 +591,7 @@ class EmbeddedKB(KB):
             return "datatype_property"
         if taxonomy.is_class(store, t) and not (ts - taxonomy.META_CLASSES):
             return "class"
-        uses = store.pos.get(t)
+        uses = store.predicate_values(t)
         if uses:
             return "datatype_property" if all(o[0] == '"' for o in uses) else "object_property"
         if "rdf:Property" in ts or "owl:FunctionalProperty" in ts:
@@ -493,7 +601,7 @@ class EmbeddedKB(KB):
     def lookup(self, text, models=None) -> list:
         if not isinstance(text, str):
             raise KbError(f"invalid lookup text {text!r}")
-        key = text.strip().lower()
+        key = check_text(text, "lookup text").strip().lower()
         keys = {key}
         try:
             term = parse_term(text)
@@ -510,10 +618,10 @@ class EmbeddedKB(KB):
                 model = self._models[m]
                 store = model.store
                 for k in keys:
-                    for t in model.ids.get(k, ()):
-                        if t in store.spo or t in store.pos or t in store.osp:
+                    for t in model.named(k):
+                        if store.mentions(t):
                             found.setdefault(t, self._kind(model, t))
-                    for t in model.labels.get(k, ()):
+                    for t in model.labelled(k):
                         found.setdefault(t, self._kind(model, t))
         return [[t, k] for t, k in sorted(found.items())]
 
@@ -558,7 +666,7 @@ class EmbeddedKB(KB):
             ids = self._model_ids(models)
             model = self._models[ids[0]]
             store = model.store
-            exists = t in store.spo or t in store.pos or t in store.osp
+            exists = store.mentions(t)
             kind = self._kind(model, t) if exists else "undecided"
 
             def entries(ts):
@@ -643,212 +751,177 @@ class EmbeddedKB(KB):
         with self._lock:
             return [ROBOT_MODEL] + sorted(m for m in self._models if m != ROBOT_MODEL)
 
+    @durable
     def create_model(self, model_id) -> bool:
         with self._lock:
             self._check_open()
-            self._model_ids([model_id])
+            self._model_ids([model_id], create=True)
         return True
 
-    def remove_model(self, model_id) -> bool:
+    @staticmethod
+    def _agent_model(model_id, verb: str) -> str:
+        """Check the id of an agent's model (not the robot's) given to remove/release_model."""
         if not isinstance(model_id, str) or not model_id:
-            raise KbError(f"invalid model id {model_id!r}")
+            raise KbError(f"invalid model id {str(model_id)[:80]!r}")
+        if model_id in (ROBOT_MODEL, "default", "all"):
+            raise KbError(f"the model '{model_id}' cannot be {verb}")
+        return model_id
+
+    def release_model(self, model_id) -> bool:
+        self._agent_model(model_id, "released")
         with self._lock:
-            if model_id in (ROBOT_MODEL, "default", "all"):
-                raise KbError(f"the model '{model_id}' cannot be removed")
+            if model_id in self._models:
+                self._released.add(model_id)
+        return True
+
+    @durable
+    def remove_model(self, model_id) -> bool:
+        self._agent_model(model_id, "removed")
+        with self._lock:
             if model_id not in self._models:
                 raise KbError(f"unknown model '{model_id}'")
-            del self._models[model_id]
-            for sub in list(self._subs.values()):
-                if model_id in sub.models:
-                    sub.models = tuple(m for m in sub.models if m != model_id)
-                    if not sub.models:
-                        self._subs.pop(sub.id, None)
+            self._drop_model(model_id)
         return True
 
+    @durable
     def reset(self, models=None) -> bool:
         with self._lock:
             self._check_open()
             if models is None:
+                self._record("R", None)
                 self._base = self._initial
                 self._init_models()
                 ids = list(self._models)
             else:
-                ids = self._model_ids(models)
+                ids = self._model_ids(models, create=True)
+                self._record("R", ids)
                 for m in ids:
-                    self._models[m] = self._base.clone(m)
-            self._expiry = [e for e in self._expiry if e[2] not in ids]
-            heapq.heapify(self._expiry)
-            for sub in list(self._subs.values()):
-                sub.models = tuple(m for m in sub.models if m in self._models)
-                for m in sub.models:
-                    if m in ids:
-                        sub.seen[m] = self._current(sub, self._models[m].store)
+                    self._new_model(m)
+            self._expiry.forget(ids)
+            self._events.models_reset({m: model.store for m, model in self._models.items()}, set(ids))
         return True
 
+    @durable
     def clear(self) -> bool:
         with self._lock:
             self._check_open()
+            self._record("C")
             self._base = Model("__empty__")
-            self._models = {ROBOT_MODEL: self._base.clone(ROBOT_MODEL)}
-            self._subs.clear()
-            self._expiry = []
+            self._models = {}
+            self._new_model(ROBOT_MODEL)
+            self._used.clear()
+            self._released.clear()
+            self._events.clear()
+            self._expiry.clear()
         return True
 
     # ---------------------------------------------------------------- events
-    def _current(self, sub, store) -> set:
-        """Current value tuples of a subscription in a store."""
-        return {tuple(sol[v] for v in sub.variables) for sol in solve(store, sub.atoms)}
-
     def subscribe(self, patterns, callback=None, one_shot=False, models=None) -> str:
         atoms = tuple(parse_pattern(p) for p in as_list(patterns, "patterns"))
         if not atoms:
             raise KbError("subscribe needs at least one pattern")
         if callback is not None and not callable(callback):
             raise KbError(f"invalid callback {callback!r}: not callable")
-        variables, names = _select(atoms, None)
         with self._lock:
             self._check_open()
-            ids = tuple(self._model_ids(models))
-            sub = Subscription("evt_%d" % next(self._evt_counter), atoms, variables, names, ids,
-                               bool(one_shot), callback)
-            for m in ids:
-                sub.seen[m] = self._current(sub, self._models[m].store)
-            self._subs[sub.id] = sub
-        return sub.id
+            ids = tuple(self._model_ids(models, create=True))  # one may watch an agent yet to speak
+            stores = {m: self._models[m].store for m in ids}
+            budget = Budget(self.query_timeout)
+            try:
+                return self._events.add(atoms, ids, stores, bool(one_shot), callback, budget, self.max_rows)
+            except TooLong:
+                raise budget.error() from None
 
     def unsubscribe(self, event_id) -> bool:
         with self._lock:
-            sub = self._subs.pop(event_id, None) if isinstance(event_id, str) else None
-            if sub is not None:
-                sub.active = False
-            return sub is not None
-
-    def _match_subscription(self, sub, model_id, model, added, removed) -> None:
-        """Find bindings made new by an update (and forget those that stopped holding)."""
-        store = model.store
-        seen = sub.seen.setdefault(model_id, set())
-        if removed and seen:
-            if any(unify(a, t) is not None for t in removed for a in sub.atoms):
-                still = set()
-                for row in seen:
-                    b = dict(zip(sub.variables, row))
-                    if next(iter(solve(store, sub.atoms, b)), None) is not None:
-                        still.add(row)
-                seen.intersection_update(still)
-        if not added:
-            return
-        new = []
-        for i, atom in enumerate(sub.atoms):
-            rest = sub.atoms[:i] + sub.atoms[i + 1:]
-            for t in added:
-                b = unify(atom, t)
-                if b is None:
-                    continue
-                for sol in solve(store, rest, b):
-                    row = tuple(sol[v] for v in sub.variables)
-                    if row not in seen:
-                        seen.add(row)
-                        new.append(row)
-        if new:
-            bindings = [dict(zip(sub.names, map(to_value, r))) for r in sorted(new, key=_row_key)]
-            self._deliveries.put((sub, bindings))
-            if sub.one_shot:
-                sub.active = False
-                self._subs.pop(sub.id, None)
-
-    def _event_loop(self) -> None:
-        """Deliver events to callbacks (or the events queue), one at a time."""
-        while True:
-            item = self._deliveries.get()
-            if item is None:
-                return
-            sub, bindings = item
-            try:
-                if sub.callback is not None:
-                    sub.callback(bindings)
-                else:
-                    self.events.put((sub.id, bindings))
-            except Exception:  # a faulty callback must not kill event delivery
-                log.exception("event callback for %s failed", sub.id)
-
-    def _expiry_loop(self) -> None:
-        """Every 50 ms, retract the statements whose lifespan is over."""
-        while not self._stop.wait(0.05):
-            if not self._expiry:
-                continue
-            now = time.time()
-            with self._lock:
-                due: dict = {}
-                while self._expiry and self._expiry[0][0] <= now:
-                    exp, _, m, t = heapq.heappop(self._expiry)
-                    model = self._models.get(m)
-                    if model is not None and model.asserted.get(t) == exp:
-                        due.setdefault(m, []).append(t)
-                for m, triples in due.items():
-                    try:
-                        self._change(m, lambda model: model.retract_triples(triples))
-                    except Exception:
-                        log.exception("expiring statements in model %s failed", m)
+            return self._events.cancel(event_id)
 
     # -------------------------------------------------------------------- I/O
+    @durable
     def load(self, path, models=None) -> bool:
         triples = read_rdf(path)
         with self._lock:
             self._check_open()
-            for m in self._model_ids(models):
+            for m in self._model_ids(models, create=True):
                 self._change(m, lambda model: model.assert_triples(triples))
         return True
 
     def save(self, path, model=None) -> bool:
-        from rdflib import Graph
         if not isinstance(path, str) or not path:
             raise KbError(f"invalid path {path!r}")
-        fmt = _FORMATS.get(os.path.splitext(path)[1].lower(), "turtle")
         with self._lock:
             self._check_open()
             m = self._model_ids(model)[0]
-            g = Graph()
-            for p, ns in PREFIXES.items():
-                g.bind(p, ns)
-            for t in self._models[m].asserted:
-                g.add(tuple(to_rdflib(x) for x in t))
-        try:
-            g.serialize(destination=path, format=fmt, encoding="utf-8")
-        except OSError as err:
-            raise KbError(f"cannot save to '{path}': {err}") from None
+            triples = list(self._models[m].store.asserted)
+        write_rdf(path, triples)
         return True
 
     def sparql(self, query, model=None) -> object:
-        from rdflib import Graph
-        if not isinstance(query, str) or not query.strip():
-            raise KbError("invalid SPARQL query: empty")
-        from kb_client.query import SPARQL_PROLOGUE
-        with self._lock:
+        sparql.prepare(query)  # refuse a bad or outreaching query before any work
+        with self._lock:       # the graph is a snapshot: the query runs without holding the KB
             self._check_open()
-            m = self._model_ids(model)[0]
-            mod = self._models[m]
-            cache = getattr(mod, "_rdflib_cache", None)
-            if cache is None or cache[0] != mod.version or cache[1] is not mod.store:
-                g = Graph()
-                for t in mod.store:
-                    g.add(tuple(to_rdflib(x) for x in t))
-                mod._rdflib_cache = (mod.version, mod.store, g)
-            g = mod._rdflib_cache[2]
-            try:
-                text = query if "prefix" in query.lower()[:2000] and query.lstrip().lower().startswith("prefix") \
-                    else SPARQL_PROLOGUE + query
-                res = g.query(text)
-                if res.type == "ASK":
-                    return bool(res.askAnswer)
-                if res.type == "SELECT":
-                    names = [str(v) for v in res.vars]
-                    rows = []
-                    for r in res:
-                        rows.append({n: (to_value(from_rdflib(v)) if v is not None else None)
-                                     for n, v in zip(names, r)})
-                    return rows
-                return sorted(statement(tuple(from_rdflib(x) for x in t)) for t in res)
-            except KbError:
-                raise
-            except Exception as err:
-                raise KbError(f"invalid SPARQL query: {err}") from None
+            m = self._model_ids(model, create=False)[0]
+            graph = self._graphs.graph(self._models[m])
+        return sparql.run(graph, query, self.query_timeout)
+
+
+class Replay:
+    """Applies journal lines to a KB being restored; consecutive asserts into one model go in one batch."""
+
+    def __init__(self, kb: EmbeddedKB):
+        self.kb = kb
+        self.batch: list = []
+        self.key = None          # (model, expiry) of the batch
+        self.now = time.time()
+
+    def flush(self) -> None:
+        """Assert the pending batch."""
+        if self.batch:
+            model, expiry = self.key
+            self.kb._models[model].assert_triples(self.batch, expiry)
+            self.batch, self.key = [], None
+
+    def apply(self, ops: list) -> None:
+        """One journal line."""
+        kb = self.kb
+        for op in ops:
+            kind = op[0]
+            if kind == "a":
+                _, model, triples, expiry = op
+                if expiry and expiry <= self.now:
+                    continue  # expired while the KB was down
+                if self.key != (model, expiry):
+                    self.flush()
+                    self.key = (model, expiry)
+                if model not in kb._models:
+                    kb._new_model(model)
+                self.batch.extend(triples_of(triples))
+                continue
+            self.flush()
+            if kind == "d":
+                if op[1] in kb._models:
+                    kb._models[op[1]].retract_triples(triples_of(op[2]))
+            elif kind == "r":
+                if op[1] not in kb._models:
+                    kb._new_model(op[1])
+                kb._models[op[1]].add_rules([parse_rule(r) for r in op[2]])
+            elif kind == "c":
+                if op[1] not in kb._models:
+                    kb._new_model(op[1])
+            elif kind == "x":
+                kb._models.pop(op[1], None)
+            elif kind == "R":
+                self._reset(op[1])
+            elif kind == "C":
+                kb._base = Model("__empty__")
+                kb._models = {}
+                kb._new_model(ROBOT_MODEL)
+
+    def _reset(self, models) -> None:
+        kb = self.kb
+        if models is None:
+            kb._base = kb._initial
+            kb._init_models()
+        else:
+            for m in models:
+                kb._new_model(m)

@@ -11,11 +11,14 @@ from __future__ import annotations
 
 import gc
 from collections import defaultdict
+from contextlib import contextmanager
+from dataclasses import dataclass, field
 
+from kb_client.api import KbError
 from kb_client.query import join, order_atoms, solve
 from kb_client.rules import (COMPILE_PREDICATES, COMPILE_TYPES, OWL_RL_RULES, Compiled,
                              compile_tbox)
-from kb_client.store import TripleStore
+from kb_client.store import MemoryStore, Store
 from kb_client.terms import RDF_TYPE, RDFS_LABEL, literal_value
 
 TBOX_PREFIXES = ("rdfs:", "owl:", "rdf:")
@@ -32,6 +35,7 @@ SKIP_AFTER = {
     "prp-spo1": frozenset({"prp-spo1", "prp-dom", "prp-rng"}),
 }
 _NO_SKIP = frozenset()
+_NONE = frozenset()
 
 
 def _is_tbox_pred(p: str) -> bool:
@@ -70,13 +74,26 @@ def _neq_ok(rule, sol: dict) -> bool:
     return True
 
 
-class Model:
-    """Asserted triples (with expiry), their closure, the rule set and lookup indexes."""
+class TooManyInferences(Exception):
+    """An edit derived more than the model's ``max_inferred`` triples (it is then undone)."""
 
-    def __init__(self, name: str) -> None:
+
+@dataclass
+class Delta:
+    """What a block of edits changed in a model: triples that appeared and disappeared (net)."""
+    added: list = field(default_factory=list)
+    removed: list = field(default_factory=list)
+
+
+class Model:
+    """A store's triples (asserted, with expiry, and inferred), the rule set and lookup indexes.
+
+    The reasoner: it reads and writes the closure through the :class:`Store` protocol only.
+    """
+
+    def __init__(self, name: str, store: Store = None) -> None:
         self.name = name
-        self.store = TripleStore()
-        self.asserted: dict = {}            # triple -> expiry timestamp (0 = never)
+        self.store = store if store is not None else MemoryStore()
         self.user_rules: tuple = ()
         self.compiled = Compiled()
         self.labels: dict = {}              # lower-case label -> set of subjects
@@ -85,7 +102,16 @@ class Model:
         self._shared = False
         self._journal = None
         self._tbox_dirty = False
+        self.on_write = None                # op, model name, payload, expiry -> None (the KB's journal)
+        self.max_inferred = 0               # triples one edit may derive (0: no limit); past it, undone
+        self._room = None                   # what the running edit may still derive
         self._index_rules()
+
+    def __getstate__(self) -> dict:
+        """Pickled (snapshots): the content, not the caches nor the journal hook."""
+        state = dict(self.__dict__)
+        state.update(_journal=None, on_write=None, _cands={}, _hcands={})
+        return state
 
     # ------------------------------------------------------- copy-on-write
     def clone(self, name: str) -> "Model":
@@ -104,7 +130,6 @@ class Model:
         """Copy shared structures before the first write."""
         if self._shared:
             self.store = self.store.copy()
-            self.asserted = dict(self.asserted)
             self.labels = {k: set(v) for k, v in self.labels.items()}
             self.ids = {k: set(v) for k, v in self.ids.items()}
             self._cands = {}
@@ -243,18 +268,22 @@ class Model:
             self._tbox_dirty = True
         if p == RDFS_LABEL and o[0] == '"':
             self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
-        ids = self.ids
         for x in (s, p, o):
             if x[0] != '"':
-                k = x.lower()
-                e = ids.get(k)
-                if e is None:
-                    ids[k] = {x}
-                    if ":" in x or x[0] == "<":
-                        local = x.rstrip(">").replace("#", "/").rsplit("/", 1)[-1].rsplit(":", 1)[-1]
-                        ids.setdefault(local.lower(), set()).add(x)
-                elif x not in e:
-                    e.add(x)
+                self._index_id(x)
+
+    def _index_id(self, x: str) -> None:
+        """Make a resource findable by its id (and local name), case-insensitively."""
+        ids = self.ids
+        k = x.lower()
+        e = ids.get(k)
+        if e is None:
+            ids[k] = {x}
+            if ":" in x or x[0] == "<":
+                local = x.rstrip(">").replace("#", "/").rsplit("/", 1)[-1].rsplit(":", 1)[-1]
+                ids.setdefault(local.lower(), set()).add(x)
+        elif x not in e:
+            e.add(x)
 
     def _remove(self, t: tuple) -> None:
         """Delete a triple and keep the journal, rule caches and label index in step."""
@@ -274,21 +303,43 @@ class Model:
                 subjects.discard(s)
 
     # ------------------------------------------------------------ journal
-    def begin(self) -> None:
-        """Start recording which triples appear/disappear (for events and agents)."""
-        self._own()
-        if self._journal is None:
-            self._journal = {}
+    @contextmanager
+    def track(self):
+        """Record the triples that appear/disappear in the block; yields a Delta filled on exit.
 
-    def end(self) -> tuple:
-        """Stop recording; return (appeared, disappeared) net triple lists."""
-        j, self._journal = self._journal or {}, None
-        store = self.store
-        added = [t for t, before in j.items() if not before and t in store]
-        removed = [t for t, before in j.items() if before and t not in store]
-        if added or removed:
-            self.version += 1
-        return added, removed
+        Blocks nest: an inner block sees only its own changes, the outer one sees all."""
+        self._own()
+        outer, self._journal = self._journal, {}
+        delta = Delta()
+        try:
+            yield delta
+        finally:
+            inner, self._journal = self._journal, outer
+            store = self.store
+            delta.added = [t for t, before in inner.items() if not before and t in store]
+            delta.removed = [t for t, before in inner.items() if before and t not in store]
+            if outer is not None:
+                for t, before in inner.items():
+                    outer.setdefault(t, before)
+            if delta.added or delta.removed:
+                self.version += 1
+
+    # ------------------------------------------------------------ lookup
+    def named(self, key: str) -> set:
+        """Terms whose id (or local name) is ``key``, lower-case; do not mutate."""
+        return self.ids.get(key, _NONE)
+
+    def labelled(self, key: str) -> set:
+        """Subjects having an rdfs:label equal to ``key`` once stripped and lower-cased; do not mutate."""
+        return self.labels.get(key, _NONE)
+
+    def is_asserted(self, t: tuple) -> bool:
+        """True if the triple was asserted (not only inferred)."""
+        return t in self.store.asserted
+
+    def expiry(self, t: tuple):
+        """Expiry time of an asserted triple (0 = never), None if it is not asserted."""
+        return self.store.asserted.get(t)
 
     # -------------------------------------------------------- reasoning
     def _propagate(self, seeds: list) -> None:
@@ -296,6 +347,7 @@ class Model:
         store = self.store
         queue = [(t, _NO_SKIP) for t in seeds]
         big = len(queue) > 500
+        room = self._room
         if big:  # the cyclic GC is pure overhead while building many small containers
             was_enabled = gc.isenabled()
             gc.disable()
@@ -306,13 +358,20 @@ class Model:
                     if d not in store:
                         self._add(d)
                         queue.append((d, SKIP_AFTER.get(rule.name, _NO_SKIP)))
+                        if room is not None:
+                            room -= 1
+                            if room < 0:
+                                raise TooManyInferences()
         finally:
+            if room is not None:
+                self._room = room
             if big and was_enabled:
                 gc.enable()
 
     def _dred(self, seeds) -> None:
         """Delete ``seeds`` and everything derived only from them (DRed)."""
-        store, asserted = self.store, self.asserted
+        store = self.store
+        asserted = store.asserted
         od, queue = set(), []
         for t in seeds:
             if t not in asserted and t in store and t not in od:
@@ -361,7 +420,12 @@ class Model:
         """Evaluate new rules over the whole store and propagate their conclusions."""
         new = []
         for rule in rules:
-            for sol in list(solve(self.store, rule.body)):
+            solutions = []
+            for sol in solve(self.store, rule.body):
+                solutions.append(sol)
+                if self._room is not None and len(solutions) > self._room:
+                    raise TooManyInferences()  # before the solutions themselves fill the memory
+            for sol in solutions:
                 if rule.neq and not _neq_ok(rule, sol):
                     continue
                 for h in rule.head:
@@ -373,16 +437,59 @@ class Model:
 
     # ------------------------------------------------------- public edits
     def assert_triples(self, triples, expiry: float = 0.0) -> None:
-        """Assert triples (expiry: absolute time, 0 = never) and materialise consequences."""
+        """Assert triples (expiry: absolute time, 0 = never) and materialise consequences.
+
+        Past ``max_inferred`` new triples the edit is undone and KbError raised."""
         self._own()
-        store, asserted = self.store, self.asserted
+        triples = list(triples)
+        previous = {t: self.store.asserted.get(t) for t in triples} if self.max_inferred else None
+        self._bounded(lambda: self._assert(triples, expiry), previous)
+        if self.on_write is not None:
+            self.on_write("a", self.name, triples, expiry)
+
+    def _bounded(self, edit, previous: dict) -> None:
+        """Run an edit within ``max_inferred``; past it, put the model back exactly as it was."""
+        if not self.max_inferred:
+            edit()
+            return
+        rules, compiled = self.user_rules, self.compiled
+        self._room = self.max_inferred
+        try:
+            with self.track() as delta:
+                try:
+                    edit()
+                    return
+                except TooManyInferences:
+                    pass
+        finally:
+            self._room = None
+        for t in delta.added:
+            self._remove(t)
+        for t in delta.removed:
+            self._add(t)
+        for t, expiry in previous.items():
+            if expiry is None:
+                self.store.unassert(t)
+            else:
+                self.store.set_asserted(t, expiry)
+        if rules is not self.user_rules or compiled is not self.compiled:
+            self.user_rules, self.compiled = rules, compiled
+            self._index_rules()
+        self._tbox_dirty = False
+        raise KbError(f"this change would infer more than {self.max_inferred:,} statements "
+                      f"in model {self.name}: not applied")
+
+    def _assert(self, triples: list, expiry: float) -> None:
+        """assert_triples without the bound."""
+        store = self.store
+        asserted = store.asserted
         seeds = []
         for t in triples:
             cur = asserted.get(t)
             if cur is None:
-                asserted[t] = expiry
+                store.set_asserted(t, expiry)
             elif cur != 0:
-                asserted[t] = 0 if expiry == 0 else max(cur, expiry)
+                store.set_asserted(t, 0 if expiry == 0 else max(cur, expiry))
             if t not in store:
                 self._add(t)
                 seeds.append(t)
@@ -392,11 +499,9 @@ class Model:
     def retract_triples(self, triples) -> list:
         """Un-assert triples and withdraw what followed only from them; returns those un-asserted."""
         self._own()
-        gone = []
-        for t in triples:
-            if t in self.asserted:
-                del self.asserted[t]
-                gone.append(t)
+        gone = [t for t in triples if self.store.unassert(t)]
+        if gone and self.on_write is not None:
+            self.on_write("d", self.name, gone, 0)
         if gone:
             self._dred(gone)
             self._recompile()
@@ -408,21 +513,44 @@ class Model:
         fresh = [r for r in rules if r not in self.user_rules]
         if not fresh:
             return
-        self.user_rules = self.user_rules + tuple(fresh)
+
+        def edit():
+            self.user_rules = self.user_rules + tuple(fresh)
+            self._index_rules()
+            self._fire_rules(fresh)
+        self._bounded(edit, {})
+        if self.on_write is not None:
+            self.on_write("r", self.name, [r.text for r in fresh], 0)
+
+    def load(self, closure, asserted: dict, rules) -> None:
+        """Replace the content by a saved closure (a snapshot): indexes rebuilt, nothing re-derived."""
+        self._shared = False
+        self.store = MemoryStore()
+        self.labels, self.ids = {}, {}
+        self.user_rules = tuple(rules)
+        store, terms = self.store, set()
+        for t in closure:
+            store.add(*t)
+            terms.update(t)
+        for x in terms:
+            if x[0] != '"':
+                self._index_id(x)
+        for s, _, o in store.match(None, RDFS_LABEL, None):
+            if o[0] == '"':
+                self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
+        for t, expiry in asserted.items():
+            self.store.set_asserted(t, expiry)
+        self.compiled = compile_tbox(self.store)
+        self._tbox_dirty = False
         self._index_rules()
-        self._fire_rules(fresh)
+        self.version += 1
 
     def clear(self) -> None:
         """Remove everything (facts, rules) from this model."""
         self._shared = False
-        self.store = TripleStore()
-        self.asserted = {}
+        self.store = MemoryStore()
         self.user_rules = ()
         self.compiled = Compiled()
         self.labels, self.ids = {}, {}
         self._index_rules()
         self.version += 1
-
-    def is_asserted(self, t: tuple) -> bool:
-        """True if the triple was asserted (not only inferred)."""
-        return t in self.asserted

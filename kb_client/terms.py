@@ -9,6 +9,7 @@ a statement string is simply ``" ".join(triple)``.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 import sys
@@ -60,6 +61,23 @@ _FLOAT_TYPES = {"xsd:decimal", "xsd:double", "xsd:float"}
 
 _anon_counter = itertools.count()
 intern = sys.intern
+
+#: Texts longer than this are not cached: the caches stay bounded in bytes, not just in entries.
+CACHED_TEXT = 512
+
+
+def short_cache(maxsize: int):
+    """lru_cache for functions of one string, used only when the string is short (a client's
+    100 kB literals must not be kept by the thousand)."""
+    def decorate(fn):
+        cached = lru_cache(maxsize=maxsize)(fn)
+
+        @functools.wraps(fn)
+        def call(text):
+            return cached(text) if len(text) <= CACHED_TEXT else fn(text)
+        call.cache_clear, call.cache_info = cached.cache_clear, cached.cache_info
+        return call
+    return decorate
 
 
 def is_var(t: str) -> bool:
@@ -119,7 +137,7 @@ def make_literal(lexical: str, lang: str | None = None, datatype: str | None = N
     return intern(body)
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def split_literal(t: str) -> tuple:
     """``'"3"^^xsd:integer'`` -> ``("3", None, "xsd:integer")`` (lexical unescaped)."""
     end = t.rindex('"')
@@ -132,7 +150,7 @@ def split_literal(t: str) -> tuple:
     return lexical, None, None
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def literal_value(t: str):
     """Python value of a literal term (int, float, bool or str)."""
     lexical, _lang, dtype = split_literal(t)
@@ -167,7 +185,7 @@ def value_to_term(value) -> str:
 
 
 # --------------------------------------------------------------------- IRIs
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def shorten_iri(iri: str) -> str:
     """Full IRI -> short term (bare name, prefix:name, or <iri>)."""
     if iri.startswith(DEFAULT_NAMESPACE):
@@ -184,7 +202,7 @@ def shorten_iri(iri: str) -> str:
     return intern("<" + iri + ">")
 
 
-@lru_cache(maxsize=65536)
+@short_cache(65536)
 def expand(t: str) -> str:
     """Short resource term -> full IRI (blank nodes and literals are not IRIs)."""
     if t[0] == "<":
@@ -225,7 +243,7 @@ def _token_to_term(kind: str, text: str, stmt: str) -> str:
         return intern(text)
     if kind == "num":
         if re.fullmatch(r"[+-]?\d+", text):
-            return make_literal(str(int(text)), datatype=XSD_INTEGER)
+            return make_literal(_canonical_integer(text), datatype=XSD_INTEGER)
         if "e" in text or "E" in text:
             return make_literal(text, datatype="xsd:double")
         return make_literal(text, datatype="xsd:decimal")
@@ -237,6 +255,23 @@ def _token_to_term(kind: str, text: str, stmt: str) -> str:
     if ":" in text:
         return _prefixed(text, stmt)
     return intern(text)
+
+
+def _canonical_integer(text: str) -> str:
+    """``"+007"`` -> ``"7"``, without int() (which refuses more than 4,300 digits)."""
+    sign = "-" if text[0] == "-" else ""
+    digits = text.lstrip("+-").lstrip("0") or "0"
+    return ("" if digits == "0" else sign) + digits
+
+
+def check_text(text: str, what: str = "text") -> str:
+    """The text itself, or KbError if it is not valid Unicode (a lone surrogate, as JSON allows)."""
+    if not text.isascii():
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            raise KbError(f"invalid {what}: it holds a lone surrogate (not valid Unicode)") from None
+    return text
 
 
 def _prefixed(text: str, stmt: str) -> str:
@@ -252,6 +287,7 @@ def tokenize(text: str) -> list:
     """Split a statement into internal terms; raise KbError on anything unexpected."""
     if not isinstance(text, str):
         raise KbError(f"invalid statement {text!r}: expected a string")
+    check_text(text, "statement")
     terms, pos, n = [], 0, len(text)
     while True:
         while pos < n and text[pos].isspace():
@@ -272,7 +308,7 @@ def tokenize(text: str) -> list:
     return terms
 
 
-@lru_cache(maxsize=4096)
+@short_cache(4096)
 def _parse_cached(text: str) -> tuple:
     """Parse a statement once (statements repeat a lot); errors are not cached."""
     terms = tokenize(text)

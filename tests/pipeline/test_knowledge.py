@@ -12,6 +12,7 @@ def test_queries_default_to_the_speakers_model(kb):
 
 
 def test_find_class_by_label_plural_and_compound(kb):
+    kb.create_model("human")
     k = Gateway(kb, "human")
     assert k.find_class("video tapes") == "VideoTape"
     assert k.find_class("Boxes") == "Box"
@@ -25,6 +26,7 @@ def test_class_used_only_in_axioms_is_found_by_id(kb):
 
 
 def test_writes_and_the_turn_memory(kb):
+    kb.create_model("human")
     k = Gateway(kb, "human")
     cup = S("cup_1", "rdf:type", "Cup")
     assert not k.exist([cup])
@@ -38,6 +40,7 @@ def test_writes_and_the_turn_memory(kb):
 
 
 def test_requests_are_counted_and_repeated_reads_cost_nothing(kb):
+    kb.create_model("human")
     kb.add(["t1 rdf:type Table"], models=["human"])
     k = Gateway(kb, "human")
     k.find_class("table")

@@ -25,11 +25,13 @@ def group(text, where="object"):
 
 
 def resolver(kb, speaker="human", context=None, **kw):
+    kb.create_model(speaker)  # as a session does: the KB creates no model for a read
     return Resolver(Gateway(kb, speaker), context or DialogueContext(), LANGUAGE.vocab, **kw)
 
 
 def resolved(kb, text, speaker="human"):
     """The unit of the resolution stage for the first sentence of ``text``."""
+    kb.create_model(speaker)
     unit = Unit(parse(text, LANGUAGE.lexicon).sentences[0])
     return resolve(unit, Gateway(kb, speaker), DialogueContext(), LANGUAGE)
 

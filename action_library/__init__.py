@@ -7,14 +7,17 @@ shipped one, loaded once.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Optional, Union
+from typing import Annotated, Literal, Optional, Union
 
-import yaml
+from pydantic import StringConstraints, model_validator
 
-SLOTS = ("subject", "direct_object", "indirect", "bare_indirect")
+from dialogs import datafiles
+from dialogs.datafiles import Document, Schema
+
 DEFAULT_FILE = Path(__file__).with_name("actions.yaml")
 
 
@@ -73,29 +76,70 @@ class ActionLibrary:
                       roles=(Role(slot="subject", predicate="performedBy", default="robot"),))
 
 
+Word = Annotated[str, StringConstraints(pattern=r"^[a-z][a-z' -]*$")]        # a verb or preposition
+KbName = Annotated[str, StringConstraints(pattern=r"^[A-Za-z_][A-Za-z0-9_]*(:[A-Za-z_][A-Za-z0-9_]*)?$")]
+
+
+class RoleSpec(Schema):
+    """One role as written in the file (see the comment at the top of ``actions.yaml``)."""
+
+    slot: Literal["subject", "direct_object", "indirect", "bare_indirect"]
+    predicate: KbName
+    range: Optional[KbName] = None
+    preps: list[Word] = []
+    default: Optional[Literal["speaker", "robot"]] = None
+    optional: bool = False
+    locates: bool = False
+
+    @model_validator(mode="after")
+    def _preps_only_on_indirect(self) -> "RoleSpec":
+        if self.preps and self.slot != "indirect":
+            raise ValueError(f"preps only apply to the 'indirect' slot (this role's slot is {self.slot!r})")
+        return self
+
+
+class ActionSpec(Schema):
+    """One verb as written in the file."""
+
+    concept: Optional[KbName] = None
+    synonyms: list[Word] = []
+    roles: list[RoleSpec] = []
+
+
+class LibrarySpec(Schema):
+    """A whole action-library file."""
+
+    fallback_predicate: KbName = "involves"
+    actions: dict[Word, Optional[ActionSpec]]
+
+
+def _action(verb: str, spec: Optional[ActionSpec]) -> Action:
+    """The typed action of one verb of the file."""
+    spec = spec or ActionSpec()
+    roles = tuple(Role(slot=r.slot, predicate=r.predicate, range=r.range, preps=tuple(r.preps), default=r.default,
+                       optional=r.optional, locates=r.locates) for r in spec.roles)
+    return Action(verb=verb, concept=spec.concept or verb.capitalize(), synonyms=tuple(spec.synonyms), roles=roles)
+
+
 def load(source: Union[str, Path, dict]) -> ActionLibrary:
-    """Load an action library from a YAML file (or an already-parsed mapping); raises ValueError when malformed."""
-    data = source if isinstance(source, dict) else yaml.safe_load(Path(source).read_text(encoding="utf-8"))
-    if not isinstance(data, dict) or not isinstance(data.get("actions"), dict):
-        raise ValueError(f"{source}: an action library needs an 'actions' mapping")
-    actions = []
-    for verb, spec in data["actions"].items():
-        spec = spec or {}
-        roles = []
-        for r in spec.get("roles", []) or []:
-            if r.get("slot") not in SLOTS or not r.get("predicate"):
-                raise ValueError(f"{source}: action {verb!r}: bad role {r!r} (slot one of {SLOTS}, predicate needed)")
-            roles.append(Role(slot=r["slot"], predicate=r["predicate"], range=r.get("range"),
-                              preps=tuple(str(p).lower() for p in r.get("preps", []) or []),
-                              default=r.get("default"), optional=bool(r.get("optional", False)),
-                              locates=bool(r.get("locates", False))))
-        actions.append(Action(verb=str(verb).lower(), concept=spec.get("concept") or str(verb).capitalize(),
-                              synonyms=tuple(str(s).lower() for s in spec.get("synonyms", []) or []),
-                              roles=tuple(roles)))
-    return ActionLibrary(actions=tuple(actions), fallback_predicate=data.get("fallback_predicate", "involves"))
+    """Load an action library from a YAML file (or an already-parsed mapping).
+
+    A malformed library raises ``DataFileError`` (a ValueError) naming the file, the line and the key:
+    unknown keys, wrong types, bad slots, and a verb or synonym claimed by two actions."""
+    doc = Document("(mapping)", source) if isinstance(source, dict) else datafiles.read(source)
+    spec = doc.validate(LibrarySpec)
+    owner: dict[str, str] = {}
+    for verb, action in spec.actions.items():
+        for i, word in enumerate([verb] + list(action.synonyms if action else [])):
+            if word in owner and owner[word] != verb:
+                path = ("actions", verb) if i == 0 else ("actions", verb, "synonyms", i - 1)
+                raise doc.error(path, f"{word!r} already means the action {owner[word]!r}")
+            owner[word] = verb
+    return ActionLibrary(actions=tuple(_action(v, a) for v, a in spec.actions.items()),
+                         fallback_predicate=spec.fallback_predicate)
 
 
 @lru_cache(maxsize=1)
 def default_library() -> ActionLibrary:
-    """The action library shipped with Dialogs."""
-    return load(DEFAULT_FILE)
+    """The action library shipped with Dialogs (or the file named by ``$DIALOGS_ACTIONS``)."""
+    return load(os.environ.get("DIALOGS_ACTIONS") or DEFAULT_FILE)

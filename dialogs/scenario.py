@@ -1,7 +1,7 @@
 """Scenarios: the initial situation of a dialogue (ontology, robot, speaker, knowledge per model).
 
 A scenario file is YAML with the suite-header keys of the corpus format
-(``../shared/spec/corpus-format.md``): ``ontology``, ``robot``, ``speaker`` and
+(``docs/spec/scenario-format.md``): ``ontology``, ``robot``, ``speaker`` and
 ``kb`` (model → statements). The evaluation harness (suite kb + case kb) and
 ``dialogs chat|serve|xmpp --scenario`` share this one implementation, so a scene
 behaves the same in a test and in a live chat.
@@ -12,27 +12,78 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Optional
+from typing import Annotated, Any, Iterable, Mapping, Optional
 
-import yaml
+from pydantic import AfterValidator, BeforeValidator, StringConstraints
 
-from dialogs.evaluation.patterns import PatternError, parse_statement
+from dialogs import datafiles
+from dialogs.datafiles import DataFileError, Document, Schema
+from kb_client.api import KbError
+from kb_client.terms import parse_statement
 
 BUILTIN_SCENARIO = Path(__file__).parent / "data" / "living_room.yaml"
 ALL = "all"
 _ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_.\-]*$")
-HEADER_KEYS = ("ontology", "robot", "speaker", "kb")
 
 KBMapping = Mapping[str, tuple[str, ...]]
 
 
-class ScenarioError(ValueError):
-    """A malformed scenario or corpus file; the message names the file, the case and the key."""
+#: The error of every malformed scenario or corpus file (``file:line: key: reason``).
+ScenarioError = DataFileError
 
-    def __init__(self, file: Any, key: str, message: str, case: Optional[str] = None):
-        self.file, self.key, self.case, self.reason = str(file), key, case, message
-        where = f"{self.file}: " + (f"case {case!r}: " if case is not None else "") + f"key {key!r}"
-        super().__init__(f"{where}: {message}")
+
+def is_id(value: Any) -> bool:
+    """True for an agent/model id: a word usable as a KB term."""
+    return isinstance(value, str) and bool(_ID.match(value))
+
+
+def _id(value: str) -> str:
+    """An agent/model id, or ValueError."""
+    if not is_id(value):
+        raise ValueError(f"must be an id (a word like 'human'), got {value!r}")
+    return value
+
+
+def _statement(text: str) -> str:
+    """A ground statement the KB accepts: three terms, no variable, no ``*``."""
+    try:
+        parse_statement(text)
+    except KbError as exc:
+        reason = str(exc)
+        if "variables are not allowed" in reason:
+            reason = f"{text!r}: * and ?variables are only allowed in patterns (expect), not in knowledge"
+        raise ValueError(reason) from None
+    return text.strip()
+
+
+def one_or_more(value: Any) -> Any:
+    """A list key written as one string (or left empty) is a list of one (or none)."""
+    if value is None:
+        return []
+    return [value] if isinstance(value, str) else value
+
+
+Id = Annotated[str, AfterValidator(_id)]
+Statement = Annotated[str, AfterValidator(_statement)]
+Statements = Annotated[list[Statement], BeforeValidator(one_or_more)]
+KbSpec = Optional[dict[Id, Statements]]
+
+
+class ScenarioFile(Schema):
+    """A scenario file: the suite-header keys of the corpus format (``docs/spec/scenario-format.md``)."""
+
+    ontology: Annotated[str, StringConstraints(min_length=1)] = "commonsense"
+    robot: Id = "myself"
+    speaker: Id = "human"
+    kb: KbSpec = None
+
+
+class CorpusHeader(ScenarioFile):
+    """A corpus file read as a scenario: its header is used, its cases are not (``dialogs check`` reads them)."""
+
+    suite: Any = None
+    description: Any = None
+    cases: Any = None
 
 
 @dataclass(frozen=True)
@@ -50,96 +101,38 @@ class Scenario:
         return agents_of([self.kb], [self.speaker], self.robot)
 
 
-class _Loader(yaml.SafeLoader):
-    """YAML 1.2-style booleans: only true/false, so that ``say: no`` or ``answer: yes`` stay strings."""
-
-
-_Loader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-_Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-                              list("tTfF"))
-
-
-def read_yaml(path: Path) -> Any:
-    """Parse one YAML file (UTF-8), turning read and syntax errors into ScenarioError."""
-    try:
-        with open(path, encoding="utf-8") as stream:   # a stream: YAML errors then name the file
-            return yaml.load(stream, Loader=_Loader)
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError(path, "(file)", f"cannot read the file: {exc}") from None
-    except yaml.YAMLError as exc:
-        raise ScenarioError(path, "(file)", f"invalid YAML: {exc}".replace("\n", " ")) from None
-
-
 def check_id(value: Any, file: Any, key: str, case: Optional[str] = None) -> str:
-    """An agent/model id: a non-empty word usable as a KB term."""
-    if not isinstance(value, str) or not _ID.match(value):
-        raise ScenarioError(file, key, f"must be an id (a word like 'human'), got {value!r}", case)
+    """An agent/model id given outside a file (``--speaker``); DataFileError when it is not one."""
+    if not is_id(value):
+        raise DataFileError(file, key, f"must be an id (a word like 'human'), got {value!r}", case=case)
     return value
 
 
-def parse_statements(value: Any, file: Any, key: str, case: Optional[str] = None, *,
-                     patterns: bool = False) -> tuple[str, ...]:
-    """A list of statements (or patterns): each a string of three well-formed terms."""
-    if isinstance(value, str):
-        value = [value]
-    if not isinstance(value, list):
-        raise ScenarioError(file, key, f"must be a list of statements, got {type(value).__name__}", case)
-    out = []
-    for i, stmt in enumerate(value):
-        try:
-            parse_statement(stmt, allow_patterns=patterns)
-        except PatternError as exc:
-            raise ScenarioError(file, f"{key}[{i}]", str(exc), case) from None
-        out.append(stmt.strip())
-    return tuple(out)
+def kb_mapping(spec: Optional[dict[str, list[str]]]) -> dict[str, tuple[str, ...]]:
+    """A validated ``kb`` key as ``{model: (statements...)}``."""
+    return {model: tuple(stmts) for model, stmts in (spec or {}).items()}
 
 
-def parse_kb_mapping(value: Any, file: Any, key: str = "kb", case: Optional[str] = None) -> dict[str, tuple[str, ...]]:
-    """``{model: [statements]}`` as found under a ``kb`` key or a ``before`` change."""
-    if value is None:
-        return {}
-    if not isinstance(value, dict):
-        raise ScenarioError(file, key, "must be a mapping model → list of statements", case)
-    out: dict[str, tuple[str, ...]] = {}
-    for model, stmts in value.items():
-        check_id(model, file, f"{key}.{model}", case)
-        out[model] = parse_statements(stmts if stmts is not None else [], file, f"{key}.{model}", case)
-    return out
-
-
-def scenario_from_mapping(data: Any, path: Optional[Path], *, extra_keys: Iterable[str] = ()) -> Scenario:
-    """Validate the header keys of a scenario/corpus mapping; other keys must be in ``extra_keys``."""
-    file = path if path is not None else "(scenario)"
-    if not isinstance(data, dict):
-        raise ScenarioError(file, "(file)", "must hold one YAML mapping")
-    allowed = set(HEADER_KEYS) | set(extra_keys)
-    for key in data:
-        if key not in allowed:
-            raise ScenarioError(file, str(key), f"unknown key (expected one of: {', '.join(sorted(allowed))})")
-    ontology = data.get("ontology", "commonsense")
-    if not isinstance(ontology, str) or not ontology.strip():
-        raise ScenarioError(file, "ontology", "must be 'commonsense', 'none' or a file path")
+def scenario_of(header: ScenarioFile, doc: Document) -> Scenario:
+    """The Scenario of a validated header; the ontology file is found relative to the file."""
+    ontology = header.ontology
     if ontology not in ("commonsense", "none"):
-        base = Path(path).parent if path is not None else Path.cwd()
-        resolved = (base / ontology).resolve()
+        resolved = (Path(doc.file).parent / ontology).resolve()
         if not resolved.is_file():
-            raise ScenarioError(file, "ontology", f"no such ontology file: {resolved}")
+            raise doc.error(("ontology",), f"no such ontology file: {resolved} "
+                            "(give 'commonsense', 'none' or a path relative to this file)")
         ontology = str(resolved)
-    robot = check_id(data.get("robot", "myself"), file, "robot")
-    speaker = check_id(data.get("speaker", "human"), file, "speaker")
-    kb = parse_kb_mapping(data.get("kb"), file, "kb")
-    return Scenario(ontology=ontology, robot=robot, speaker=speaker, kb=kb, path=Path(path) if path else None)
+    return Scenario(ontology=ontology, robot=header.robot, speaker=header.speaker, kb=kb_mapping(header.kb),
+                    path=Path(doc.file))
 
 
 def load_scenario(path: Any = None) -> Scenario:
-    """Read a scenario file (the built-in living room when ``path`` is None)."""
-    path = Path(path) if path is not None else BUILTIN_SCENARIO
-    data = read_yaml(path)
-    # A corpus file is a valid scenario too: its suite/cases keys are simply not used here.
-    return scenario_from_mapping(data, path, extra_keys=("suite", "description", "cases"))
+    """Read a scenario file (the built-in living room when ``path`` is None); DataFileError if malformed.
+
+    A corpus file is a valid scenario too: it is then validated whole, and its header is used."""
+    doc = datafiles.read(Path(path) if path is not None else BUILTIN_SCENARIO)
+    is_corpus = isinstance(doc.data, dict) and ("cases" in doc.data or "suite" in doc.data)
+    return scenario_of(doc.validate(CorpusHeader if is_corpus else ScenarioFile), doc)
 
 
 def agents_of(mappings: Iterable[Mapping[str, Any]], speakers: Iterable[str], robot: str) -> list[str]:

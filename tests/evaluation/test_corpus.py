@@ -18,12 +18,12 @@ MALFORMED = {
     # name: (yaml text, words the message must contain)
     "not-a-mapping": ("- a\n- b\n", ["(file)"]),
     "invalid-yaml": ("suite: x\ncases: [\n", ["invalid YAML"]),
-    "missing-suite": ("cases:" + GOOD_CASE, ["'suite'", "missing"]),
-    "missing-cases": ("suite: s\n", ["'cases'"]),
-    "unknown-suite-key": ("suite: s\ncasess: []\ncases:" + GOOD_CASE, ["'casess'", "unknown key"]),
+    "missing-suite": ("cases:" + GOOD_CASE, [":1: suite: missing"]),
+    "missing-cases": ("suite: s\n", [":1: cases: missing"]),
+    "unknown-suite-key": ("suite: s\ncasess: []\ncases:" + GOOD_CASE, [":2: casess: unknown key (did you mean 'cases'?)"]),
     "case-without-id": ("suite: s\ncases:\n  - turns: [{say: hi}]\n", ["cases[0].id"]),
     "duplicate-id": ("suite: s\ncases:" + GOOD_CASE + GOOD_CASE, ["case 'ok'", "duplicate"]),
-    "no-turns": ("suite: s\ncases:\n  - id: c1\n", ["case 'c1'", "'turns'"]),
+    "no-turns": ("suite: s\ncases:\n  - id: c1\n", [":3: case 'c1': cases[0].turns: missing"]),
     "turn-without-say": ("suite: s\ncases:\n  - id: c1\n    turns: [{expect: {reply: x}}]\n",
                          ["case 'c1'", "turns[0].say"]),
     "typo-in-expect": ("suite: s\ncases:\n  - id: c1\n    turns: [{say: hi, expect: {statments: [a b c]}}]\n",
@@ -43,9 +43,9 @@ MALFORMED = {
                           ["turns[0].before.insert"]),
     "bad-holds-pattern": ("suite: s\ncases:\n  - id: c1\n    turns: [{say: hi, expect: {holds: {human: [a b]}}}]\n",
                           ["turns[0].expect.holds.human[0]"]),
-    "missing-ontology": ("suite: s\nontology: nowhere.ttl\ncases:" + GOOD_CASE, ["'ontology'", "nowhere.ttl"]),
+    "missing-ontology": ("suite: s\nontology: nowhere.ttl\ncases:" + GOOD_CASE, [":2: ontology: no such ontology file", "nowhere.ttl"]),
     "bad-speaker": ("suite: s\ncases:\n  - id: c1\n    speaker: 'two words'\n    turns: [{say: hi}]\n",
-                    ["case 'c1'", "'speaker'"]),
+                    [":4: case 'c1': cases[0].speaker: must be an id"]),
 }
 
 
@@ -107,5 +107,5 @@ def test_valid_file_loads_with_defaults_and_yaml_words_stay_strings(tmp_path):
 
 
 def test_scenario_error_message_names_everything():
-    err = ScenarioError("f.yaml", "turns[1].say", "missing", case="c7")
-    assert str(err) == "f.yaml: case 'c7': key 'turns[1].say': missing"
+    err = ScenarioError("f.yaml", "cases[3].turns[1].say", "missing", line=12, case="c7")
+    assert str(err) == "f.yaml:12: case 'c7': cases[3].turns[1].say: missing"

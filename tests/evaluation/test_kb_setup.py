@@ -163,11 +163,13 @@ def test_built_in_living_room_follows_table_6_3():
 def test_scenario_errors_name_file_and_key(tmp_path):
     from dialogs.scenario import ScenarioError, load_scenario
 
-    cases = {"robot: [a]\n": "'robot'", "kb: {tom: [a b]}\n": "kb.tom[0]", "ontology: missing.owl\n": "'ontology'",
-             "speeker: tom\n": "'speeker'", "kb: [a b c]\n": "'kb'"}
+    cases = {"robot: [a]\n": ":1: robot: ", "kb: {tom: [a b]}\n": ":1: kb.tom[0]: ",
+             "ontology: missing.owl\n": ":1: ontology: no such ontology file",
+             "speeker: tom\n": ":1: speeker: unknown key (did you mean 'speaker'?)", "kb: [a b c]\n": ":1: kb: ",
+             "robot: myself\nkb:\n  tom:\n    - a b c\n    - a b\n": ":5: kb.tom[1]: invalid statement"}
     for text, key in cases.items():
         path = tmp_path / "scene.yaml"
         path.write_text(text)
         with pytest.raises(ScenarioError) as err:
             load_scenario(path)
-        assert str(path) in str(err.value) and key in str(err.value)
+        assert str(path) + key in str(err.value)

@@ -20,7 +20,7 @@ def test_reply_is_frozen_and_serialisable(session_for, kb):
     with pytest.raises(dataclasses.FrozenInstanceError):
         reply.text = "x"
     data = json.loads(json.dumps(reply.to_json()))
-    assert set(data) == {"text", "kind", "added", "removed", "answer", "clarification"}
+    assert set(data) == {"text", "kind", "added", "removed", "answer", "clarification", "closing"}
     assert "human desires" in " ".join(data["added"]["human"])
 
 

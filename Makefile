@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv chat test bench clean
+.PHONY: venv chat test test-fast bench clean
 
 venv: $(STAMP)
 
@@ -22,6 +22,10 @@ test: venv
 	$(BIN)/python -m pytest -q tests
 	$(BIN)/dialogs eval corpus/
 
+# The edit-test loop: every test but those marked slow (servers, browsers, subprocesses); under a minute.
+test-fast: venv
+	$(BIN)/python -m pytest -q -m "not slow" tests
+
 bench: venv
 	$(BIN)/python bench/kb.py
 	$(BIN)/python bench/parse.py
@@ -29,4 +33,5 @@ bench: venv
 	$(BIN)/python bench/rest.py
 
 clean:
-	rm -rf $(VENV) .pytest_cache build *.egg-info
+	rm -rf $(VENV) .venv-* .pytest_cache build *.egg-info test-artifacts
+	find . -name __pycache__ -type d -prune -not -path "./.git/*" -exec rm -rf {} +

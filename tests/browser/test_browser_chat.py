@@ -15,9 +15,8 @@ HERE = Path(__file__).parent
 ARTIFACTS = HERE.parent.parent / "test-artifacts"
 CHROMIUM = find_chromium()
 
-# Skipped only off CI: in CI a missing browser is a failure of .ci/run, not a reason to skip.
-pytestmark = pytest.mark.skipif(CHROMIUM is None and not os.environ.get("CI"),
-                                reason="chromium is not installed (apt-get install chromium)")
+# Debian's chromium (a system package): under CI=true its absence fails the tests.
+pytestmark = [pytest.mark.needs("chromium"), pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")

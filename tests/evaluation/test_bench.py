@@ -5,9 +5,12 @@ import sys
 import textwrap
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 def test_dialogue_bench_prints_latency_and_shares(tmp_path):
     (tmp_path / "tiny.yaml").write_text(textwrap.dedent("""
         suite: tiny

@@ -21,6 +21,9 @@ def chat(stdin: str, *args: str, timeout: float = 120) -> subprocess.CompletedPr
                           timeout=timeout, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
+pytestmark = pytest.mark.slow   # every test here runs `dialogs chat` as a process
+
+
 @pytest.fixture(scope="module")
 def living_room():
     """One chat in the built-in scene: a question, its clarification answer, bad inputs, then quit."""

@@ -1,20 +1,15 @@
 """The shipped common-sense ontology and oro.owl as an extra ontology."""
 
-import os
 import threading
 
 import pytest
 
 import kb_client
 from kb_helpers import ORO_OWL
-from kb_client.embedded import COMMONSENSE
 
-needs_commonsense = pytest.mark.skipif(not os.path.exists(COMMONSENSE),
-                                       reason="kb_client/ontologies/commonsense.ttl not written yet")
-needs_oro = pytest.mark.skipif(not os.path.exists(ORO_OWL), reason=f"{ORO_OWL} is absent")
+needs_oro = pytest.mark.needs(file=ORO_OWL)
 
 
-@needs_commonsense
 def test_commonsense_loads_and_reasons(make_kb):
     kb = make_kb(ontologies=(), commonsense=True)
     assert kb.check_consistency()["consistent"], kb.check_consistency()["explanation"]
@@ -25,7 +20,6 @@ def test_commonsense_loads_and_reasons(make_kb):
     assert kb.lookup("bottle")[0][0] == "Bottle"
 
 
-@needs_commonsense
 def test_commonsense_is_the_default(make_kb):
     kb = kb_client.connect("embedded")
     try:

@@ -363,11 +363,10 @@ def test_two_postures_at_once_are_inconsistent(clash_closure):
     assert any(str(ORO.standing) in m and str(ORO.sitting) in m for m in errors(clash_closure))
 
 
+@pytest.mark.needs(file=ROOT.parent / "shared" / "ontologies" / "oro.owl")
 def test_oro_owl_loads_alongside(onto):
     """Interoperability: ours and the public oro.owl parse into one graph."""
     oro_owl = ROOT.parent / "shared" / "ontologies" / "oro.owl"
-    if not oro_owl.exists():
-        pytest.skip(f"{oro_owl} is absent")
     g = rdflib.Graph()
     for t in onto:
         g.add(t)

@@ -1,7 +1,7 @@
 """The embedded KB loads the common-sense ontology by default and reasons through it.
 
-These tests need a working ``kb_client.connect("embedded")``; while the
-embedded KB cannot yet load the ontology they are skipped, with the reason.
+These tests need a working ``kb_client.connect("embedded")``: a KB that cannot load
+the ontology or apply its rules fails them.
 """
 
 from __future__ import annotations
@@ -21,11 +21,8 @@ SCENE = [
 
 @pytest.fixture(scope="module")
 def kb():
-    try:
-        import kb_client
-        kb = kb_client.connect("embedded")
-    except Exception as err:  # the KB is being written in parallel
-        pytest.skip(f"kb_client.connect('embedded') cannot load the common-sense ontology yet: {err!r}")
+    import kb_client
+    kb = kb_client.connect("embedded")
     kb.add(SCENE)
     yield kb
     kb.close()
@@ -67,19 +64,7 @@ def test_two_colours_and_graspable_table_are_refused(kb):
 
 @pytest.fixture(scope="module")
 def rules(kb):
-    """Skip rule tests while the KB cannot apply a text rule at all (probe on an empty KB)."""
-    import kb_client
-    probe = kb_client.connect("embedded", commonsense=False)
-    try:
-        probe.addrules("looksAt(?a, ?o), pointsAt(?a, ?o) -> focusesOn(?a, ?o)")
-        probe.add(["a looksAt o", "a pointsAt o"])
-        reason = "" if probe.exist("a focusesOn o") else "addrules does not infer yet"
-    except Exception as err:
-        reason = repr(err)
-    finally:
-        probe.close()
-    if reason:
-        pytest.skip(f"the embedded KB has no working rules yet: {reason}")
+    """The KB with the ontology's rules (a regression of rule inference fails these tests)."""
     return kb
 
 
@@ -100,8 +85,6 @@ ORO_OWL = __import__("pathlib").Path(__file__).resolve().parents[3] / "shared" /
 @pytest.fixture()
 def kb_with_oro(kb):
     """A KB loaded with our ontology and the public oro.owl (interoperability)."""
-    if not ORO_OWL.exists():
-        pytest.skip(f"{ORO_OWL} is absent")
     import kb_client
     both = kb_client.connect("embedded", ontologies=[str(ORO_OWL)])
     both.add(SCENE)
@@ -114,12 +97,14 @@ def kb_with_oro(kb):
     both.close()
 
 
+@pytest.mark.needs(file=ORO_OWL)
 def test_oro_owl_and_ours_keep_the_scene_consistent(kb_with_oro):
     result = kb_with_oro.check_consistency()
     assert result["consistent"], result["explanation"]
     assert kb_with_oro.exist("videoTape1 isAt table")
 
 
+@pytest.mark.needs(file=ORO_OWL)
 def test_a_box_holding_two_things_with_oro_owl(kb_with_oro):
     """oro.owl's rule contains(?a1, ?b), contains(?a2, ?c), differentFrom(?b, ?c) ->
     differentFrom(?a1, ?a2) must not make a box with two things (our contains is the

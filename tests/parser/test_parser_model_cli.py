@@ -72,6 +72,7 @@ def test_load_nlp_is_cached(nlp):
     assert "ner" not in nlp.pipe_names and "parser" in nlp.pipe_names
 
 
+@pytest.mark.slow
 def test_unknown_model_gives_a_clear_error():
     code = ("import os; os.environ['DIALOGS_SPACY_MODEL']='no_such_model_xyz';"
             "from dialogs.nlp import load_nlp, ModelNotFound\n"
@@ -93,6 +94,7 @@ def cli():
     return _run
 
 
+@pytest.mark.slow
 def test_cli_tree_like_figure_5_3(cli):
     out = cli("remember that I want you to give me my nice blue bottle.")
     assert out.returncode == 0, out.stderr
@@ -104,6 +106,7 @@ def test_cli_tree_like_figure_5_3(cli):
         assert fragment in text, fragment
 
 
+@pytest.mark.slow
 def test_cli_json_argument_and_stdin(cli):
     out = cli("--json", "Jido,", "give", "me", "the", "bottle")
     assert out.returncode == 0, out.stderr
@@ -115,6 +118,7 @@ def test_cli_json_argument_and_stdin(cli):
     assert [s["type"] for s in data["sentences"]] == ["w_question", "statement"]
 
 
+@pytest.mark.slow
 def test_cli_lines_gives_json_lines(cli):
     out = cli("--json", "--lines", stdin="yes\n\nGive me the juice\nthe green one\n")
     assert out.returncode == 0, out.stderr
@@ -125,12 +129,14 @@ def test_cli_lines_gives_json_lines(cli):
     assert rows[2]["sentences"][0]["verbs"][0]["verb"] == "give"
 
 
+@pytest.mark.slow
 def test_cli_lines_tree(cli):
     out = cli("--lines", stdin="Stop!\nlook at this phone\n")
     assert out.returncode == 0
     assert out.stdout.count(">> IMPERATIVE") == 2
 
 
+@pytest.mark.slow
 def test_cli_odd_stdin(cli):
     out = cli("--json", stdin="\x00\x01 😀 {\"a\": [1,2]} " + "x" * 50_000)
     assert out.returncode == 0, out.stderr

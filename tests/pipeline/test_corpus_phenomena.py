@@ -23,6 +23,7 @@ def test_enough_phenomena_cases():
     assert len(CASES) >= 80
 
 
+@pytest.mark.slow   # `dialogs eval corpus/` plays them too
 @pytest.mark.parametrize("suite,case", CASES, ids=[f"{s.name}/{c.id}" for s, c in CASES])
 def test_case(harness, suite, case):
     result = harness.run_case(suite, case)

@@ -36,6 +36,7 @@ def scene(kb):
 
 
 @pytest.mark.parametrize("text", NONSENSE, ids=lambda t: repr(t[:24]))
+@pytest.mark.slow
 def test_nonsense_is_refused_and_changes_nothing(session_for, scene, text):
     s = session_for()
     before = snapshot(scene)

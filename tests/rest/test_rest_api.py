@@ -17,6 +17,9 @@ from rest_harness import SCENARIO, TOKEN
 DIALOGS = Path(sys.executable).with_name("dialogs")
 
 
+pytestmark = pytest.mark.slow   # every test here talks to a real `dialogs serve` process
+
+
 @pytest.fixture(scope="module")
 def server():
     """An open server (no token) playing the Moving to London scene."""

@@ -10,19 +10,19 @@ from pathlib import Path
 
 import pytest
 
-from xmpp_harness import OPENSSL, PROSODY, PROSODYCTL, ChatClient, Prosody, wait_until
+from xmpp_harness import ChatClient, Prosody, wait_until
 
 HERE = Path(__file__).parent
 SCENARIO = HERE.parent / "browser" / "bananas.yaml"   # figure 5.6: a yellow and a green banana
 DIALOGS = Path(sys.executable).with_name("dialogs")
 
 
+# A real prosody and openssl (system packages): under CI=true their absence fails the test.
+pytestmark = [pytest.mark.needs("prosody", "prosodyctl", "openssl"), pytest.mark.slow]
+
+
 @pytest.fixture(scope="module")
 def prosody(tmp_path_factory):
-    if not (PROSODY and PROSODYCTL and OPENSSL):
-        if os.environ.get("CI"):
-            pytest.fail("prosody/openssl missing in CI: .ci/run should have installed them")
-        pytest.skip("prosody/openssl are not installed (apt-get install prosody openssl)")
     server = Prosody(tmp_path_factory.mktemp("prosody"))
     try:
         yield server

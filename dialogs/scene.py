@@ -39,19 +39,27 @@ class Scene:
         self.ensure_agent(speaker)
         return Session(self.kb, speaker, self.robot)
 
-    def ensure_agent(self, speaker: str) -> None:
-        """Give a speaker the scenario does not name a model holding what everybody knows (``all``)."""
+    def ensure_agent(self, speaker: str) -> Optional[str]:
+        """Give a speaker the scene does not know a model holding what everybody knows (``all``).
+
+        Returns a warning in words when the speaker was unknown (neither in the scenario nor a model of
+        the KB), None otherwise: a front end shows it, since such a speaker sees only the shared scene."""
         if speaker == self.robot:
-            return
+            return None
         with self._models_lock:
             try:
                 if speaker in self.kb.models():
-                    return
+                    return None
                 self.kb.create_model(speaker)
                 if self.shared:
                     self.kb.add(list(self.shared), models=[speaker])
             except Exception:   # the session still works, with what the KB gives the new model
                 log.exception("could not prepare the model of %r", speaker)
+        named = self.scenario is not None and speaker in self.scenario.agents()
+        if named:
+            return None
+        return (f"the scene does not know the speaker {speaker!r}: a model was made for them from what everybody "
+                f"knows (the scenario's 'all' statements, {len(self.shared)})")
 
 
 def open_scene(scenario_path: Optional[str], kb_address: str = "embedded") -> Scene:

@@ -13,8 +13,10 @@ from pathlib import Path
 from typing import Any, Callable, Optional
 
 from fastapi import FastAPI, HTTPException, Request, Response
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
+from swagger_ui_bundle import swagger_ui_path
 
 from dialogs.rest import models as m
 from dialogs.scene import speaker_problem
@@ -25,6 +27,7 @@ log = logging.getLogger(__name__)
 
 STATIC = Path(__file__).parent / "static"
 TURN_WAIT = 120.0   # seconds a message waits for the session's previous turn before 409
+KNOWN_MODELS = frozenset({"all", "default", "myself"})   # model names the KB always has
 
 
 def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 1800.0,
@@ -35,7 +38,6 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
     ``token``: required as ``Authorization: Bearer`` on every route but /healthz.
     ``session_ttl``: seconds of idleness after which a session is dropped (0: never).
     """
-    kb = scene.kb
     store = SessionStore(session_factory or scene.new_session, ttl=session_ttl, max_sessions=max_sessions)
     api = FastAPI(
         title="Dialogs",
@@ -43,18 +45,9 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         summary="Situated dialogue with a robot: sessions of grounded natural-language turns over a shared KB.",
         description="Create a session, post messages, read the replies. A clarification question is answered "
                     "by the next message of the same session. `/v1/kb/*` lets a perception module change the scene.",
+        docs_url=None, redoc_url=None,   # /docs is served from local assets below (robots are often offline)
     )
     api.state.store = store
-
-    def no_session(session_id: str) -> HTTPException:
-        shown = session_id if len(session_id) <= 40 else session_id[:40] + "…"
-        return HTTPException(404, f"no session {shown!r} (unknown, deleted or expired)")
-
-    def entry_or_404(session_id: str) -> Entry:
-        entry = store.get(session_id)
-        if entry is None:
-            raise no_session(session_id)
-        return entry
 
     @api.exception_handler(Exception)
     async def internal_error(request: Request, exc: Exception) -> JSONResponse:
@@ -62,20 +55,44 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         log.exception("internal error on %s %s", request.method, request.url.path)
         return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
 
-    # ------------------------------------------------------------ sessions
+    _session_routes(api, scene, store)
+    _kb_routes(api, scene.kb)
+    _page_routes(api, store)
+    # The last added runs first: authentication, then the size limit, then the routes.
+    api.add_middleware(BodyLimit, limit=max_body)
+    api.add_middleware(BearerAuth, token=token)
+    return api
+
+
+def _no_session(session_id: str) -> HTTPException:
+    """The 404 of an unknown session id (shown shortened)."""
+    shown = session_id if len(session_id) <= 40 else session_id[:40] + "…"
+    return HTTPException(404, f"no session {shown!r} (unknown, deleted or expired)")
+
+
+def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
+    """``/v1/sessions``: open a dialogue, post messages, read its state, end it."""
+
+    def entry_or_404(session_id: str) -> Entry:
+        entry = store.get(session_id)
+        if entry is None:
+            raise _no_session(session_id)
+        return entry
+
     @api.post("/v1/sessions", status_code=201, response_model=m.SessionCreated, tags=["sessions"],
               responses={422: {"model": m.Error}, 503: {"model": m.Error}})
     def create_session(body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
-        """Open a dialogue session for a speaker."""
+        """Open a dialogue session for a speaker (one the scene does not know gets a warning)."""
         speaker = (body.speaker if body else None) or scene.speaker
         problem = speaker_problem(speaker, scene.robot)
         if problem:
             raise HTTPException(422, f"speaker: {problem}")
+        warning = scene.ensure_agent(speaker)
         try:
             entry = store.create(speaker)
         except StoreFull as exc:
             raise HTTPException(503, str(exc)) from None
-        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker)
+        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning)
 
     @api.post("/v1/sessions/{session_id}/messages", response_model=m.ReplyOut, tags=["sessions"],
               responses={404: {"model": m.Error}, 409: {"model": m.Error}})
@@ -112,10 +129,13 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
     def delete_session(session_id: str) -> Response:
         """End a session (what it taught the robot stays in the KB)."""
         if not store.delete(session_id):
-            raise no_session(session_id)
+            raise _no_session(session_id)
         return Response(status_code=204)
 
-    # ------------------------------------------------------------ knowledge base
+
+def _kb_routes(api: FastAPI, kb: Any) -> None:
+    """``/v1/kb/*``: change the scene as perception would, and query it."""
+
     @api.post("/v1/kb/statements", response_model=m.StatementsOut, tags=["kb"],
               responses={400: {"model": m.Error}})
     def change_statements(body: m.StatementsIn) -> m.StatementsOut:
@@ -137,11 +157,18 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
             done[{"remove": "removed", "add": "added", "update": "updated"}[name]] = len(stmts)
         return m.StatementsOut(**done)
 
-    @api.post("/v1/kb/find", response_model=m.FindOut, tags=["kb"], responses={400: {"model": m.Error}})
+    @api.post("/v1/kb/find", response_model=m.FindOut, tags=["kb"],
+              responses={400: {"model": m.Error}, 404: {"model": m.Error}})
     def find(body: m.FindIn) -> m.FindOut:
-        """Solve a conjunction of patterns in the given models (default: the robot's own)."""
+        """Solve a conjunction of patterns in the given models (default: the robot's own).
+
+        A model the KB does not have is a 404, unless ``create`` is true (it is then made, empty)."""
         import kb_client
 
+        unknown = [name for name in body.models or [] if name not in KNOWN_MODELS and name not in kb.models()]
+        if unknown and not body.create:
+            raise HTTPException(404, f"no model {', '.join(map(repr, unknown))} in the KB (known: "
+                                f"{', '.join(kb.models())}); give \"create\": true to make it")
         try:
             results = kb.find(list(body.patterns), vars=body.vars, models=body.models,
                               constraints=list(body.constraints) if body.constraints else None)
@@ -149,7 +176,10 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
             raise HTTPException(400, f"find refused by the KB: {exc}") from None
         return m.FindOut(results=results)
 
-    # ------------------------------------------------------------ health and page
+
+def _page_routes(api: FastAPI, store: SessionStore) -> None:
+    """Health, the chat page, and the API documentation served from local files (no CDN)."""
+
     @api.get("/healthz", response_model=m.Health, tags=["service"])
     def healthz() -> m.Health:
         """Liveness: always open, even with a token."""
@@ -160,9 +190,13 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         """The web chat (static HTML/JS over this API)."""
         return FileResponse(STATIC / "index.html", media_type="text/html")
 
-    api.mount("/static", StaticFiles(directory=STATIC), name="static")
+    @api.get("/docs", include_in_schema=False)
+    def docs() -> Response:
+        """The OpenAPI documentation (Swagger UI), its script and style from the swagger-ui-bundle package."""
+        return get_swagger_ui_html(openapi_url=api.openapi_url, title="Dialogs API",
+                                   swagger_js_url="/docs-assets/swagger-ui-bundle.js",
+                                   swagger_css_url="/docs-assets/swagger-ui.css",
+                                   swagger_favicon_url="/docs-assets/favicon-32x32.png")
 
-    # The last added runs first: authentication, then the size limit, then the routes.
-    api.add_middleware(BodyLimit, limit=max_body)
-    api.add_middleware(BearerAuth, token=token)
-    return api
+    api.mount("/static", StaticFiles(directory=STATIC), name="static")
+    api.mount("/docs-assets", StaticFiles(directory=swagger_ui_path), name="docs-assets")

@@ -39,6 +39,8 @@ class SessionCreated(BaseModel):
 
     session_id: str
     speaker: str
+    warning: Optional[str] = Field(default=None, description="set when the scene does not know the speaker: "
+                                   "a model was made for them from what everybody knows")
 
 
 class MessageIn(Request):
@@ -120,6 +122,7 @@ class FindIn(Request):
     models: Optional[list[ModelId]] = Field(default=None, max_length=100)
     constraints: Optional[list[StatementText]] = Field(
         default=None, max_length=100, description="SPARQL FILTER expressions, e.g. '?x != :toolbox'")
+    create: bool = Field(default=False, description="make the models the KB does not have yet (else 404)")
 
 
 class FindOut(BaseModel):

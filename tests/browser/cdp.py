@@ -26,6 +26,10 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
                   "--disable-dev-shm-usage", "--remote-debugging-pipe", "--window-size=1100,750"]
 
 
+#: No network but the loopback: every other host name fails to resolve ("offline", as robots often are).
+OFFLINE_FLAGS = ["--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1, EXCLUDE localhost"]
+
+
 def find_chromium() -> Optional[str]:
     """The Debian chromium binary, if installed."""
     for name in ("/usr/bin/chromium", "chromium", "chromium-browser"):
@@ -42,8 +46,9 @@ class CDPError(RuntimeError):
 class Browser:
     """One headless Chromium with one page; ``call`` sends a CDP command to the page."""
 
-    def __init__(self, binary: str, timeout: float = 30.0):
+    def __init__(self, binary: str, timeout: float = 30.0, flags: tuple[str, ...] = ()):
         self.timeout = timeout
+        self.events: list[dict] = []   # every CDP event received (e.g. Network.requestWillBeSent)
         self.profile = tempfile.mkdtemp(prefix="dialogs-chromium-")
         to_child_r, self._to_child = os.pipe()
         self._from_child, from_child_w = os.pipe()
@@ -58,7 +63,7 @@ class Browser:
             os.dup2(child_w, 4)
 
         self.process = subprocess.Popen(
-            [binary, *CHROMIUM_FLAGS, f"--user-data-dir={self.profile}", "about:blank"],
+            [binary, *CHROMIUM_FLAGS, *flags, f"--user-data-dir={self.profile}", "about:blank"],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             # close_fds=False: Python's own fds are non-inheritable anyway, and 3/4 must survive to exec.
             preexec_fn=wire_pipes, close_fds=False, start_new_session=True)
@@ -99,6 +104,8 @@ class Browser:
                         box = self._replies.get(message["id"])
                     if box is not None:
                         box.put(message)
+                elif "method" in message:
+                    self.events.append(message)
 
     def call(self, method: str, params: Optional[dict] = None, browser: bool = False) -> dict:
         """Send one command (to the page, or to the browser itself) and wait for its result."""

@@ -3,8 +3,10 @@
 With no option the built-in living room of the thesis (``dialogs/data/living_room.yaml``)
 is loaded, so "what is in the box?" works at once. Interactive use has line
 editing and history (readline); piped stdin prints only the replies (no prompt,
-no banner), one line per reply, so the REPL can be scripted. ``--debug`` also
-shows the parse, the KB calls the pipeline made, and the statements it changed.
+no banner), one line per reply, so the REPL can be scripted. Lines starting with
+``:`` (and ``help`` / ``?``) are commands of the REPL, never said to the robot:
+see ``HELP``. ``--debug`` also shows the parse, the KB calls the pipeline made,
+and the statements it changed. A farewell ("bye") is answered, then the chat ends.
 """
 
 from __future__ import annotations
@@ -14,13 +16,29 @@ import io
 import json
 import logging
 import os
+import re
 import sys
 from pathlib import Path
 from typing import Any, Optional, TextIO
 
-QUIT_WORDS = frozenset({"quit", "exit", ":q", "/quit", "/exit"})
+QUIT_WORDS = frozenset({"quit", "exit", ":q", ":quit", "/quit", "/exit"})
+HELP_WORDS = frozenset({"help", "?", ":help", ":h"})
 HISTORY_FILE = Path(os.environ.get("DIALOGS_HISTORY", Path.home() / ".dialogs_history"))
-DEBUG_LIMIT = 240   # characters per debug line
+DEBUG_LIMIT = 240   # characters per KB-call line of --debug (the parse is shown whole)
+KB_SHOWN = 50       # statements shown by :kb
+
+HELP = """\
+Say something to the robot in plain English, for example:
+  what is in the box?          where is the other tape?       is the toolbox on the table?
+  give me the video tape       put the tape in the box        the banana is good
+  Jido-E is a video tape       what do you see?               bye
+When the robot asks "which one?", answer with what tells them apart ("the green one").
+Commands (not said to the robot):
+  help, ?        this text
+  :debug         show / stop showing the parse, the KB calls and the statements of each turn
+  :kb PATTERN    statements of the robot's and your model matching PATTERN (e.g. :kb ?x isIn cardBoardBox,
+                 :kb * isOn table); * is anything, ?x a variable
+  :quit          leave (also quit, exit, Ctrl-D)"""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -29,9 +47,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--kb", default="embedded", metavar="embedded|HOST:PORT",
                         help="the embedded KB (default) or a KB-API server (it is reset to the scenario)")
     parser.add_argument("--scenario", metavar="FILE",
-                        help="scenario YAML (ontology, robot, speaker, kb); default: the built-in living room")
+                        help="scenario YAML (docs/spec/scenario-format.md); default: the built-in living room")
     parser.add_argument("--debug", action="store_true",
                         help="show the parse, the KB calls and the statements added/removed for each input")
+    parser.epilog = "In the chat, type help for what you can say and the commands. Exit status: 0, or 2 when the " \
+                    "scene cannot be set up (bad --speaker, --scenario or action library)."
 
 
 def _print(out: TextIO, text: str) -> None:
@@ -51,9 +71,31 @@ class Chat:
 
     def __init__(self, session: Any, kb: Any, out: TextIO, debug: bool = False):
         self.session, self.kb, self.out, self.debug = session, kb, out, debug
+        self.closed = False          # the speaker said goodbye, or asked to quit
+
+    def line(self, text: str) -> None:
+        """One input line: a REPL command, or something said to the robot."""
+        text = text.strip()
+        command, _, rest = text.partition(" ")
+        if not text:
+            return
+        if text.lower() in QUIT_WORDS:
+            self.closed = True
+        elif text.lower() in HELP_WORDS:
+            _print(self.out, HELP)
+        elif command == ":debug":
+            self.debug = not self.debug
+            self.kb.set_recording(self.debug)
+            _print(self.out, f"(debug {'on' if self.debug else 'off'})")
+        elif command == ":kb":
+            self.show_kb(rest)
+        elif text.startswith(":"):
+            _print(self.out, f"(unknown command {command!r}: type help for the commands)")
+        else:
+            self.say(text)
 
     def say(self, text: str) -> None:
-        """Handle one input line and print the reply (and the debug view)."""
+        """Handle one utterance and print the reply (and the debug view); a farewell closes the chat."""
         if self.debug:
             self._show_parse(text)
             self.kb.take_calls()
@@ -63,18 +105,23 @@ class Chat:
             _print(self.out, f"(internal error: {type(exc).__name__}: {exc})")
             return
         if self.debug:
-            for call in self.kb.take_calls():
-                _print(self.out, "  kb: " + call.describe(DEBUG_LIMIT))
-            for sign, changes in (("+", reply.added), ("-", reply.removed)):
-                for model, stmts in (changes or {}).items():
-                    for stmt in stmts:
-                        _print(self.out, f"  {sign} [{model}] {stmt}")
-            extra = f" answer={reply.answer!r}" if reply.answer is not None else ""
-            _print(self.out, f"  ({reply.kind}{extra})")
+            self._show_turn(reply)
         _print(self.out, reply.text)
+        self.closed = bool(getattr(reply, "closing", False))
+
+    def _show_turn(self, reply: Any) -> None:
+        """The KB calls of the turn, the statements it changed, and the reply's kind."""
+        for call in self.kb.take_calls():
+            _print(self.out, "  kb: " + call.describe(DEBUG_LIMIT))
+        for sign, changes in (("+", reply.added), ("-", reply.removed)):
+            for model, stmts in (changes or {}).items():
+                for stmt in stmts:
+                    _print(self.out, f"  {sign} [{model}] {stmt}")
+        extra = f" answer={reply.answer!r}" if reply.answer is not None else ""
+        _print(self.out, f"  ({reply.kind}{extra})")
 
     def _show_parse(self, text: str) -> None:
-        """Print the parse of the input, one compact JSON line per sentence."""
+        """Print the parse of the input, one compact JSON line per sentence (whole, not cut)."""
         if self.session.pending:
             _print(self.out, "  parse: (answer to the pending question)")
         try:
@@ -82,9 +129,55 @@ class Chat:
             result = parse(text)
             data = result.to_json() if hasattr(result, "to_json") else result
             for sentence in data.get("sentences", []):
-                _print(self.out, "  parse: " + _cut(json.dumps(_compact(sentence), ensure_ascii=False)))
+                _print(self.out, "  parse: " + json.dumps(_compact(sentence), ensure_ascii=False))
         except Exception as exc:
             _print(self.out, f"  parse: (failed: {type(exc).__name__}: {exc})")
+
+    def show_kb(self, pattern: str) -> None:
+        """``:kb PATTERN``: the statements of the robot's and the speaker's models that match."""
+        import kb_client
+
+        terms = pattern.split()
+        if len(terms) < 3:
+            _print(self.out, "(give a pattern of three terms, e.g. :kb ?x isIn cardBoardBox, or :kb * isOn table)")
+            return
+        self.kb.set_recording(False)
+        try:
+            for model in dict.fromkeys([self.session.robot, self.session.speaker]):
+                found = matching(self.kb, pattern, model)
+                for stmt in found[:KB_SHOWN]:
+                    _print(self.out, f"  [{model}] {stmt}")
+                if len(found) > KB_SHOWN:
+                    _print(self.out, f"  [{model}] … {len(found) - KB_SHOWN} more")
+                if not found:
+                    _print(self.out, f"  [{model}] (nothing matches)")
+        except kb_client.KbError as exc:
+            _print(self.out, f"(the KB refused the pattern: {exc})")
+        finally:
+            self.kb.set_recording(self.debug)
+
+
+def matching(kb: Any, pattern: str, model: str) -> list[str]:
+    """The statements of ``model`` matching ``pattern`` (``*`` is anything, ``?x`` a variable), sorted."""
+    import kb_client
+    from kb_client.terms import tokenize
+
+    terms = tokenize(pattern)
+    if len(terms) != 3:
+        raise kb_client.KbError(f"{pattern!r} is not three terms")
+    terms = [f"?any{i}" if t.startswith("?__") else t for i, t in enumerate(terms)]   # `*`: a variable we show
+    found = {" ".join(_shown(b.get(t[1:], t)) if t.startswith("?") else t for t in terms)
+             for b in kb.find([" ".join(terms)], models=[model])}
+    return sorted(found)
+
+
+def _shown(value: Any) -> str:
+    """A KB value as a term of a statement: ids as they are, text quoted, numbers and booleans bare."""
+    from kb_client.terms import value_to_term
+
+    if isinstance(value, str):
+        return value if re.fullmatch(r"[A-Za-z_][\w.\-]*(:[\w.\-]+)?|<[^>]*>", value) else json.dumps(value, ensure_ascii=False)
+    return value_to_term(value)
 
 
 def _compact(value: Any) -> Any:
@@ -117,66 +210,78 @@ def _setup_readline() -> None:
     atexit.register(save)
 
 
-def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[TextIO] = None) -> int:
-    """Run the chat until Ctrl-D, "quit" or the end of piped input."""
-    from dialogs.scenario import BUILTIN_SCENARIO, ScenarioError, check_id
+def _open_chat(args: argparse.Namespace, out: TextIO) -> Optional[tuple[Chat, Any, str]]:
+    """Check the options, set up the scene and the session; None (after saying why on stderr) if it cannot."""
+    from dialogs.scenario import ScenarioError, check_id
     from dialogs.scene import open_scene_for, warm_up
 
+    if args.speaker is not None:
+        try:
+            check_id(args.speaker, "--speaker", "--speaker")
+        except ScenarioError as exc:
+            print(f"dialogs chat: {exc}", file=sys.stderr)
+            return None
+    scene = open_scene_for("dialogs chat", args.scenario, args.kb)
+    if scene is None:
+        return None
+    speaker = args.speaker or scene.speaker
+    warning = scene.ensure_agent(speaker)
+    if warning:
+        print(f"dialogs chat: warning: {warning}", file=sys.stderr)
+
+    from dialogs.evaluation.instrument import RecordingKB
+    from dialogs.session import Session
+
+    warm_up()   # load the language model now, so that the first reply comes as fast as the others
+    recorder = RecordingKB(scene.kb, record=args.debug)
+    chat = Chat(Session(recorder, speaker, scene.robot), recorder, out, debug=args.debug)
+    return chat, scene, speaker
+
+
+def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[TextIO] = None) -> int:
+    """Run the chat until Ctrl-D, "quit", a farewell, or the end of piped input."""
+    from dialogs.scenario import BUILTIN_SCENARIO
+
     # The pipeline logs its internal errors; in a chat they are noise unless debugging.
-    logging.basicConfig(level=logging.WARNING if args.debug else logging.CRITICAL + 1,
+    level = getattr(args, "log_level", None)
+    logging.basicConfig(level=level.upper() if level else (logging.WARNING if args.debug else logging.CRITICAL + 1),
                         format="  log: %(levelname)s %(name)s: %(message)s")
     stdin = stdin or sys.stdin
     out = out or sys.stdout
     if isinstance(stdin, io.TextIOWrapper):
         stdin.reconfigure(errors="replace")   # a stray byte must not end the chat
     interactive = stdin.isatty()
-    if args.speaker is not None:
-        try:
-            check_id(args.speaker, "--speaker", "--speaker")
-        except ScenarioError as exc:
-            print(f"dialogs chat: {exc}", file=sys.stderr)
-            return 2
-    scene = open_scene_for("dialogs chat", args.scenario, args.kb)
-    if scene is None:
+    opened = _open_chat(args, out)
+    if opened is None:
         return 2
-    scenario, kb = scene.scenario, scene.kb
-    speaker = args.speaker or scene.speaker
-    scene.ensure_agent(speaker)
-
-    from dialogs.evaluation.instrument import RecordingKB
-    from dialogs.session import Session
-
-    warm_up()   # load the language model now, so that the first reply comes as fast as the others
-    recorder = RecordingKB(kb, record=args.debug)
-    session = Session(recorder, speaker, scenario.robot)
-    chat = Chat(session, recorder, out, debug=args.debug)
+    chat, scene, speaker = opened
     if interactive:
         _setup_readline()
-        where = scenario.path.name if scenario.path else "scenario"
-        _print(out, f"Dialogs chat — scene {where}, you are {speaker!r}, the robot is {scenario.robot!r}.")
-        hint = 'Try "what is in the box?". ' if scenario.path == BUILTIN_SCENARIO else ""
-        _print(out, f'{hint}Type "quit" or press Ctrl-D to leave.')
-    prompt = f"{speaker}> "
+        where = scene.scenario.path.name if scene.scenario.path else "scenario"
+        _print(out, f"Dialogs chat — scene {where}, you are {speaker!r}, the robot is {scene.robot!r}.")
+        hint = 'Try "what is in the box?". ' if scene.scenario.path == BUILTIN_SCENARIO else ""
+        _print(out, f'{hint}Type "help" for more, "quit" or Ctrl-D to leave.')
     try:
-        while True:
-            try:
-                line = input(prompt) if interactive else stdin.readline()
-                if not interactive and line == "":
-                    break   # end of piped input
-                text = line.strip()
-                if text.lower() in QUIT_WORDS:
-                    break
-                if text:
-                    chat.say(text)
-            except EOFError:   # Ctrl-D
-                break
-            except KeyboardInterrupt:   # Ctrl-C: drop the current line (or reply), keep the chat
-                _print(out, "")
+        _loop(chat, stdin, interactive, f"{speaker}> ")
     finally:
         if interactive:
             _print(out, "")
         try:
-            kb.close()
+            scene.kb.close()
         except Exception:
             pass
     return 0
+
+
+def _loop(chat: Chat, stdin: TextIO, interactive: bool, prompt: str) -> None:
+    """Read lines until the chat is closed or the input ends."""
+    while not chat.closed:
+        try:
+            line = input(prompt) if interactive else stdin.readline()
+            if not interactive and line == "":
+                break   # end of piped input
+            chat.line(line)
+        except EOFError:   # Ctrl-D
+            break
+        except KeyboardInterrupt:   # Ctrl-C: drop the current line (or reply), keep the chat
+            _print(chat.out, "")

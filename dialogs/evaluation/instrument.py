@@ -89,6 +89,12 @@ class RecordingKB:
         self.remove(stmts)
         return self
 
+    def set_recording(self, on: bool) -> None:
+        """Start or stop recording the calls (timing goes on either way)."""
+        object.__setattr__(self, "_record", on)
+        if not on:
+            self.calls.clear()
+
     def take_calls(self) -> list[KBCall]:
         """The calls recorded since the last ``take_calls`` (and forget them)."""
         calls = list(self.calls)

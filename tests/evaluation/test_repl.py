@@ -131,3 +131,12 @@ def test_interactive_prompt_history_ctrl_c_and_ctrl_d(tmp_path):
             os.kill(pid, 9)
             os.waitpid(pid, 0)
         os.close(fd)
+
+
+def test_farewell_ends_the_chat_and_an_unknown_speaker_is_warned():
+    result = chat("help\nwhere is the toolbox?\nbye\nwhere is the toolbox?\n", "--speaker", "nobody")
+    assert result.returncode == 0, result.stderr.decode()
+    out, err = result.stdout.decode(), result.stderr.decode()
+    assert "Commands (not said to the robot)" in out
+    assert out.count("The toolbox is") == 1 and "toolbox" not in out.splitlines()[-1]   # nothing after "bye"
+    assert "warning: the scene does not know the speaker 'nobody'" in err and "Traceback" not in err

@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import io
 import json
-import logging
 import os
 import re
 import sys
@@ -242,10 +241,6 @@ def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[
     """Run the chat until Ctrl-D, "quit", a farewell, or the end of piped input."""
     from dialogs.scenario import BUILTIN_SCENARIO
 
-    # The pipeline logs its internal errors; in a chat they are noise unless debugging.
-    level = getattr(args, "log_level", None)
-    logging.basicConfig(level=level.upper() if level else (logging.WARNING if args.debug else logging.CRITICAL + 1),
-                        format="  log: %(levelname)s %(name)s: %(message)s")
     stdin = stdin or sys.stdin
     out = out or sys.stdout
     if isinstance(stdin, io.TextIOWrapper):

@@ -14,7 +14,7 @@
 #   can you give me the video tape -> the one Tom can see
 # or `dialogs chat --speaker jerry`.
 #
-# Same keys as a corpus file header (shared/spec/corpus-format.md): `all`
+# Same keys as a corpus file header (docs/spec/scenario-format.md): `all`
 # goes to the robot's model and to every agent's model.
 ontology: commonsense
 robot: myself

@@ -17,7 +17,7 @@ from pathlib import Path
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Declare the command-line options of ``dialogs eval``."""
     parser.epilog = ("Every case runs from a fresh KB. Exit status: 0 all cases passed, 1 some failed, "
-                     "2 malformed corpus file (nothing runs). Format: shared/spec/corpus-format.md.")
+                     "2 malformed corpus file (nothing runs). Format: docs/spec/corpus-format.md.")
     parser.add_argument("paths", nargs="+", metavar="PATH",
                         help="corpus files, or folders searched for *.yaml")
     parser.add_argument("--kb", default="embedded", metavar="embedded|HOST:PORT",

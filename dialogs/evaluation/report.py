@@ -1,4 +1,4 @@
-"""The JSON report of an evaluation run (shape fixed by ``../shared/spec/corpus-format.md``) and latency stats."""
+"""The JSON report of an evaluation run (shape fixed by ``docs/spec/corpus-format.md``) and latency stats."""
 
 from __future__ import annotations
 

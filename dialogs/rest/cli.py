@@ -6,8 +6,8 @@ Heavy imports (FastAPI, spaCy, the KB) happen in ``run``, so ``--help`` is insta
 from __future__ import annotations
 
 import argparse
+import errno
 import ipaddress
-import logging
 import os
 import socket
 import sys
@@ -21,7 +21,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--kb", default="embedded", metavar="embedded|HOST:PORT",
                         help="the embedded KB (default) or a KB-API server (reset to the scenario)")
     parser.add_argument("--scenario", metavar="FILE",
-                        help="scenario YAML (ontology, robot, speaker, kb); default: the built-in living room")
+                        help="scenario YAML (docs/spec/scenario-format.md); default: the built-in living room")
     parser.add_argument("--token", default=None,
                         help="require 'Authorization: Bearer TOKEN' on every route but /healthz "
                              "(default: $DIALOGS_TOKEN)")
@@ -29,8 +29,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="drop sessions idle for this long (default 1800; 0 = never)")
     parser.add_argument("--max-sessions", type=int, default=1000,
                         help="refuse new sessions (503) beyond this many live ones (default 1000)")
-    parser.add_argument("--log-level", default="info", choices=["debug", "info", "warning", "error"])
     parser.add_argument("--access-log", action="store_true", help="log every request")
+    parser.epilog = ("OpenAPI documentation at /docs, the chat page at /. Exit status: 0 stopped by a signal, "
+                     "1 the server could not run, 2 bad options, port already in use, or a scene that cannot be "
+                     "set up (the reason in one line on stderr).")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -45,7 +47,10 @@ def run(args: argparse.Namespace) -> int:
     if not 0 < args.port < 65536:
         print(f"dialogs serve: invalid port {args.port}", file=sys.stderr)
         return 2
-    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    busy = port_problem(args.host, args.port)
+    if busy:   # said before spaCy and the KB load, not after
+        print(f"dialogs serve: {busy}", file=sys.stderr)
+        return 2
 
     import uvicorn
 
@@ -62,6 +67,24 @@ def run(args: argparse.Namespace) -> int:
     server = uvicorn.Server(config)
     server.run()
     return 0 if server.started else 1
+
+
+def port_problem(host: str, port: int) -> str:
+    """Why the server could not listen on ``host:port`` (already in use, no such address...), or ""."""
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)
+    except OSError as exc:
+        return f"cannot listen on {host!r}: {exc}"
+    family, kind, proto, _, address = infos[0]
+    with socket.socket(family, kind, proto) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)   # as uvicorn does: TIME_WAIT is no obstacle
+        try:
+            probe.bind(address)
+        except OSError as exc:
+            if exc.errno == errno.EADDRINUSE:
+                return f"port {port} on {host} is already in use (another dialogs serve?); choose one with --port"
+            return f"cannot listen on {host}:{port}: {exc.strerror or exc}"
+    return ""
 
 
 def is_loopback(host: str) -> bool:

@@ -28,8 +28,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--kb", default="embedded", metavar="embedded|HOST:PORT",
                         help="the embedded KB (default) or a KB-API server (reset to the scenario)")
     parser.add_argument("--scenario", metavar="FILE",
-                        help="scenario YAML (ontology, robot, speaker, kb); default: the built-in living room")
-    parser.add_argument("--log-level", default="info", choices=["debug", "info", "warning", "error"])
+                        help="scenario YAML (docs/spec/scenario-format.md); default: the built-in living room")
+    parser.epilog = ("Exit status: 0 stopped by SIGINT/SIGTERM, 2 bad options, unreadable password file or a scene "
+                     "that cannot be set up (the reason in one line on stderr).")
 
 
 def parse_server(text: Optional[str]) -> Optional[tuple[str, int]]:
@@ -87,7 +88,6 @@ def run(args: argparse.Namespace) -> int:
     import asyncio
     import signal
 
-    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     if args.log_level != "debug":
         logging.getLogger("slixmpp").setLevel(logging.WARNING)
     from slixmpp import JID

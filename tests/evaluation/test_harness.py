@@ -255,7 +255,9 @@ def test_exit_status_and_closing_line(run):
     status, lines, report = run
     assert status == 1
     assert lines[-1] == f"{len(PASSING)} passed, {len(FAILING)} failed"
-    assert len(lines) == len(PASSING) + len(FAILING) + 1
+    assert len(lines) == len(PASSING) + len(FAILING) + 3          # the cases, a table of one suite, the total
+    assert lines[-3].split() == ["suite", "passed", "failed", "p50", "ms"]
+    assert lines[-2].split()[:3] == ["harness", str(len(PASSING)), str(len(FAILING))]
     assert lines[0].startswith("harness  pass-statements-absent-reply  pass  ") and lines[0].endswith(" ms")
 
 

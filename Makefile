@@ -32,6 +32,7 @@ bench: venv
 	$(BIN)/python bench/dialogue.py
 	$(BIN)/python bench/rest.py
 
+# Everything the build and the tests create (what .gitignore lists; tests/test_packaging.py checks it).
 clean:
 	rm -rf $(VENV) .venv-* .pytest_cache build *.egg-info test-artifacts
-	find . -name __pycache__ -type d -prune -not -path "./.git/*" -exec rm -rf {} +
+	find . -path ./.git -prune -o -name __pycache__ -type d -prune -exec rm -rf {} + -o -name '*.pyc' -exec rm -f {} +

@@ -1,8 +1,9 @@
 """The action library: verbs the robot can act upon, their synonyms and thematic roles.
 
-Thesis table 5.1. The verbs live in ``actions.yaml`` (data, not code); users
-can load their own file with ``load(path)``. ``default_library()`` is the
-shipped one, loaded once.
+Thesis table 5.1. The verbs live in ``actions.yaml`` (data, not code; see
+``README.md`` beside it for adding a verb); users can load their own file with
+``load(path)``. ``default_library()`` is the shipped one (or ``$DIALOGS_ACTIONS``),
+loaded once, validated by a schema (``dialogs.datafiles``).
 """
 
 from __future__ import annotations
@@ -139,7 +140,11 @@ def load(source: Union[str, Path, dict]) -> ActionLibrary:
                          fallback_predicate=spec.fallback_predicate)
 
 
-@lru_cache(maxsize=1)
 def default_library() -> ActionLibrary:
-    """The action library shipped with Dialogs (or the file named by ``$DIALOGS_ACTIONS``)."""
-    return load(os.environ.get("DIALOGS_ACTIONS") or DEFAULT_FILE)
+    """The action library shipped with Dialogs, or the file named by ``$DIALOGS_ACTIONS`` (each loaded once)."""
+    return _load_once(str(os.environ.get("DIALOGS_ACTIONS") or DEFAULT_FILE))
+
+
+@lru_cache(maxsize=8)
+def _load_once(path: str) -> ActionLibrary:
+    return load(path)

@@ -123,6 +123,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"dialogs xmpp: --allow {jid_text}: {speaker!r} is the robot of the scenario; "
                   "give a speaker id as JID=SPEAKER", file=sys.stderr)
             return 2
+    for speaker in dict.fromkeys(allowed.values()):
+        warning = scene.ensure_agent(speaker)
+        if warning:
+            logging.getLogger(__name__).warning("--allow: %s", warning)
     warm_up()
 
     loop = asyncio.new_event_loop()

@@ -125,8 +125,8 @@ def _run(corpus: Path, *extra: str) -> tuple[int, set[str]]:
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         status = main(["eval", str(corpus), *extra])
-    lines = out.getvalue().splitlines()
-    return status, {l.rsplit("  ", 1)[0] if "  pass  " in l else l.split("  FAIL  ")[0] + "  FAIL" for l in lines[:-1]}
+    lines = [l for l in out.getvalue().splitlines() if "  pass  " in l or "  FAIL  " in l]   # the case lines
+    return status, {l.rsplit("  ", 1)[0] if "  pass  " in l else l.split("  FAIL  ")[0] + "  FAIL" for l in lines}
 
 
 def test_embedded_kb_is_fresh_for_each_case(corpus):

@@ -89,8 +89,7 @@ def _run(*args, stdin=None):
 
 @pytest.fixture(scope="module")
 def cli():
-    if not DIALOGS.exists():
-        pytest.skip("no .venv/bin/dialogs (run make venv)")
+    assert DIALOGS.exists(), f"no {DIALOGS}: the package is not installed (make venv)"
     return _run
 
 

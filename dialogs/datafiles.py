@@ -24,7 +24,7 @@ from typing import Any, Optional, Union
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-Path_ = tuple[Union[str, int], ...]   # a key path: ("actions", "give", "roles", 2, "slot")
+KeyPath = tuple[Union[str, int], ...]   # a key path: ("actions", "give", "roles", 2, "slot")
 
 
 class Schema(BaseModel):
@@ -61,7 +61,7 @@ _Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|Tr
                               list("tTfF"))
 
 
-def key_text(path: Path_) -> str:
+def key_text(path: KeyPath) -> str:
     """``("actions", "give", "roles", 2)`` → ``actions.give.roles[2]``; the empty path is ``(file)``."""
     out = ""
     for part in path:
@@ -75,16 +75,16 @@ class Document:
 
     file: str
     data: Any
-    lines: dict[Path_, int] = field(default_factory=dict)
+    lines: dict[KeyPath, int] = field(default_factory=dict)
 
-    def line(self, path: Path_) -> Optional[int]:
+    def line(self, path: KeyPath) -> Optional[int]:
         """The line of ``path``, or of its nearest ancestor the file has (a missing key: its parent)."""
         path = tuple(path)
         while path and path not in self.lines:
             path = path[:-1]
         return self.lines.get(path)
 
-    def error(self, path: Path_, reason: str, case: Optional[str] = None) -> DataFileError:
+    def error(self, path: KeyPath, reason: str, case: Optional[str] = None) -> DataFileError:
         """A DataFileError for ``path`` with its line."""
         return DataFileError(self.file, key_text(path), reason, self.line(path), case)
 
@@ -95,7 +95,7 @@ class Document:
         try:
             return schema.model_validate(self.data)
         except ValidationError as exc:
-            problems = [self._problem(e, schema, case_of) for e in exc.errors()]
+            problems = sorted((self._problem(e, schema, case_of) for e in exc.errors()), key=lambda p: p.line or 0)
             raise DataFileError(problems[0].file, problems[0].key, problems[0].reason, problems[0].line,
                                 problems[0].case, tuple(problems[1:])) from None
 
@@ -105,7 +105,7 @@ class Document:
         reason = _reason(err, schema, path)
         return self.error(path, reason, case_of(path) if case_of else None)
 
-    def _data_path(self, loc: tuple, missing: bool) -> Path_:
+    def _data_path(self, loc: tuple, missing: bool) -> KeyPath:
         """The parts of a pydantic location that are keys or indexes of the data (type tags dropped)."""
         path: list = []
         node = self.data
@@ -122,7 +122,7 @@ class Document:
         return tuple(path)
 
 
-def _reason(err: dict, schema: type[Schema], path: Path_) -> str:
+def _reason(err: dict, schema: type[Schema], path: KeyPath) -> str:
     """A short reason in words for one pydantic error."""
     kind, got = err["type"], err.get("input")
     if kind == "extra_forbidden":
@@ -147,7 +147,7 @@ def _shown(value: Any) -> str:
     return text if len(text) <= 60 else text[:59] + "…"
 
 
-def _fields_at(schema: Any, path: Path_) -> list[str]:
+def _fields_at(schema: Any, path: KeyPath) -> list[str]:
     """The keys the schema allows at ``path`` (a mapping), or [] when that is not a schema model."""
     node = schema
     for part in path:
@@ -189,7 +189,7 @@ def _inner(tp: Any, part: Union[str, int]) -> Any:
     return None
 
 
-def _positions(node: yaml.Node, loader: yaml.SafeLoader, path: Path_, lines: dict[Path_, int]) -> None:
+def _positions(node: yaml.Node, loader: yaml.SafeLoader, path: KeyPath, lines: dict[KeyPath, int]) -> None:
     """Record the line of every key (the key's own line) and list item under ``node``."""
     if isinstance(node, yaml.MappingNode):
         for key_node, value_node in node.value:
@@ -210,7 +210,7 @@ def parse(text: str, file: str = "(text)") -> Document:
         node = loader.get_single_node()
         if node is None:
             return Document(file, None, {(): 1})
-        lines: dict[Path_, int] = {(): node.start_mark.line + 1}
+        lines: dict[KeyPath, int] = {(): node.start_mark.line + 1}
         _positions(node, loader, (), lines)
         return Document(file, loader.construct_document(node), lines)
     except yaml.MarkedYAMLError as exc:

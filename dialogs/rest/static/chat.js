@@ -43,6 +43,7 @@ async function startSession() {
   $("speaker").value = created.speaker;
   setStatus(`session ${sessionId} as ${created.speaker}`);
   show(`You are talking to the robot as ${created.speaker}.`, "note");
+  if (created.warning) show(`Note: ${created.warning}.`, "note");
 }
 
 function showClarification(clarification) {

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import os
 import sys
-import time
 from pathlib import Path
 from xml.etree import ElementTree as ET
 
 import pytest
+
+from .terminal import Terminal
 
 from dialogs.cli import main
 
@@ -66,23 +66,8 @@ def test_unwritable_junit_file_is_exit_2(corpus, tmp_path, capsys):
 
 @pytest.mark.slow
 def test_progress_bar_on_a_terminal(corpus):
-    import pty
-    import select
-
     exe = Path(sys.executable).with_name("dialogs")
-    pid, fd = pty.fork()
-    if pid == 0:   # child: dialogs eval with stdout and stderr on a pseudo-terminal
-        os.execv(str(exe), [str(exe), "eval", str(corpus)])
-    seen = b""
-    deadline = time.monotonic() + 120
-    while b"2 passed, 2 failed" not in seen and time.monotonic() < deadline:
-        ready, _, _ = select.select([fd], [], [], 0.5)
-        if ready:
-            try:
-                seen += os.read(fd, 4096)
-            except OSError:
-                break
-    os.waitpid(pid, 0)
-    text = seen.decode(errors="replace")
-    assert "2 passed, 2 failed" in text
+    with Terminal([str(exe), "eval", str(corpus)]) as term:
+        text = term.expect(b"2 passed, 2 failed").decode(errors="replace")
+        assert term.wait() == 1
     assert "] 0/4 cases" in text and "] 2/4 cases, 1 failed" in text, text

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-import contextlib
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
+
+from .terminal import Terminal
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -87,50 +87,23 @@ def test_scenario_option_and_bad_scenario(tmp_path):
 
 def test_interactive_prompt_history_ctrl_c_and_ctrl_d(tmp_path):
     """In a terminal: banner, prompt, readline history (up arrow), Ctrl-C keeps the chat, Ctrl-D leaves it."""
-    import pty
-    import select
-
     exe = Path(sys.executable).with_name("dialogs")
-    pid, fd = pty.fork()
-    if pid == 0:   # child: the chat in a pseudo-terminal
-        os.environ["DIALOGS_HISTORY"] = str(tmp_path / "history")
-        os.environ["PYTHONPATH"] = str(ROOT)
-        os.environ["TERM"] = "xterm"       # arrow keys as readline expects them, whatever CI sets
-        os.execv(str(exe), [str(exe), "chat"])
-    seen = b""
-
-    def expect(text: bytes, timeout: float = 90) -> None:
-        nonlocal seen
-        deadline = time.monotonic() + timeout
-        while text not in seen:
-            assert time.monotonic() < deadline, f"{text!r} never came; got {seen!r}"
-            ready, _, _ = select.select([fd], [], [], 0.5)
-            if ready:
-                try:
-                    seen += os.read(fd, 4096)
-                except OSError:
-                    break
-    try:
-        expect(b"tom> ")
-        assert b"Ctrl-D" in seen
-        os.write(fd, b"what is in the box?\r")
-        expect(b"toolbox")
-        seen = seen[seen.index(b"toolbox"):]
-        expect(b"tom> ")
-        os.write(fd, b"\x03")                 # Ctrl-C at the prompt: a new prompt, still running
-        seen = b""
-        expect(b"tom> ")
-        os.write(fd, b"\x1b[A\x1b[A")          # up arrow twice: back in history
-        expect(b"what is in the box?")
-        os.write(fd, b"\x15")                  # Ctrl-U: clear the line
-        os.write(fd, b"\x04")                  # Ctrl-D: leave
-        _, status = os.waitpid(pid, 0)
-        assert os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0
-    finally:
-        with contextlib.suppress(ChildProcessError, ProcessLookupError):
-            os.kill(pid, 9)
-            os.waitpid(pid, 0)
-        os.close(fd)
+    env = {"DIALOGS_HISTORY": str(tmp_path / "history"), "PYTHONPATH": str(ROOT)}
+    with Terminal([str(exe), "chat"], env=env) as term:
+        term.expect(b"tom> ")
+        assert b"Ctrl-D" in term.seen and b'"help"' in term.seen
+        term.write(b"what is in the box?\r")
+        term.expect(b"toolbox")
+        term.seen = term.seen[term.seen.index(b"toolbox"):]
+        term.expect(b"tom> ")
+        term.write(b"\x03")                 # Ctrl-C at the prompt: a new prompt, still running
+        term.forget()
+        term.expect(b"tom> ")
+        term.write(b"\x1b[A\x1b[A")          # up arrow twice: back in history
+        term.expect(b"what is in the box?")
+        term.write(b"\x15")                  # Ctrl-U: clear the line
+        term.write(b"\x04")                  # Ctrl-D: leave
+        assert term.wait() == 0
 
 
 def test_farewell_ends_the_chat_and_an_unknown_speaker_is_warned():

@@ -44,6 +44,20 @@ class Terminal:
                 self.seen += chunk
         return self.seen
 
+    def wait_until_reading(self, timeout: float = 30) -> None:
+        """Wait until the program sleeps waiting for input (Linux: its kernel wait channel).
+
+        A Ctrl-C sent after the prompt is drawn but before the program waits for input is only
+        seen at the next key (CPython's readline checks signals around its select): send keys
+        that must interrupt a wait only once the program waits."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            with open(f"/proc/{self.process.pid}/wchan") as f:
+                if any(w in f.read() for w in ("poll", "select", "tty_read", "wait_woken")):
+                    return
+            time.sleep(0.05)
+        raise AssertionError(f"the program never waited for input; it showed {self.seen!r}")
+
     def forget(self) -> None:
         """Forget what was shown so far (the next expect looks at new output only)."""
         self.seen = b""

@@ -96,6 +96,7 @@ def test_interactive_prompt_history_ctrl_c_and_ctrl_d(tmp_path):
         term.expect(b"toolbox")
         term.seen = term.seen[term.seen.index(b"toolbox"):]
         term.expect(b"tom> ")
+        term.wait_until_reading()
         term.write(b"\x03")                 # Ctrl-C at the prompt: a new prompt, still running
         term.forget()
         term.expect(b"tom> ")

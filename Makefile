@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: venv chat test bench clean
+.PHONY: venv chat test test-fast bench clean
 
 venv: $(STAMP)
 
@@ -22,11 +22,17 @@ test: venv
 	$(BIN)/python -m pytest -q tests
 	$(BIN)/dialogs eval corpus/
 
+# The edit-test loop: every test but those marked slow (servers, browsers, subprocesses); under a minute.
+test-fast: venv
+	$(BIN)/python -m pytest -q -m "not slow" tests
+
 bench: venv
 	$(BIN)/python bench/kb.py
 	$(BIN)/python bench/parse.py
 	$(BIN)/python bench/dialogue.py
 	$(BIN)/python bench/rest.py
 
+# Everything the build and the tests create (what .gitignore lists; tests/test_packaging.py checks it).
 clean:
-	rm -rf $(VENV) .pytest_cache build *.egg-info
+	rm -rf $(VENV) .venv-* .pytest_cache build *.egg-info test-artifacts bench/journal-bench-*
+	find . -path ./.git -prune -o -name __pycache__ -type d -prune -exec rm -rf {} + -o -name '*.pyc' -exec rm -f {} +

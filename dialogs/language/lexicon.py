@@ -56,6 +56,7 @@ class Lexicon:
     compound_adjectives: frozenset[str]
     dative_verbs: frozenset[str]
     dative_pronouns: frozenset[str]
+    speaker_pronouns: frozenset[str]         # "i", "we": the subject pronouns of the speaker
     tag_words: frozenset[str]
     polite_words: frozenset[str]
     surrogate_verbs: dict[str, str]          # verb spaCy misreads -> synonym it parses well
@@ -122,6 +123,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         compound_adjectives=s(parser.compound_adjectives),
         dative_verbs=s(parser.dative_verbs),
         dative_pronouns=s(parser.dative_pronouns),
+        speaker_pronouns=s(d.pronoun.lower() for d in words.possessive_determiners.values() if d.owner == "speaker"),
         tag_words=s(parser.tag_words),
         polite_words=s(words.polite_words),
         surrogate_verbs=dict(parser.surrogate_verbs),

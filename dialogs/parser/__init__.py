@@ -51,7 +51,15 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   each, with that noun ("the second and fifth box", "three or four chairs", "the
   green or blue mug"); "a big and heavy box" stays one group.
 - Time phrases are one adverb as typed ("tomorrow evening", "two weeks ago"),
-  never a direct object; "at 9 am" is an indirect complement.
+  never a direct object; with a preposition they are an indirect complement of
+  the verb ("at 9 am", "at the same moment", "for a while").
+- A place after the object describes the object when the robot has to find it:
+  after a verb of giving, an order verb or in the speaker's present need ("give me
+  the bottle on the table", "open the box on the table", "we need the glass in the
+  kitchen": a relative of the object). It is the verb's after a verb of placing
+  ("put the bottle on the table"); after other verbs spaCy's attachment stands
+  ("the students finished the exam at the same hour"). A group without determiner after
+  the preposition is a time and stays the verb's ("call the plumber at noon").
 - A negated fragment ("not the bottle", "no, not that one", "not red") has the
   extra NG key ``negative: true`` (absent otherwise); "not on the table" is a
   negative ``be``.

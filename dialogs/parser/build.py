@@ -473,8 +473,29 @@ class _Builder:
             place = any(o.dep_ == "pobj" and (o.pos_ != "ADJ" or o.lower_ in lex.direction_words)
                         for o in p.children) or self.multiword(p)
             # not "built the hut on their own", nor "call you at 9 am" (a personal pronoun takes no place)
-            if p.i == obj.right_edge.i + 1 and place and obj.tag_ != "PRP":
+            if p.i == obj.right_edge.i + 1 and place and obj.tag_ != "PRP" and self._finds_object(v, lemma, obj, p):
                 self._move(p, obj)
+
+    def _finds_object(self, v, lemma: str, obj, prep) -> bool:
+        """Does a place complement that spaCy hung on ``v``, right after its object ``obj``, tell which object
+        is meant? Yes when the robot has to find that object: it is given ("give me the bottle on the
+        table"), ordered about ("open the box on the table") or the speaker's present concern ("we need the
+        box under the table"). After other verbs spaCy's attachment stands ("the students finished the exam
+        at the same hour", "repair the bike in front of the garage"). A number or a noun without determiner
+        after an object with one is a time, not a located thing ("call the plumber at noon", "at 8 am")."""
+        lex = self.lex
+        mw = self.multiword(prep)
+        objs = [o for o in (mw[1] if mw else prep).children if o.dep_ == "pobj"]
+        determined = lambda n: any(k.dep_ in ("det", "poss", "nummod") for k in n.children)  # noqa: E731
+        if objs and all(o.pos_ == "NUM" or (o.tag_ == "NN" and not any(k.dep_ in ("det", "poss") for k in o.children)
+                                            and determined(obj) and o.lower_ not in lex.direction_words)
+                        for o in objs):
+            return False
+        if lemma in lex.dative_verbs or lemma in lex.imperative_verbs:
+            return True
+        speaker = any(c.dep_ == "nsubj" and c.lower_ in lex.speaker_pronouns for c in v.children)
+        auxes = [c for c in v.children if c.dep_ in ("aux", "auxpass") and c.i < v.i]
+        return speaker and self.tense_of(v, auxes) in ("present simple", "present progressive", "conditional")
 
     def _fix_nested_complements(self, v, lemma: str) -> None:
         """Complements spaCy hung on the group of another complement of ``v``, that are the verb's:

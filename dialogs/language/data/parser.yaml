@@ -127,8 +127,10 @@ multiword_prepositions:
   - [in, between]
   - [on, to]
 
-# Spatial prepositions: after the direct object of a verb that does not take a
-# location, they describe the object ("give me the bottle on the table").
+# Spatial prepositions: after the direct object of a verb of giving (dative_verbs), of an order
+# (imperative_verbs) or of the speaker's present need, they describe the object ("give me the bottle
+# on the table", "open the box on the table", "we need the glass in the kitchen"): the robot has to
+# find it. After a location verb they are the verb's; after other verbs spaCy's attachment stands.
 spatial_prepositions: [on, in, under, behind, near, inside, beside, above, below, next to, in front of,
                        on top of, on the left of, on the right of, to the left of, to the right of,
                        close to, far from, at the back of, in the middle of, between, at, by, underneath,
@@ -148,7 +150,8 @@ location_verbs: [put, place, move, set, lay, drop, throw, hide, push, pull, carr
                  hang, insert, be, remain, stay, live, see, find, wait, meet, walk, run, drive, fly]
 
 # Imperative verbs: at the head of a sentence without subject they are verbs,
-# whatever the tagger says ("Point at the box", "Clean the table").
+# whatever the tagger says ("Point at the box", "Clean the table"). A place after their object
+# tells which object is meant (see spatial_prepositions).
 imperative_verbs: [give, put, take, get, bring, show, look, move, place, hide, pick, drop, grab, go, come,
                    stop, wait, tell, say, remember, learn, forget, open, close, turn, push, pull, follow,
                    point, find, help, let, make, clean, throw, hand, pass, fetch, carry, lift, check,

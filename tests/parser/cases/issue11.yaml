@@ -237,3 +237,16 @@
 - {text: "Me neither.", s: [{}]}
 - {text: "Next to the sink.", s: [{}]}
 - {text: "Why not?", s: [{}]}
+# Round 2 (tests/parser/blind2/): where a place after the object goes, social words in a row.
+- {text: "The students finished the exam at the same hour.", why: "a verb that neither places nor gives: spaCy's attachment stands",
+   s: [{verbs: [{verb: finish, direct_objects: ["the exam"], indirect: [{prep: at, groups: ["the same hour"]}]}]}]}
+- {text: "repair the bike in front of the garage", why: "a place spaCy hangs on a verb that neither places nor gives",
+   s: [{type: imperative, verbs: [{verb: repair, direct_objects: [{noun: bike, relatives: []}], indirect: [{prep: in front of}]}]}]}
+- {text: "Open the box on the table.", why: "an order: the place tells which box",
+   s: [{type: imperative, verbs: [{verb: open, indirect: [], direct_objects: [{noun: box, relatives: [{verbs: [{verb: be, indirect: [{prep: "on"}]}]}]}]}]}]}
+- {text: "We need the glass in the kitchen.", why: "the speaker's present need: the place tells which glass",
+   s: [{verbs: [{verb: need, indirect: [], direct_objects: [{noun: glass, relatives: [{verbs: [{verb: be}]}]}]}]}]}
+- {text: "Call the plumber at noon.", why: "a group without determiner after a preposition is a time, the verb's",
+   s: [{type: imperative, verbs: [{verb: call, direct_objects: [{noun: plumber, relatives: []}], indirect: [{prep: at, groups: ["noon"]}]}]}]}
+- {text: "Give me the cup at 8 am.", why: "a clock time is the verb's, even after the object of a giving",
+   s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: cup, relatives: []}], indirect: [{prep: null}, {prep: at}]}]}]}

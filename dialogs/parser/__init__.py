@@ -32,7 +32,9 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   subject group), ``prepositional`` ("on the table") and ``adverbial``
   ("here"), the latter two with verb ``be``. Its type is ``statement`` (or a
   question type when it ends with "?" or starts with a wh-word).
-- "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``);
+- "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``),
+  "Yes, of course" one (a social word and a social phrase of the same kind; "no,
+  not that one" stays two: the phrase points at something);
   a start word stays in its sentence ("so I need to leave", "Well, could you open
   the door." are one sentence each; the start word is only in ``text``), and is
   a ``start`` sentence alone ("so"); "And where is..." keeps ``and`` as the

@@ -20,6 +20,7 @@ from dialogs.parser.numbers import ordinal_value
 from dialogs.parser.repair import kept_whole, noun_singular
 
 Reparse = Optional[Callable[[str], object]]
+_SOCIAL_RUN_WORDS = 8     # a turn of social phrases in a row is short ("yes, of course, no problem")
 
 
 def _alpha(tokens) -> list:
@@ -31,24 +32,36 @@ def _phrase(tokens) -> str:
 
 
 def social_type(tokens, lex: Lexicon) -> tuple[Optional[str], Optional[NominalGroup]]:
-    """Type of a whole social turn ("thanks", "hello Jido"), with a trailing addressee."""
+    """Type of a whole social turn ("thanks", "hello Jido", "yes, of course"), with a trailing addressee."""
     words = _alpha(tokens)
-    kind = lex.social.get(_phrase(words))
+    kind = _social_kind(words, lex)
     if kind:
         return kind, None
     # trailing addressee: "thank you Jido", "bye robot"
     for k in (1, 2):
         if len(words) > k:
             tail = words[-k:]
-            if all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail) \
-                    or _lowercase_addressee(tail, lex.social.get(_phrase(words[:-k])), lex):
-                kind = lex.social.get(_phrase(words[:-k]))
-                if kind:
-                    noun = " ".join(t.text for t in tail)
-                    proper = tail[-1].lower_ not in lex.addressees
-                    return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
-                                              pronoun=tail[-1].lower_ == "you", text=noun)
+            kind = _social_kind(words[:-k], lex)
+            if kind and (all(t.pos_ == "PROPN" or t.text[:1].isupper() or t.lower_ in lex.addressees for t in tail)
+                         or _lowercase_addressee(tail, kind, lex)):
+                noun = " ".join(t.text for t in tail)
+                proper = tail[-1].lower_ not in lex.addressees
+                return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
+                                          pronoun=tail[-1].lower_ == "you", text=noun)
     return None, None
+
+
+def _social_kind(words, lex: Lexicon) -> Optional[str]:
+    """The social kind of a turn: a social phrase, or a social word followed by a social phrase of the
+    same kind, which says one thing ("yes, of course", "no, not at all"); else None. A phrase that points
+    at something stays apart: "no, not that one" is a refusal and a negated group."""
+    kind = lex.social.get(_phrase(words))
+    if kind or not 2 <= len(words) <= _SOCIAL_RUN_WORDS:
+        return kind
+    first = lex.social.get(words[0].lower_)
+    if first and not any(t.lower_ in lex.pronoun_nouns for t in words[1:]) and _social_kind(words[1:], lex) == first:
+        return first
+    return None
 
 
 def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:

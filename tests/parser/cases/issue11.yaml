@@ -250,3 +250,9 @@
    s: [{type: imperative, verbs: [{verb: call, direct_objects: [{noun: plumber, relatives: []}], indirect: [{prep: at, groups: ["noon"]}]}]}]}
 - {text: "Give me the cup at 8 am.", why: "a clock time is the verb's, even after the object of a giving",
    s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: cup, relatives: []}], indirect: [{prep: null}, {prep: at}]}]}]}
+- {text: "Yes, sure.", why: "a social word and a social phrase of the same kind: one turn", s: [{type: agreement}]}
+- {text: "no, certainly not", why: "a social word and a social phrase of the same kind: one turn", s: [{type: disagreement}]}
+- {text: "Yes, certainly, Jido.", why: "one agreement with its addressee", s: [{type: agreement, vocative: "Jido"}]}
+- {text: "No, not this one.", why: "a phrase pointing at something stays its own sentence",
+   s: [{type: disagreement}, {subject: [{noun: one, negative: true}]}]}
+- {text: "Sure, put it on the shelf.", why: "a social word before an order: two sentences", s: [{type: agreement}, {type: imperative}]}

@@ -45,8 +45,10 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 - "Patrick and you, give me...": the vocative is the first group; an imperative
   addressed to several groups lists them all as its subject. "Anna, Tom and you
   will cook" is a subject list; "Nico, I need your help" (a clause with its own
-  subject after the comma), "captain raise the sails", "Robot please fetch ..."
-  and "Tell me a story, grandma" have a vocative.
+  subject after the comma), "captain raise the sails", "waiter, bring me ...",
+  "Please Mia, close ...", "Robot please fetch ..." and "Tell me a story, grandma"
+  have a vocative; a capitalised word English does not know is a name ("Tiko bring
+  me ..."); a word English also uses as an adverb is none ("Today, bring me ...").
 - Coordination: an adjective list joined by "and" is one adjective-only group
   ("the mug is red, big and heavy"); "or" gives one group per adjective.
   Coordinated ordinals, numbers or "or"-adjectives before one noun give one group

@@ -236,12 +236,15 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
     comma = next((t for t in toks[:7] if t.text == ","), None)
     if comma is not None and comma.i > rest[0].i:
         prefix = [t for t in doc[rest[0].i:comma.i]]
+        polite = prefix[:1] if len(prefix) > 1 and prefix[0].lower_ in lex.polite_words else []
+        prefix = prefix[len(polite):]                 # "Please Mia, close the window"
         after = [t for t in doc[comma.i + 1:] if not t.is_punct]
         if after and after[0].lower_ in lex.polite_words and len(after) > 1:
             after = after[1:]
         ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
-            (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix)
+            (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix) or _title(prefix, lex)
         if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])):
+            skip.update(t.i for t in polite)
             heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
             groups = _Builder(doc, lex, skip=set(skip) | {t.i for t in doc if t.i not in {p.i for p in prefix}}).ng_list(head)
@@ -294,6 +297,13 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
     return None, []
 
 
+def _title(tokens, lex: Lexicon) -> bool:
+    """One bare singular common noun that may address someone ("nurse", "captain"): not a word English
+    also uses as an adverb ("today", "tomorrow": "Today, we stay home") nor a social word."""
+    return len(tokens) == 1 and _bare_singular(tokens[0]) and tokens[0].lower_ not in word_index("adv") \
+        and tokens[0].lower_ not in lex.social
+
+
 def _bare_singular(tok) -> bool:
     """A singular common noun alone, without determiner or modifier ("captain", "grandma")."""
     return tok.tag_ == "NN" and tok.is_alpha and not any(not c.is_punct for c in tok.children)
@@ -306,18 +316,20 @@ def _leading_addressee(rest, lex: Lexicon) -> bool:
         verb = rest[2]
         return first.pos_ in ("PROPN", "NOUN") and first.tag_ in ("NNP", "NN") and verb.tag_ == "VB" \
             and (first.tag_ == "NNP" or _bare_singular(first))
-    if first.dep_ != "nsubj" or first.head.i != verb.i:
-        return False
+    if first.head.i != verb.i or first.dep_ not in ("nsubj", "intj", "npadvmod"):
+        return False                                # "Nuko bring me ...": spaCy may hang the name as "intj"
     if first.tag_ == "NNP":
         return verb.tag_ == "VB" or (verb.tag_ == "VBP" and verb.lower_ in lex.imperative_verbs)
-    return _bare_singular(first) and verb.tag_ in ("VB", "VBP")
+    return _title([first], lex) and (verb.tag_ in ("VB", "VBP") if first.dep_ == "nsubj" else verb.tag_ == "VB")
 
 
 def _addressee_group(tokens, lex: Lexicon) -> NominalGroup:
     """The vocative group of the addressee words ("Jido", "waiter", "you")."""
     typed = " ".join(t.text for t in tokens)
     last = tokens[-1]
-    if last.pos_ == "PROPN" and last.lower_ not in lex.addressees:
+    # a capitalised word English does not know is a name whatever its tag ("Tiko bring me ...")
+    if (last.pos_ == "PROPN" or last.text[:1].isupper() and last.lower_ not in word_index("noun")) \
+            and last.lower_ not in lex.addressees:
         return NominalGroup(noun=typed, proper=True, text=typed)
     return NominalGroup(noun=last.lower_, pronoun=last.lower_ == "you", text=typed)
 

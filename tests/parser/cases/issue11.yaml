@@ -256,3 +256,15 @@
 - {text: "No, not this one.", why: "a phrase pointing at something stays its own sentence",
    s: [{type: disagreement}, {subject: [{noun: one, negative: true}]}]}
 - {text: "Sure, put it on the shelf.", why: "a social word before an order: two sentences", s: [{type: agreement}, {type: imperative}]}
+- {text: "Nuko bring me the towel", why: "a leading name spaCy hangs as an interjection",
+   s: [{type: imperative, vocative: {noun: Nuko, proper: true}, subject: [], verbs: [{verb: bring, direct_objects: ["the towel"]}]}]}
+- {text: "Tiko bring me the towel", why: "a capitalised word English does not know is a name, even tagged as a noun",
+   s: [{type: imperative, vocative: {noun: Tiko, proper: true}, subject: [], verbs: [{verb: bring}]}]}
+- {text: "Please Mia, close the window.", why: "please before the vocative",
+   s: [{type: imperative, vocative: "Mia", verbs: [{verb: close, direct_objects: ["the window"], adverbs: []}]}]}
+- {text: "waiter, bring me the bill please", why: "a lower-case title with a comma",
+   s: [{type: imperative, vocative: {noun: waiter, proper: false}, verbs: [{verb: bring, adverbs: []}]}]}
+- {text: "teacher, help me", why: "a bare common noun before an order",
+   s: [{type: imperative, vocative: {noun: teacher, proper: false}, verbs: [{verb: help, direct_objects: ["me"]}]}]}
+- {text: "Today, bring me the paper.", why: "a word English also uses as an adverb is no addressee",
+   s: [{type: imperative, vocative: null}]}

@@ -1,4 +1,5 @@
-"""Blind parser cases: ``blind/*.yaml``, written from the parse format alone (issue 11), kept unchanged.
+"""Blind parser cases, written from the parse format alone (issue 11) and kept unchanged: ``blind/*.yaml``
+(round 1, 200 cases) and ``blind2/*.yaml`` (round 2, 84 cases, written by someone else).
 
 Same format and matching as ``cases/`` (``parser_matcher.py``). A case is never edited to make it
 pass. Those the parser does not pass are marked ``xfail`` (strict, so a fix shows) with the reason:
@@ -14,36 +15,44 @@ import pytest
 
 from parser_matcher import check_case, load_cases
 
-BLIND_DIR = Path(__file__).parent / "blind"
-CASES = [(f.stem, c) for f in sorted(BLIND_DIR.glob("*.yaml")) for c in load_cases(f)]
+HERE = Path(__file__).parent
+SETS = {"blind": 200, "blind2": 84}           # folder -> number of cases
+GROUPS = {"complements", "coordination", "modality", "phrasal", "questions", "short", "vocatives"}
+CASES = [(s, f.stem, c) for s in SETS for f in sorted((HERE / s).glob("*.yaml")) for c in load_cases(f)]
 
 _PREPOSITIONAL_VERB = ("a prepositional verb ('look after', 'run into', 'fill in') is read by spaCy as "
-                       "verb + preposition + object, like 'sit in the chair'; telling them apart needs a "
-                       "lexicon of prepositional verbs, which the parser does not have yet")
+                       "verb + preposition + object, like 'sit in the chair'; telling them apart needs "
+                       "lexical knowledge that the spaCy model does not carry either: its lemmatizer "
+                       "tables list no multi-word verb (lemma_index has none; lemma_exc only inflected "
+                       "forms of 26 irregular ones, such as 'fill_up', none of these)")
 NOT_YET = {
-    ("phrasal", "Fill in the form."): _PREPOSITIONAL_VERB,
-    ("phrasal", "My sister looks after the twins."): _PREPOSITIONAL_VERB,
-    ("phrasal", "I ran into Paolo at the bakery."): _PREPOSITIONAL_VERB,
+    ("blind", "phrasal", "Fill in the form."): _PREPOSITIONAL_VERB,
+    ("blind", "phrasal", "My sister looks after the twins."): _PREPOSITIONAL_VERB,
+    ("blind", "phrasal", "I ran into Paolo at the bakery."): _PREPOSITIONAL_VERB,
+    ("blind2", "phrasal", "Who will look after the baby?"): _PREPOSITIONAL_VERB,
+    ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
 }
-AGAINST_SPEC: dict[tuple[str, str], str] = {}
+AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 
 
-def _param(stem: str, case: dict):
-    key = (stem, case["text"])
+def _param(folder: str, stem: str, case: dict):
+    key = (folder, stem, case["text"])
     reason = AGAINST_SPEC.get(key) or NOT_YET.get(key)
     marks = [pytest.mark.xfail(reason=reason, strict=True)] if reason else []
-    return pytest.param(case, marks=marks, id=f"{stem}:{case['text'][:50]}")
+    return pytest.param(case, marks=marks, id=f"{folder}:{stem}:{case['text'][:50]}")
 
 
-@pytest.mark.parametrize("case", [_param(f, c) for f, c in CASES])
+@pytest.mark.parametrize("case", [_param(s, f, c) for s, f, c in CASES])
 def test_blind_case(parse, case):
     check_case(parse, case)
 
 
-def test_blind_set_is_complete():
-    """The 200 cases of the 7 groups of issue 11, and every marked case still among them."""
-    assert {f for f, _ in CASES} == {"complements", "coordination", "modality", "phrasal", "questions",
-                                     "short", "vocatives"}
-    assert len(CASES) == 200
-    keys = {(f, c["text"]) for f, c in CASES}
-    assert set(NOT_YET) <= keys and set(AGAINST_SPEC) <= keys
+@pytest.mark.parametrize("folder", list(SETS))
+def test_blind_set_is_complete(folder):
+    """Every set has its cases in the 7 groups of issue 11, and every marked case is still among them."""
+    cases = [(f, c) for s, f, c in CASES if s == folder]
+    assert {f for f, _ in cases} == GROUPS
+    assert len(cases) == SETS[folder]
+    keys = {(folder, f, c["text"]) for f, c in cases}
+    marked = {k for k in set(NOT_YET) | set(AGAINST_SPEC) if k[0] == folder}
+    assert marked <= keys

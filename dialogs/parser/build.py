@@ -480,22 +480,29 @@ class _Builder:
         """Does a place complement that spaCy hung on ``v``, right after its object ``obj``, tell which object
         is meant? Yes when the robot has to find that object: it is given ("give me the bottle on the
         table"), ordered about ("open the box on the table") or the speaker's present concern ("we need the
-        box under the table"). After other verbs spaCy's attachment stands ("the students finished the exam
-        at the same hour", "repair the bike in front of the garage"). A number or a noun without determiner
-        after an object with one is a time, not a located thing ("call the plumber at noon", "at 8 am")."""
+        box under the table"), unless it is a time ("call the plumber at noon"). After other verbs spaCy's
+        attachment stands ("the students finished the exam at the same hour", "repair the bike in front of
+        the garage")."""
         lex = self.lex
         mw = self.multiword(prep)
         objs = [o for o in (mw[1] if mw else prep).children if o.dep_ == "pobj"]
-        determined = lambda n: any(k.dep_ in ("det", "poss", "nummod") for k in n.children)  # noqa: E731
-        if objs and all(o.pos_ == "NUM" or (o.tag_ == "NN" and not any(k.dep_ in ("det", "poss") for k in o.children)
-                                            and determined(obj) and o.lower_ not in lex.direction_words)
-                        for o in objs):
+        if objs and all(self._time_word(o, obj) for o in objs):
             return False
         if lemma in lex.dative_verbs or lemma in lex.imperative_verbs:
             return True
         speaker = any(c.dep_ == "nsubj" and c.lower_ in lex.speaker_pronouns for c in v.children)
         auxes = [c for c in v.children if c.dep_ in ("aux", "auxpass") and c.i < v.i]
         return speaker and self.tense_of(v, auxes) in ("present simple", "present progressive", "conditional")
+
+    def _time_word(self, o, obj) -> bool:
+        """Is the object ``o`` of a preposition after the verb's object ``obj`` a time, not a located thing?
+        A number ("at 8 am") is; so is a singular noun without determiner after an object that has one
+        ("the plumber at noon"), while "open box on table" only lacks its articles."""
+        if o.pos_ == "NUM":
+            return True
+        determined = lambda n, deps: any(k.dep_ in deps for k in n.children)  # noqa: E731
+        return o.tag_ == "NN" and not determined(o, ("det", "poss")) and determined(obj, ("det", "poss", "nummod")) \
+            and o.lower_ not in self.lex.direction_words
 
     def _fix_nested_complements(self, v, lemma: str) -> None:
         """Complements spaCy hung on the group of another complement of ``v``, that are the verb's:

@@ -32,7 +32,9 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   subject group), ``prepositional`` ("on the table") and ``adverbial``
   ("here"), the latter two with verb ``be``. Its type is ``statement`` (or a
   question type when it ends with "?" or starts with a wh-word).
-- "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``);
+- "Yes, give me the bottle" gives two sentences (``agreement``, ``imperative``),
+  "Yes, of course" one (a social word and a social phrase of the same kind; "no,
+  not that one" stays two: the phrase points at something);
   a start word stays in its sentence ("so I need to leave", "Well, could you open
   the door." are one sentence each; the start word is only in ``text``), and is
   a ``start`` sentence alone ("so"); "And where is..." keeps ``and`` as the
@@ -43,15 +45,25 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 - "Patrick and you, give me...": the vocative is the first group; an imperative
   addressed to several groups lists them all as its subject. "Anna, Tom and you
   will cook" is a subject list; "Nico, I need your help" (a clause with its own
-  subject after the comma), "captain raise the sails", "Robot please fetch ..."
-  and "Tell me a story, grandma" have a vocative.
+  subject after the comma), "captain raise the sails", "waiter, bring me ...",
+  "Please Mia, close ...", "Robot please fetch ..." and "Tell me a story, grandma"
+  have a vocative; a capitalised word English does not know is a name ("Tiko bring
+  me ..."); a word English also uses as an adverb is none ("Today, bring me ...").
 - Coordination: an adjective list joined by "and" is one adjective-only group
   ("the mug is red, big and heavy"); "or" gives one group per adjective.
   Coordinated ordinals, numbers or "or"-adjectives before one noun give one group
   each, with that noun ("the second and fifth box", "three or four chairs", "the
   green or blue mug"); "a big and heavy box" stays one group.
 - Time phrases are one adverb as typed ("tomorrow evening", "two weeks ago"),
-  never a direct object; "at 9 am" is an indirect complement.
+  never a direct object; with a preposition they are an indirect complement of
+  the verb ("at 9 am", "at the same moment", "for a while").
+- A place after the object describes the object when the robot has to find it:
+  after a verb of giving, an order verb or in the speaker's present need ("give me
+  the bottle on the table", "open the box on the table", "we need the glass in the
+  kitchen": a relative of the object). It is the verb's after a verb of placing
+  ("put the bottle on the table"); after other verbs spaCy's attachment stands
+  ("the students finished the exam at the same hour"). A group without determiner after
+  the preposition is a time and stays the verb's ("call the plumber at noon").
 - A negated fragment ("not the bottle", "no, not that one", "not red") has the
   extra NG key ``negative: true`` (absent otherwise); "not on the table" is a
   negative ``be``.

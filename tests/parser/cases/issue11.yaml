@@ -237,3 +237,34 @@
 - {text: "Me neither.", s: [{}]}
 - {text: "Next to the sink.", s: [{}]}
 - {text: "Why not?", s: [{}]}
+# Round 2 (tests/parser/blind2/): where a place after the object goes, social words in a row.
+- {text: "The students finished the exam at the same hour.", why: "a verb that neither places nor gives: spaCy's attachment stands",
+   s: [{verbs: [{verb: finish, direct_objects: ["the exam"], indirect: [{prep: at, groups: ["the same hour"]}]}]}]}
+- {text: "repair the bike in front of the garage", why: "a place spaCy hangs on a verb that neither places nor gives",
+   s: [{type: imperative, verbs: [{verb: repair, direct_objects: [{noun: bike, relatives: []}], indirect: [{prep: in front of}]}]}]}
+- {text: "Open the box on the table.", why: "an order: the place tells which box",
+   s: [{type: imperative, verbs: [{verb: open, indirect: [], direct_objects: [{noun: box, relatives: [{verbs: [{verb: be, indirect: [{prep: "on"}]}]}]}]}]}]}
+- {text: "We need the glass in the kitchen.", why: "the speaker's present need: the place tells which glass",
+   s: [{verbs: [{verb: need, indirect: [], direct_objects: [{noun: glass, relatives: [{verbs: [{verb: be}]}]}]}]}]}
+- {text: "Call the plumber at noon.", why: "a group without determiner after a preposition is a time, the verb's",
+   s: [{type: imperative, verbs: [{verb: call, direct_objects: [{noun: plumber, relatives: []}], indirect: [{prep: at, groups: ["noon"]}]}]}]}
+- {text: "Give me the cup at 8 am.", why: "a clock time is the verb's, even after the object of a giving",
+   s: [{type: imperative, verbs: [{verb: give, direct_objects: [{noun: cup, relatives: []}], indirect: [{prep: null}, {prep: at}]}]}]}
+- {text: "Yes, sure.", why: "a social word and a social phrase of the same kind: one turn", s: [{type: agreement}]}
+- {text: "no, certainly not", why: "a social word and a social phrase of the same kind: one turn", s: [{type: disagreement}]}
+- {text: "Yes, certainly, Jido.", why: "one agreement with its addressee", s: [{type: agreement, vocative: "Jido"}]}
+- {text: "No, not this one.", why: "a phrase pointing at something stays its own sentence",
+   s: [{type: disagreement}, {subject: [{noun: one, negative: true}]}]}
+- {text: "Sure, put it on the shelf.", why: "a social word before an order: two sentences", s: [{type: agreement}, {type: imperative}]}
+- {text: "Nuko bring me the towel", why: "a leading name spaCy hangs as an interjection",
+   s: [{type: imperative, vocative: {noun: Nuko, proper: true}, subject: [], verbs: [{verb: bring, direct_objects: ["the towel"]}]}]}
+- {text: "Tiko bring me the towel", why: "a capitalised word English does not know is a name, even tagged as a noun",
+   s: [{type: imperative, vocative: {noun: Tiko, proper: true}, subject: [], verbs: [{verb: bring}]}]}
+- {text: "Please Mia, close the window.", why: "please before the vocative",
+   s: [{type: imperative, vocative: "Mia", verbs: [{verb: close, direct_objects: ["the window"], adverbs: []}]}]}
+- {text: "waiter, bring me the bill please", why: "a lower-case title with a comma",
+   s: [{type: imperative, vocative: {noun: waiter, proper: false}, verbs: [{verb: bring, adverbs: []}]}]}
+- {text: "teacher, help me", why: "a bare common noun before an order",
+   s: [{type: imperative, vocative: {noun: teacher, proper: false}, verbs: [{verb: help, direct_objects: ["me"]}]}]}
+- {text: "Today, bring me the paper.", why: "a word English also uses as an adverb is no addressee",
+   s: [{type: imperative, vocative: null}]}

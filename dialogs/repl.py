@@ -109,7 +109,10 @@ class Chat:
         self.closed = bool(getattr(reply, "closing", False))
 
     def _show_turn(self, reply: Any) -> None:
-        """The KB calls of the turn, the statements it changed, and the reply's kind."""
+        """One line per referent the turn grounded, then the KB calls, the statements it changed, the kind."""
+        doc = getattr(self.session, "last_doc", None)
+        for line in referent_lines(doc):
+            _print(self.out, "  " + line)
         for call in self.kb.take_calls():
             _print(self.out, "  kb: " + call.describe(DEBUG_LIMIT))
         for sign, changes in (("+", reply.added), ("-", reply.removed)):
@@ -168,6 +171,37 @@ def matching(kb: Any, pattern: str, model: str) -> list[str]:
     found = {" ".join(_shown(b.get(t[1:], t)) if t.startswith("?") else t for t in terms)
              for b in kb.find([" ".join(terms)], models=[model])}
     return sorted(found)
+
+
+def referent_lines(doc: Any) -> list[str]:
+    """"resolved 'the box' → cardBoardBox (by: last mentioned)": what each group of the turn stood for."""
+    if doc is None:
+        return []
+    lines = []
+    for unit in doc.units:
+        for key, g in unit.groundings.items():
+            words = g.group.text or " ".join(w for w in [g.group.det] + [a for a, _ in g.group.adjectives]
+                                             + [g.group.noun] if w)
+            if g.ids:
+                got = ", ".join(g.ids)
+            elif g.cls:
+                got = f"the class {g.cls}" if g.description is None else f"a description of {g.cls}"
+            elif g.description is not None:
+                got = "a description"
+            elif g.features:
+                got = ", ".join(f"{p} {v}" for p, v in g.features)
+            else:
+                got = f"nothing ({type(g.cause).__name__})"
+            how = f" (by: {g.by})" if g.by else ""
+            lines.append(f"resolved {words!r} → {got}{how}   [{key}]")
+        for key, action in unit.actions.items():
+            roles = ", ".join(f"{f.predicate} {' '.join(f.grounding.ids)}" for f in action.fillers)
+            lines.append(f"action {action.verb!r} → {action.concept}({roles})   [{key}]")
+        if unit.pending is not None:
+            lines.append(f"ambiguous {unit.pending.group.noun!r}: {', '.join(unit.pending.candidates)}")
+    if doc.kb_calls:
+        lines.append(f"kb calls: {doc.kb_calls}")
+    return lines
 
 
 def _shown(value: Any) -> str:

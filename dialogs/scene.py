@@ -68,14 +68,14 @@ class Scene:
 
 def open_scene(scenario_path: Optional[str], kb_address: str = "embedded") -> Scene:
     """Load a scenario (default: the built-in living room) and build its KB (embedded, or reset a remote one)."""
-    from action_library import default_library
+    from dialogs.language import load_language
     from dialogs.scenario import ALL, build_kb, load_scenario
 
-    default_library()   # a malformed action library is reported now, before the KB is built
+    language = load_language()   # malformed language data or action library is reported now, before the KB
     scenario = load_scenario(scenario_path)
     kb = build_kb(scenario, kb_address or "embedded")
     return Scene(kb=kb, robot=scenario.robot, speaker=scenario.speaker,
-                 shared=tuple(scenario.kb.get(ALL, ())), scenario=scenario)
+                 shared=tuple(scenario.kb.get(ALL, ())), scenario=scenario, language=language)
 
 
 def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded") -> Optional[Scene]:

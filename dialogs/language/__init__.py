@@ -13,6 +13,7 @@ files anywhere else, and no module keeps a global copy: front ends load a
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional, Type, TypeVar, Union
@@ -23,9 +24,17 @@ from pydantic import BaseModel, ValidationError
 from action_library import DEFAULT_FILE as DEFAULT_ACTIONS
 from action_library import ActionLibrary
 from action_library import load as load_actions
+from dialogs import datafiles
+from dialogs.datafiles import DataFileError
 from dialogs.language.lexicon import Lexicon, build_lexicon
-from dialogs.language.schema import (GroundingFile, NumbersFile, ParserFile, PhrasesFile, PreprocessFile,
-                                     WordsFile)
+from dialogs.language.schema import (
+    GroundingFile,
+    NumbersFile,
+    ParserFile,
+    PhrasesFile,
+    PreprocessFile,
+    WordsFile,
+)
 from dialogs.language.vocabulary import Vocabulary, build_vocabulary
 
 DATA_DIR = Path(__file__).parent / "data"
@@ -33,8 +42,8 @@ DATA_DIR = Path(__file__).parent / "data"
 M = TypeVar("M", bound=BaseModel)
 
 
-class LanguageDataError(ValueError):
-    """A language data file is missing, malformed or holds an unknown key or a value of the wrong type."""
+#: A language data file is missing, malformed or holds an unknown key or a value of the wrong type.
+LanguageDataError = DataFileError
 
 
 class WordLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):   # libyaml when available: 5x faster
@@ -79,20 +88,14 @@ class Language:
 
 
 def read(path: Path, model: Type[M]) -> M:
-    """One YAML data file validated against its schema; errors name the file and the key."""
+    """One YAML data file validated against its schema; a mistake is a ``DataFileError`` naming the file,
+    the line and the key (read again with line numbers only then: the usual load stays fast)."""
     try:
         with open(path, encoding="utf-8") as f:
             data = yaml.load(f, Loader=WordLoader)
-    except OSError as exc:
-        raise LanguageDataError(f"{path}: cannot read it ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        raise LanguageDataError(f"{path}: not valid YAML: {exc}") from None
-    try:
         return model.model_validate(data if data is not None else {})
-    except ValidationError as exc:
-        problems = "; ".join(f"{'.'.join(str(p) for p in e['loc']) or '(top)'}: {e['msg']}"
-                             for e in exc.errors()[:5])
-        raise LanguageDataError(f"{path}: {problems}") from None
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, ValidationError):
+        return datafiles.load(path, model)      # raises the DataFileError with file, line and key
 
 
 def load_language(data_dir: Union[str, Path, None] = None,
@@ -114,10 +117,8 @@ def load_language(data_dir: Union[str, Path, None] = None,
                       truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
                       internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral)
     if not isinstance(actions, ActionLibrary):
-        try:
-            actions = load_actions(actions or DEFAULT_ACTIONS)
-        except ValueError as exc:
-            raise LanguageDataError(str(exc)) from None
+        # a DataFileError when malformed; $DIALOGS_ACTIONS names another library for every command
+        actions = load_actions(actions or os.environ.get("DIALOGS_ACTIONS") or DEFAULT_ACTIONS)
     return Language(lexicon=lexicon, vocab=vocab, phrases=phrases, actions=actions)
 
 

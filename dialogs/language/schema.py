@@ -7,9 +7,11 @@ typo in a word list is an error at start-up, not a silently ignored entry.
 
 from __future__ import annotations
 
-from typing import Literal, Optional
+from typing import Annotated, Literal, Optional
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from dialogs.datafiles import Schema
 
 Quantifier = Literal["one", "some", "all", "digit", "none"]
 Owner = Literal["speaker", "robot", "anaphoric"]
@@ -18,8 +20,8 @@ SentenceType = Literal["greeting", "farewell", "gratitude", "agreement", "disagr
 Words = list[str]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+class _Strict(Schema):
+    """Unknown keys refused, values of the wrong type refused (no coercion)."""
 
 
 class PossessiveDeterminer(_Strict):
@@ -154,7 +156,7 @@ class PhrasesFile(_Strict):
     """``phrases.yaml``: how the robot says things."""
 
     locations: dict[str, str]
-    relations: dict[str, tuple[str, str]]
+    relations: dict[str, Annotated[list[str], Field(min_length=2, max_length=2)]]   # [third person, base]
     features: dict[str, str]
     plurals: dict[str, str]
     numbers: Words

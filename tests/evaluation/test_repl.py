@@ -68,6 +68,15 @@ def test_debug_shows_parse_kb_calls_and_statements():
     assert "  parse: " in out and '"type": "statement"' in out
     assert "  kb: " in out
     assert "  + [" in out                     # what the turn added, per model
+    # one line per referent, before the details: what each group stood for, and how it was chosen
+    assert "  resolved 'the toolbox' → toolbox   [subject.0]" in out
+    assert "kb calls: " in out
+
+
+def test_debug_says_how_a_referent_was_chosen():
+    out = chat("where is the other tape?\ngive it to me\n", "--debug").stdout.decode()
+    assert "resolved 'the other tape' → videoTape" in out
+    assert "(by: last mentioned)" in out
 
 
 def test_scenario_option_and_bad_scenario(tmp_path):

@@ -303,3 +303,9 @@ def test_an_article_alone_gets_asked_what_it_means(session_for, kb):
     r = s.handle("give me the")
     assert r.kind == "failure" and r.text == "Give you what?", r.text
     assert r.clarification is None and s.pending is None and not statements(r)
+
+
+def test_a_truncated_input_says_so(session_for, kb):
+    kb.add(["cup_1 rdf:type Cup"], models=["human"])
+    reply = session_for().handle("give me the cup " + "and the cup " * 40)
+    assert "only read its beginning" in reply.text

@@ -131,11 +131,51 @@ def http_floor(url: str, n: int = 300) -> list[float]:
     return out
 
 
+def rss_mib(pid: int) -> float:
+    """Resident memory of a process, MiB (Linux /proc)."""
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def sessions_rss(server: "ServerProcess", n: int, idle_wait: float) -> tuple[float, float, float]:
+    """RSS of the server (MiB) before, right after and ``idle_wait`` s after ``n`` sessions with distinct
+    speakers were each created, given one turn and closed (ended sessions' models are let go by the KB)."""
+    pid = server.process.pid
+    client = Client(server.url)
+
+    def one(i: int) -> None:
+        status, body = client.call("POST", "/v1/sessions", {"speaker": f"visitor_{i}"})
+        assert status == 201, body
+        sid = body["session_id"]
+        client.call("POST", f"/v1/sessions/{sid}/messages", {"text": "hello, what is on the table?"})
+        client.call("DELETE", f"/v1/sessions/{sid}")
+
+    for i in range(50):          # warm-up: allocator pools, caches of the first turns
+        one(-1 - i)
+    client.close()
+    time.sleep(idle_wait)
+    before = rss_mib(pid)
+    client = Client(server.url)  # a new connection: the server closes idle keep-alive ones
+    for i in range(n):
+        one(i)
+    client.close()
+    right_after = rss_mib(pid)
+    time.sleep(idle_wait)        # the KB drops a released model once idle (60 s by default)
+    return before, right_after, rss_mib(pid)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--turns", type=int, default=200, help="turns at one session (fewer per session above)")
     parser.add_argument("--concurrency", type=int, nargs="+", default=[1, 10, 50])
     parser.add_argument("--repeat", type=int, default=3, help="runs of the one-session row (best one kept)")
+    parser.add_argument("--speakers", type=int, default=2000,
+                        help="sessions with distinct speakers for the memory row (0: skip it)")
+    parser.add_argument("--idle-wait", type=float, default=65.0,
+                        help="seconds to wait for the KB to drop released models (its idle time is 60 s)")
     args = parser.parse_args(argv)
 
     print(f"{args.turns} turns of {UTTERANCE!r} per row (fewer per session above one session)")
@@ -160,6 +200,11 @@ def main(argv: list[str] | None = None) -> int:
                 if n == 1:
                     same_turn = statistics.median(r / i for r, i in zip(lat, inside))
                     ones.append((statistics.median(added), statistics.median(lat), same_turn))
+        if args.speakers:
+            before, right_after, after = sessions_rss(server, args.speakers, args.idle_wait)
+            print(f"{args.speakers} sessions with distinct speakers created, used and closed: server RSS "
+                  f"{before:.0f} → {right_after:.0f} MiB, {after:.0f} MiB once idle; growth {after - before:.1f} MiB "
+                  f"(goal < 50 MiB: {'met' if after - before < 50 else 'NOT met'})")
     if ones:
         added, p50, same_turn = min(ones)   # the least disturbed run: the machine is shared
         print(f"one session (best of {len(ones)} runs): HTTP turn p50 / in-process p50 = {p50 / local_p50:.2f} "

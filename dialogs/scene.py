@@ -43,6 +43,18 @@ class Scene:
             self.language = load_language()
         return Session(self.kb, speaker, self.robot, language=self.language)
 
+    def end_session(self, speaker: str, live=None) -> None:
+        """A dialogue with ``speaker`` ended: the KB may let their model go, unless the scene names them or
+        another live session still talks with them (``live.speakers()``)."""
+        if speaker == self.robot or (self.scenario is not None and speaker in self.scenario.agents()):
+            return
+        if live is not None and speaker in live.speakers():
+            return
+        try:
+            self.kb.release_model(speaker)
+        except Exception:   # the KB keeps the model: memory, not correctness
+            log.exception("could not release the model of %r", speaker)
+
     def ensure_agent(self, speaker: str) -> Optional[str]:
         """Give a speaker the scene does not know a model holding what everybody knows (``all``).
 

@@ -109,7 +109,13 @@ class Session:
         return self._clarification(p.question) if p else None
 
     def handle(self, text: Any) -> Reply:
-        """Process one input (one or several sentences, or the answer to a pending question)."""
+        """Process one input (one or several sentences, or the answer to a pending question).
+
+        An input refused before any work (not text, empty, too long, not valid Unicode) is answered but not
+        kept in the history."""
+        refused = self._refused(text)
+        if refused is not None:
+            return refused
         calls = self.k.calls
         try:
             reply = self._handle(text)
@@ -123,10 +129,14 @@ class Session:
         del self.state.history[:-HISTORY]
         return reply
 
-    def _handle(self, text: Any) -> Reply:
-        """Validate the input, then run the stages on it."""
+    def _refused(self, text: Any) -> Optional[Reply]:
+        """The reply to an input the stages never see, or None."""
         if not isinstance(text, str):
             return Reply("I can only understand text.", kind=ReplyKind.FAILURE)
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            return Reply("I can only read valid text (that held a broken character).", kind=ReplyKind.FAILURE)
         text = text.strip()
         if not text:
             if self.pending:
@@ -136,6 +146,11 @@ class Session:
             self.state.pending = None
             return Reply(f"That is too long for me ({len(text)} characters). Could you say it in shorter sentences?",
                          kind=ReplyKind.FAILURE)
+        return None
+
+    def _handle(self, text: str) -> Reply:
+        """Run the stages on one (valid) input."""
+        text = text.strip()
         self.k.new_turn()
         if self.state.pending is not None:
             return self._answer(text)

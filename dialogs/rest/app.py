@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any, Callable, Optional
 
 from fastapi import FastAPI, HTTPException, Request, Response
+from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
@@ -21,7 +22,7 @@ from swagger_ui_bundle import swagger_ui_path
 from dialogs.rest import models as m
 from dialogs.scene import speaker_problem
 from dialogs.rest.guards import MAX_BODY, BearerAuth, BodyLimit
-from dialogs.rest.store import Entry, SessionStore, StoreFull
+from dialogs.rest.store import Entry, QuotaExceeded, SessionStore, StoreFull
 
 log = logging.getLogger(__name__)
 
@@ -31,14 +32,16 @@ KNOWN_MODELS = frozenset({"all", "default", "myself"})   # model names the KB al
 
 
 def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 1800.0,
-               max_sessions: int = 1000, max_body: int = MAX_BODY,
+               max_sessions: int = 1000, max_body: int = MAX_BODY, per_client: int = 100,
                session_factory: Optional[Callable[[str], Any]] = None) -> FastAPI:
     """Build the ASGI app serving ``scene`` (a :class:`dialogs.scene.Scene`).
 
     ``token``: required as ``Authorization: Bearer`` on every route but /healthz.
     ``session_ttl``: seconds of idleness after which a session is dropped (0: never).
+    ``per_client``: live sessions one client address may hold (one client cannot fill every slot).
     """
-    store = SessionStore(session_factory or scene.new_session, ttl=session_ttl, max_sessions=max_sessions)
+    store = SessionStore(session_factory or scene.new_session, ttl=session_ttl, max_sessions=max_sessions,
+                         per_client=per_client, on_end=lambda entry: scene.end_session(entry.speaker, store))
     api = FastAPI(
         title="Dialogs",
         version="1",
@@ -48,6 +51,13 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         docs_url=None, redoc_url=None,   # /docs is served from local assets below (robots are often offline)
     )
     api.state.store = store
+
+    @api.exception_handler(RequestValidationError)
+    async def invalid_request(request: Request, exc: RequestValidationError) -> JSONResponse:
+        # FastAPI's own 422 echoes the input, which may be NaN or a lone surrogate: JSON cannot carry those
+        errors = [{"loc": list(e.get("loc", ())), "msg": str(e.get("msg", "")), "type": str(e.get("type", ""))}
+                  for e in exc.errors()[:20]]
+        return JSONResponse({"detail": errors}, status_code=422)
 
     @api.exception_handler(Exception)
     async def internal_error(request: Request, exc: Exception) -> JSONResponse:
@@ -80,8 +90,8 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
         return entry
 
     @api.post("/v1/sessions", status_code=201, response_model=m.SessionCreated, tags=["sessions"],
-              responses={422: {"model": m.Error}, 503: {"model": m.Error}})
-    def create_session(body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
+              responses={422: {"model": m.Error}, 429: {"model": m.Error}, 503: {"model": m.Error}})
+    def create_session(request: Request, body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
         """Open a dialogue session for a speaker (one the scene does not know gets a warning)."""
         speaker = (body.speaker if body else None) or scene.speaker
         problem = speaker_problem(speaker, scene.robot)
@@ -89,7 +99,9 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
             raise HTTPException(422, f"speaker: {problem}")
         warning = scene.ensure_agent(speaker)
         try:
-            entry = store.create(speaker)
+            entry = store.create(speaker, client=request.client.host if request.client else "")
+        except QuotaExceeded as exc:
+            raise HTTPException(429, str(exc)) from None
         except StoreFull as exc:
             raise HTTPException(503, str(exc)) from None
         return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning)

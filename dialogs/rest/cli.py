@@ -29,6 +29,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="drop sessions idle for this long (default 1800; 0 = never)")
     parser.add_argument("--max-sessions", type=int, default=1000,
                         help="refuse new sessions (503) beyond this many live ones (default 1000)")
+    parser.add_argument("--per-client", type=int, default=100, metavar="N",
+                        help="live sessions one client address may hold (default 100; a 429 beyond)")
     parser.add_argument("--access-log", action="store_true", help="log every request")
     parser.epilog = ("OpenAPI documentation at /docs, the chat page at /. Exit status: 0 stopped by a signal, "
                      "1 the server could not run, 2 bad options, port already in use, or a scene that cannot be "
@@ -61,7 +63,8 @@ def run(args: argparse.Namespace) -> int:
     if scene is None:
         return 2
     warm_up()
-    app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions)
+    app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions,
+                     per_client=args.per_client)
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level=args.log_level,
                             access_log=args.access_log, server_header=False)
     server = uvicorn.Server(config)

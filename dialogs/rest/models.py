@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints
 
 from dialogs.dialogue.reply import ReplyKind
 from dialogs.scene import ID_PATTERN
@@ -44,10 +44,19 @@ class SessionCreated(BaseModel):
                                    "a model was made for them from what everybody knows")
 
 
+def _valid_unicode(text: str) -> str:
+    """Text that can be written out again: no lone surrogate ("\\ud800" in JSON)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("the text holds a lone surrogate (not valid Unicode)") from None
+    return text
+
+
 class MessageIn(Request):
     """One utterance, or the answer to the pending clarification question."""
 
-    text: str = Field(examples=["What is in the box?"])
+    text: Annotated[str, AfterValidator(_valid_unicode)] = Field(examples=["What is in the box?"])
 
 
 class Candidate(BaseModel):

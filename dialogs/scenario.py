@@ -9,7 +9,6 @@ behaves the same in a test and in a live chat.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Iterable, Mapping, Optional
@@ -18,12 +17,12 @@ from pydantic import AfterValidator, BeforeValidator, StringConstraints
 
 from dialogs import datafiles
 from dialogs.datafiles import DataFileError, Document, Schema
+from dialogs.statements import is_agent_id
 from kb_client.api import KbError
 from kb_client.terms import parse_statement
 
 BUILTIN_SCENARIO = Path(__file__).parent / "data" / "living_room.yaml"
 ALL = "all"
-_ID = re.compile(r"^[A-Za-z_][A-Za-z0-9_.\-]*$")
 
 KBMapping = Mapping[str, tuple[str, ...]]
 
@@ -34,7 +33,7 @@ ScenarioError = DataFileError
 
 def is_id(value: Any) -> bool:
     """True for an agent/model id: a word usable as a KB term."""
-    return isinstance(value, str) and bool(_ID.match(value))
+    return is_agent_id(value)
 
 
 def _id(value: str) -> str:

@@ -7,17 +7,16 @@ up a scene the same way as the evaluation harness (``dialogs.scenario``).
 from __future__ import annotations
 
 import logging
-import re
 import sys
 import threading
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from dialogs.statements import AGENT_ID_PATTERN as ID_PATTERN  # noqa: F401  (the one id rule, for REST)
+from dialogs.statements import is_agent_id
+
 log = logging.getLogger(__name__)
 
-#: A speaker or model id: a word usable as a KB term (same rule as the scenario loader).
-ID_PATTERN = r"^[A-Za-z_][A-Za-z0-9_.\-]{0,63}$"
-_ID = re.compile(ID_PATTERN)
 
 
 @dataclass
@@ -118,7 +117,7 @@ RESERVED_MODELS = frozenset({"all", "default", "myself"})
 
 def valid_id(text: str) -> bool:
     """True for a speaker/model id usable as a KB term."""
-    return bool(_ID.match(text))
+    return is_agent_id(text)
 
 
 def speaker_problem(speaker: str, robot: str = "myself") -> Optional[str]:

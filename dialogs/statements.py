@@ -102,6 +102,17 @@ def is_generated(ident: str) -> bool:
     return isinstance(ident, str) and GENERATED.search(ident) is not None
 
 
+#: An agent or model id a client or a scenario may give: a KB name (``kb_client.terms``' grammar) in ASCII,
+#: bounded. The REST models validate with this pattern, the scenario loader and the scene with ``is_agent_id``.
+AGENT_ID_PATTERN = r"^[A-Za-z_][A-Za-z0-9_.\-]{0,63}$"
+_AGENT_ID = re.compile(AGENT_ID_PATTERN)
+
+
+def is_agent_id(text: object) -> bool:
+    """Is ``text`` an id a speaker or a model may have?"""
+    return isinstance(text, str) and _AGENT_ID.match(text) is not None and is_name(text.rstrip("."))
+
+
 def kb_name(ident: object) -> str:
     """An agent id usable as a bare KB name ("tom@jabber.org/phone" → "tom_jabber.org_phone")."""
     name = re.sub(r"[^\w\-.]", "_", str(ident or "human").strip())[:MAX_NAME].strip(".") or "human"

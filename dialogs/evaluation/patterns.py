@@ -2,25 +2,23 @@
 
 A statement is ``subject predicate object`` in the infix form of the Knowledge
 API; a pattern may also use ``*`` (anything) and ``?name`` (a variable shared by
-every pattern of one list). Terms are normalised (prefixes, full IRIs, literal
-types) so that what the pipeline reports and what a corpus author writes compare
-equal whenever they denote the same RDF term.
+every pattern of one list). Terms are read with the KB's own term grammar
+(``kb_client.terms``: one id rule for the pipeline, the scenario loader and
+the corpus) and normalised (prefixes, full IRIs, literal types) so that what the
+pipeline reports and what a corpus author writes compare equal whenever they
+denote the same RDF term.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from decimal import Decimal
 from typing import Iterable, Iterator, Optional, Union
 
-DEFAULT_NS = "http://kb.openrobots.org#"
-PREFIXES = {
-    "rdf": "http://www.w3.org/1999/02/22-rdf-syntax-ns#",
-    "rdfs": "http://www.w3.org/2000/01/rdf-schema#",
-    "owl": "http://www.w3.org/2002/07/owl#",
-    "xsd": "http://www.w3.org/2001/XMLSchema#",
-}
-_NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+from kb_client import terms
+from kb_client.api import KbError
+
 _TOKEN = re.compile(r'"(?:[^"\\]|\\.)*"(?:@[A-Za-z0-9-]+|\^\^\S+)?|<[^>]*>|\S+')
 _VAR = re.compile(r"^\?[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -50,52 +48,50 @@ ANY = Term("any", "*")
 Triple = tuple[Term, Term, Term]
 
 
-def _shorten(iri: str) -> str:
-    """Full IRI → the short form used in statements (bare for the default namespace)."""
-    if iri.startswith(DEFAULT_NS):
-        return iri[len(DEFAULT_NS):]
-    for prefix, ns in PREFIXES.items():
-        if iri.startswith(ns):
-            return f"{prefix}:{iri[len(ns):]}"
-    return iri
+def _lenient(token: str) -> str:
+    """The spellings the corpus format also accepts, as the KB's term syntax: ``kb:cup``, ``oro:cup`` and
+    ``:cup`` are bare names, a full IRI may be written without angle brackets."""
+    if token.startswith(("kb:", "oro:")):
+        return token.split(":", 1)[1]
+    if token.startswith(":") and len(token) > 1:
+        return token[1:]
+    if token.startswith(("http://", "https://")):
+        return f"<{token}>"
+    return token
+
+
+def _literal(term: str) -> Term:
+    """A KB literal as the value patterns compare: numbers as floats, booleans, text (language tag and
+    other datatypes dropped)."""
+    value = terms.to_value(term)
+    if isinstance(value, bool):
+        return Term("literal", value)
+    if isinstance(value, (int, float, Decimal)):
+        return Term("literal", float(value))
+    if not isinstance(value, str):
+        return Term("literal", terms.split_literal(term)[0])
+    return Term("literal", value)
 
 
 def parse_term(token: str, *, allow_patterns: bool = True) -> Term:
-    """Read one term as written in a statement (``"Jido-E"``, ``0.3``, ``true``, ``rdf:type``, ``?x``)."""
-    if token.startswith('"'):
-        match = re.match(r'^"((?:[^"\\]|\\.)*)"(?:@[A-Za-z0-9-]+|\^\^(\S+))?$', token)
-        if not match:
-            raise PatternError(f"badly quoted literal {token}")
-        text = re.sub(r"\\(.)", r"\1", match.group(1))
-        datatype = _shorten(match.group(2).strip("<>")) if match.group(2) else None
-        if datatype == "xsd:boolean":
-            return Term("literal", text.strip().lower() in ("true", "1"))
-        if datatype and datatype.startswith("xsd:") and _NUMBER.match(text.strip()):
-            return Term("literal", float(text))
-        return Term("literal", text)
-    if token in ("true", "false"):
-        return Term("literal", token == "true")
-    if _NUMBER.match(token):
-        return Term("literal", float(token))
-    if token == "*":
+    """Read one term as written in a statement (``"Jido-E"``, ``0.3``, ``true``, ``rdf:type``, ``?x``), by the
+    KB's own term grammar (``kb_client.terms``)."""
+    if token == "*" or token.startswith("?"):
         if not allow_patterns:
-            raise PatternError("'*' is only allowed in patterns, not in statements")
-        return ANY
-    if token.startswith("?"):
-        if not allow_patterns:
-            raise PatternError(f"variable {token} is only allowed in patterns, not in statements")
+            what = "'*'" if token == "*" else f"variable {token}"
+            raise PatternError(f"{what} is only allowed in patterns, not in statements")
+        if token == "*":
+            return ANY
         if not _VAR.match(token):
             raise PatternError(f"bad variable name {token}")
         return Term("var", token)
-    if token.startswith("<") and token.endswith(">"):
-        return Term("iri", _shorten(token[1:-1]))
-    if token.startswith(("http://", "https://")):
-        return Term("iri", _shorten(token))
-    if token.startswith(":"):
-        token = token[1:]
-    if token.startswith(("kb:", "oro:")):
-        token = token.split(":", 1)[1]
-    return Term("iri", token)
+    try:
+        term = terms.parse_term(_lenient(token))
+    except KbError as exc:
+        raise PatternError(str(exc)) from None
+    if terms.is_literal(term):
+        return _literal(term)
+    return Term("iri", term)
 
 
 def parse_statement(text: str, *, allow_patterns: bool = True) -> Triple:

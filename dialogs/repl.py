@@ -14,12 +14,16 @@ from __future__ import annotations
 import argparse
 import io
 import json
+import logging
 import os
 import re
 import sys
 from pathlib import Path
 from typing import Any, Optional, TextIO
 
+from kb_client.api import KbError
+
+log = logging.getLogger(__name__)
 QUIT_WORDS = frozenset({"quit", "exit", ":q", ":quit", "/quit", "/exit"})
 HELP_WORDS = frozenset({"help", "?", ":help", ":h"})
 HISTORY_FILE = Path(os.environ.get("DIALOGS_HISTORY", Path.home() / ".dialogs_history"))
@@ -101,6 +105,7 @@ class Chat:
         try:
             reply = self.session.handle(text)
         except Exception as exc:   # Session.handle never raises; belt and braces for a live demo
+            log.exception("the session raised on %r", text)
             _print(self.out, f"(internal error: {type(exc).__name__}: {exc})")
             return
         if self.debug:
@@ -128,11 +133,13 @@ class Chat:
             _print(self.out, "  parse: (answer to the pending question)")
         try:
             from dialogs.parser import parse
-            result = parse(text)
+            language = getattr(self.session, "language", None)
+            result = parse(text, language.lexicon if language is not None else None)
             data = result.to_json() if hasattr(result, "to_json") else result
             for sentence in data.get("sentences", []):
                 _print(self.out, "  parse: " + json.dumps(_compact(sentence), ensure_ascii=False))
-        except Exception as exc:
+        except Exception as exc:   # the debug view must not stop the chat; the parser logs its own bugs
+            log.exception("the debug parse failed on %r", text)
             _print(self.out, f"  parse: (failed: {type(exc).__name__}: {exc})")
 
     def show_kb(self, pattern: str) -> None:
@@ -297,8 +304,8 @@ def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[
             _print(out, "")
         try:
             scene.kb.close()
-        except Exception:
-            pass
+        except (OSError, KbError):     # the chat is over: a KB that cannot close cleanly changes nothing
+            log.debug("closing the KB failed", exc_info=True)
     return 0
 
 

@@ -10,16 +10,28 @@ for the same reason).
 
 from __future__ import annotations
 
+import logging
 import re
 import time
 from dataclasses import dataclass
 from typing import Any, Callable, Optional, Union
 
 from dialogs.evaluation.corpus import Case, Expect, Suite, Turn
-from dialogs.evaluation.patterns import (PatternError, Triple, connected_groups, first_unmatched, format_triple,
-                                         match_all, match_one, parse_statement, parse_term)
+from dialogs.evaluation.patterns import (
+    PatternError,
+    Triple,
+    connected_groups,
+    first_unmatched,
+    format_triple,
+    match_all,
+    match_one,
+    parse_statement,
+    parse_term,
+)
 from dialogs.scenario import ALL, apply_kb, new_kb, prepare, reset_kb, robot_model
+from kb_client.api import KbError
 
+log = logging.getLogger(__name__)
 MAX_SHOWN = 6   # statements quoted in a failure message
 
 
@@ -329,7 +341,8 @@ class Harness:
             for i, turn in enumerate(case.turns):
                 try:
                     result = player.play(i, turn)
-                except Exception as exc:   # the harness must report, not crash
+                except Exception as exc:   # the harness must report, not crash; a bug keeps its traceback
+                    log.exception("case %s of %s: turn %d raised", case.id, suite.name, i + 1)
                     failures.append(f"turn {i + 1} ({_quote(turn.say, 60)}): error {type(exc).__name__}: {exc}")
                     break
                 turns.append(result)
@@ -339,8 +352,8 @@ class Harness:
         if kb is not None and kb is not self._remote:
             try:
                 kb.close()
-            except Exception:
-                pass
+            except (OSError, KbError):
+                log.debug("closing the case's KB failed", exc_info=True)
         return CaseResult(suite.name, str(suite.file), case.id, tuple(failures), tuple(turns),
                           (time.perf_counter() - start) * 1000)
 
@@ -349,6 +362,6 @@ class Harness:
         if self._remote is not None:
             try:
                 self._remote.close()
-            except Exception:
-                pass
+            except (OSError, KbError):
+                log.debug("closing the remote KB failed", exc_info=True)
             self._remote = None

@@ -294,6 +294,11 @@ class _Builder:
             else:
                 number = v
                 det = det or low
+        elif n.dep_ == "acomp" and not det and not compounds and (
+                (n.pos_ in VERB_POS and (low in lex.compound_adjectives or low in word_index("adj")))
+                or (n.pos_ == "NOUN" and low in lex.compound_adjectives)):
+            noun = None                         # "is the cup red?": "red" tagged as a participle or a noun
+            adjectives.append(self.adjective(n))
         elif n.pos_ in VERB_POS:            # a lone word the tagger took for a verb ("Artifact")
             noun = low
         elif n.pos_ == "NOUN" and det is not None and not compounds and low in lex.compound_adjectives \
@@ -338,10 +343,16 @@ class _Builder:
             else:
                 quantifier = "one"
         negative = any(c.dep_ == "neg" for c in self.kids(n))      # "not the bottle"
-        return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
-                            adjectives=tuple(adjectives), quantifier=quantifier, number=number,
-                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
-                            negative=negative, text=self.typed(n, skipped))
+        group = NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
+                             adjectives=tuple(adjectives), quantifier=quantifier, number=number,
+                             ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
+                             negative=negative, text=self.typed(n, skipped))
+        if n.dep_ in ("attr", "acomp", "oprd") and n.head.lemma_.lower() == "be" \
+                and any(c.dep_ == "case" for c in n.children):
+            # "the apron is Sofia's": no head noun, the possessor is its complement
+            return NominalGroup(noun=None, quantifier="one", complements=(replace(group, text=n.text),),
+                                negative=negative, text=group.text)
+        return group
 
     def typed(self, n, skipped: set[int]) -> str:
         """The words of the group headed by ``n`` as typed: its subtree without its coordinated groups,

@@ -216,7 +216,25 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         compounds = [c for c in s.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")]
         adjective = s.tag_ == "JJ" or s.lower_ in lex.compound_adjectives or (
             s.lower_ in word_index("adj") and s.lower_ not in word_index("noun"))
-        if compounds and adjective and s.i == words[-1].i:
+        before = _noun_before(s, lex)
+        last = words[-1]
+        hanging = (last.head.i == root.i and last.dep_ in ("punct", "dep")) or \
+            (last.head.i == s.i and last.dep_ == "amod")         # "is the blue cup hot?"
+        trailing = last if hanging and last.is_alpha and last.i > s.i and _adjective_word(last, lex) else None
+        if not compounds and before is not None and adjective and s.i == words[-1].i:
+            # "Is the ladle black?", "is the bowl orange?": spaCy hangs the subject on the colour word
+            heads[before.i], labels[before.i], tags[before.i], pos[before.i] = root.i, "nsubj", "NN", "NOUN"
+            lemmas[before.i] = before.lower_
+            for c in s.children:
+                if c.i < before.i:
+                    heads[c.i] = before.i
+            heads[s.i], labels[s.i], tags[s.i], pos[s.i] = root.i, "acomp", "JJ", "ADJ"
+            changed = True
+        elif subj and trailing is not None and not compounds:
+            # "is the bowl orange" (no question mark): the last word is left hanging
+            heads[trailing.i], labels[trailing.i], tags[trailing.i], pos[trailing.i] = root.i, "acomp", "JJ", "ADJ"
+            changed = True
+        elif compounds and adjective and s.i == words[-1].i:
             # "Is the banana yellow?": "banana" is the subject, "yellow" the predicate
             noun = compounds[-1]
             heads[noun.i], labels[noun.i] = root.i, "nsubj"
@@ -253,6 +271,150 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         return _doc_from(doc, heads, labels, tags, pos, lemmas)
     except Exception:  # noqa: BLE001
         return doc
+
+
+def _rebuilt(doc, heads, labels, tags, pos, lemmas):
+    """The doc with the new annotations, or the doc itself when spaCy refuses them."""
+    try:
+        return _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
+def _adjective_word(t, lex: Lexicon) -> bool:
+    """Can the word be a predicate adjective ("orange", "white", "dirty")?"""
+    return t.tag_ == "JJ" or t.lower_ in lex.compound_adjectives or t.lower_ in word_index("adj")
+
+
+def _noun_before(s, lex: Lexicon):
+    """The noun just before ``s`` hung on it as a modifier ("the *sink* white"), or None."""
+    prev = s.doc[s.i - 1] if s.i > 0 else None
+    if prev is None or prev.head.i != s.i or prev.dep_ not in ("amod", "compound", "nsubj") or not prev.is_alpha:
+        return None
+    if prev.pos_ in ("NOUN", "PROPN") or (prev.lower_ in word_index("noun") and prev.lower_ not in lex.compound_adjectives):
+        return prev
+    return None
+
+
+def _relabel_noun_roots(doc, lex: Lexicon):
+    """ "plates are not bowls": spaCy makes the plural noun the root, with "are" as its auxiliary; the copula
+    is the root, the noun its attribute."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.pos_ != "NOUN":
+        return doc
+    aux = [c for c in root.children if c.dep_ in ("aux", "auxpass") and c.lemma_.lower() == "be" and c.i < root.i]
+    subj = [c for c in root.children if c.dep_ in ("nsubj", "nsubjpass") and c.i < (aux[0].i if aux else 0)]
+    if len(aux) != 1 or not subj:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    be = aux[0]
+    heads[be.i], labels[be.i], pos[be.i] = be.i, "ROOT", "AUX"
+    heads[root.i], labels[root.i] = be.i, "attr"
+    for c in root.children:
+        if c.i < root.i and c.dep_ in ("nsubj", "nsubjpass", "neg", "aux", "auxpass", "advmod") and c.i != be.i:
+            heads[c.i] = be.i
+            if c.dep_ == "nsubjpass":
+                labels[c.i] = "nsubj"
+        elif c.dep_ == "punct":
+            heads[c.i] = be.i
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_possessed_directions(doc, lex: Lexicon):
+    """ "the cup is on Tom's left": spaCy leaves "on" without its object and hangs "left" on the verb; the
+    possessed direction word is the preposition's object."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for p in doc:
+        if p.dep_ != "prep" or any(c.dep_ == "pobj" for c in p.children) or p.i + 2 >= len(doc):
+            continue
+        owner = doc[p.i + 1]
+        head = owner.head
+        if owner.dep_ == "poss" and head.i > owner.i and head.lower_ in lex.direction_words and head.head.i != p.i:
+            heads[head.i], labels[head.i], tags[head.i], pos[head.i] = p.i, "pobj", "NN", "NOUN"
+            lemmas[head.i] = head.lower_
+            changed = True
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
+
+
+def _relabel_possessive_questions(doc, lex: Lexicon):
+    """Copula questions with a possessor that spaCy misreads: "is this Tom's book?" (the demonstrative is the
+    subject), "is the phone Ann's?" (the possessor is the predicate), "is Ann's cup red" (no subject)."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 3:
+        return doc
+    root = words[0]
+    if root.lemma_.lower() != "be" or root.dep_ != "ROOT":
+        return doc
+    kids = [c for c in root.children if not c.is_punct]
+    subj = [c for c in kids if c.dep_ == "nsubj"]
+    attrs = [c for c in kids if c.dep_ == "attr"]
+    acomps = [c for c in kids if c.dep_ == "acomp"]
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    owner = next((c for c in kids if any(x.dep_ == "case" for x in c.children) and c.dep_ != "nsubj"), None)
+    demonstratives = lex.pronoun_nouns - lex.substitutes
+    if len(subj) == 1 and len(attrs) == 1 and owner is not None and owner is not attrs[0] \
+            and subj[0].lower_ in demonstratives and attrs[0].i == subj[0].i + 1 and owner.i > attrs[0].i:
+        # "is that pen Tom's?": "that pen" is the subject, "Tom's" the predicate
+        d, n = subj[0], attrs[0]
+        heads[d.i], labels[d.i], pos[d.i] = n.i, "det", "DET"
+        labels[n.i] = "nsubj"
+        labels[owner.i] = "attr"
+    elif len(subj) == 1 and not attrs and not acomps:
+        s = subj[0]
+        first = min(s.subtree, key=lambda t: t.i)
+        case = [c for c in s.children if c.dep_ == "case"]
+        noun = next((c for c in s.children if c.dep_ == "compound" and c.i < s.i and c.pos_ == "NOUN"), None)
+        if first.lower_ in demonstratives and first.dep_ == "det" and first.head.i != s.i \
+                and first.head.dep_ == "poss":
+            # "is this Tom's book?"
+            heads[first.i], labels[first.i], pos[first.i], tags[first.i] = root.i, "nsubj", "PRON", "DT"
+            labels[s.i] = "attr"
+        elif case and noun is not None:
+            # "is the phone Ann's?"
+            heads[noun.i], labels[noun.i] = root.i, "nsubj"
+            for c in s.children:
+                if c.i < noun.i:
+                    heads[c.i] = noun.i
+            labels[s.i] = "attr"
+        else:
+            return doc
+    elif not subj and len(attrs) == 1 and len(acomps) == 1 and attrs[0].i < acomps[0].i \
+            and attrs[0].pos_ in ("NOUN", "PROPN") and acomps[0].i == words[-1].i:
+        labels[attrs[0].i] = "nsubj"          # "is Ann's cup red"
+    else:
+        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_determiners(doc):
+    """ "which mug is on my left?" typed in lower case: spaCy hangs "which" on the verb; it is the noun's
+    determiner."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 3:
+        return doc
+    wh, noun = words[0], words[1]
+    if wh.tag_ != "WDT" or wh.dep_ != "dep" or noun.pos_ not in ("NOUN", "PROPN") or noun.head.i != wh.head.i:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_relatives(doc):
+    """ "What is on the plate that is not white?": a relative clause spaCy hangs on the wh-word belongs to the
+    noun just before its relative pronoun."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        if t.dep_ != "relcl" or t.head.tag_ not in ("WP", "WDT"):
+            continue
+        first = min(t.subtree, key=lambda x: x.i)
+        prev = doc[first.i - 1] if first.i > 0 else None
+        if prev is not None and prev.pos_ in ("NOUN", "PROPN") and prev.i > t.head.i:
+            heads[t.i] = prev.i
+            changed = True
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
 
 
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
@@ -429,6 +591,8 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
+    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(doc, lex)))
+    doc = _relabel_possessive_questions(_relabel_possessed_directions(doc, lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -1,0 +1,25 @@
+# Issue 10: the parses negation, possession and relational places need, with words other than the blind
+# cases' (corpus/blind/). Each repairs a spaCy misreading (dialogs/parser/repair.py, build.py).
+- {text: "is the cup orange?", why: "the subject hung on a colour word that is also a noun",
+   s: [{type: yes_no_question, subject: ["the cup"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[orange, []]]}]}]}]}
+- {text: "is the kettle black", s: [{type: yes_no_question, subject: ["the kettle"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[black, []]]}]}]}]}
+- {text: "Is the sink white?", s: [{type: yes_no_question, subject: ["the sink"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[white, []]]}]}]}]}
+- {text: "is the box orange", why: "no question mark: the last word is left hanging",
+   s: [{type: yes_no_question, subject: ["the box"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[orange, []]]}]}]}]}
+- {text: "is the cup red?", why: "red tagged as a past participle",
+   s: [{type: yes_no_question, subject: ["the cup"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[red, []]]}]}]}]}
+- {text: "mugs are not glasses", why: "the plural noun is no root",
+   s: [{type: statement, subject: [{noun: mug, quantifier: all}], verbs: [{verb: be, negative: true, passive: false, direct_objects: [{noun: glass, quantifier: all}]}]}]}
+- {text: "What is on the shelf that is not red?", why: "a negative relative hung on the wh-word",
+   s: [{type: w_question, verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: shelf, relatives: [{verbs: [{verb: be, negative: true}]}]}]}]}]}]}
+- {text: "The pen is Tom's.", why: "a possessive predicate: no head noun, the possessor as complement",
+   s: [{type: statement, subject: ["the pen"], verbs: [{verb: be, direct_objects: [{noun: null, complements: [{noun: Tom, proper: true}]}]}]}]}
+- {text: "is the phone Ann's?", s: [{type: yes_no_question, subject: ["the phone"], verbs: [{verb: be, direct_objects: [{noun: null, complements: ["Ann"]}]}]}]}
+- {text: "Is this Tom's book?", s: [{type: yes_no_question, subject: [{noun: this, pronoun: true}], verbs: [{verb: be, direct_objects: [{noun: book, complements: ["Tom"]}]}]}]}
+- {text: "is Ann's cup red", s: [{type: yes_no_question, subject: [{noun: cup, complements: ["Ann"]}], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[red, []]]}]}]}]}
+- {text: "the lamp is on Tom's left", why: "the possessed direction word is the preposition's object",
+   s: [{type: statement, verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: left, complements: ["Tom"]}]}]}]}]}
+- {text: "which mug is on my left?", why: "lower-case which is the determiner",
+   s: [{type: w_question, aim: choice, subject: [{det: which, noun: mug}], verbs: [{verb: be, indirect: [{prep: "on", groups: ["my left"]}]}]}]}
+- {text: "the stool is at the back of the sink", s: [{type: statement, verbs: [{verb: be, indirect: [{prep: at the back of, groups: ["the sink"]}]}]}]}
+- {text: "is that pen Tom's?", s: [{type: yes_no_question, subject: ["that pen"], verbs: [{verb: be, direct_objects: [{noun: null, complements: ["Tom"]}]}]}]}

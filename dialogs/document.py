@@ -45,7 +45,7 @@ class NotFound:
     noun: str
     adjectives: tuple[str, ...] = ()
     other: bool = False
-    place: Optional[str] = None         # a relational place with no thing at it ("at your left")
+    place: Optional[str] = None         # the anchor of a relational place the scene has no place at ("your left")
 
 
 @dataclass(frozen=True)
@@ -94,7 +94,7 @@ class CannotAct:
 
 @dataclass(frozen=True)
 class Clash:
-    """Why a statement cannot hold in a model (``kind``: type, already, known, plain)."""
+    """Why a statement cannot hold in a model (``kind``: type, already, known, denied (said not to hold), plain)."""
     statement: Statement
     kind: str
     other: Optional[str] = None         # the class it is (type) or the value it has (already)
@@ -142,12 +142,24 @@ Cause = Union[UnknownConcept, UnknownName, NotFound, TooVague, EmptyGroup, Uncle
 # ====================================================================== what a group stands for
 @dataclass(frozen=True)
 class Description:
-    """Partial statements about a variable (algorithm 5.2.2), for a group that is asked about or indefinite."""
+    """Partial statements about a variable (algorithm 5.2.2), for a group that is asked about or indefinite.
+
+    ``excluded``: conjunctions that must not hold as well ("the cup that is not blue")."""
     var: str
     patterns: tuple[Statement, ...] = ()
     constraints: tuple[str, ...] = ()
     cls: Optional[str] = None
     generic: bool = False                 # "the things", "everything": individuals only
+    excluded: tuple[tuple[Statement, ...], ...] = ()
+
+
+@dataclass(frozen=True)
+class Place:
+    """A place named by a relational noun ("my left", "behind the box" as "the back of the box"): what stands
+    in ``predicate`` to ``anchor`` (isLeftOf the speaker); ``ids``: the scene's place individuals there."""
+    predicate: str
+    anchor: str
+    ids: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -158,7 +170,9 @@ class Grounding:
     ``description``: for a questioned, indefinite or generic group; ``features``: (predicate, value) of an
     adjective-only group; ``cause``: why it failed; ``by``: how the referent was chosen when not by its
     words alone ("last mentioned", "pointed at", "visible", "clarified"); ``facts``: statements about
-    individuals created while learning.
+    individuals created while learning; ``place``: for a relational place, the relation it stands for and
+    the scene's place individuals there ("at my left": ``ids`` are those places, maybe none; "behind the
+    fridge": ``ids`` is the fridge).
     """
     group: NominalGroup
     ids: tuple[str, ...] = ()
@@ -169,6 +183,7 @@ class Grounding:
     by: Optional[str] = None
     plural: bool = False
     facts: tuple[Statement, ...] = ()
+    place: Optional[Place] = None
 
     @property
     def ok(self) -> bool:

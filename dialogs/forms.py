@@ -56,7 +56,7 @@ def strip_wh(group: NominalGroup, vocab: Vocabulary) -> NominalGroup:
 # ------------------------------------------------------------------ copula complements
 def locations(vg: VerbalGroup, vocab: Vocabulary) -> tuple[IndirectComplement, ...]:
     """The copula's location complements with their groups ("... next to the toolbox")."""
-    return tuple(ic for ic in vg.indirect if ic.groups and vocab.preposition_predicate(ic.prep))
+    return tuple(ic for ic in vg.indirect if ic.groups and vocab.place_predicate(ic.prep, ic.groups))
 
 
 def located(group: NominalGroup, vg: VerbalGroup, vocab: Vocabulary) -> NominalGroup:
@@ -193,7 +193,7 @@ def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
         target = next((g for g in sentence.subject if not is_wh(g, vocab)), None)
         if target is not None and described is None and locations(vg, vocab):
             return "located"
-        if any(vocab.preposition_predicate(ic.prep) for ic in vg.indirect):
+        if any(vocab.place_predicate(ic.prep, ic.groups) for ic in vg.indirect):
             return "there"
         if described is not None and vg.direct_objects:
             return "which"

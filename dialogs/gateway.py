@@ -14,7 +14,7 @@ from __future__ import annotations
 import logging
 from typing import Any, Iterable, Optional, Sequence
 
-from dialogs.statements import Statement, camel_case, is_name, strings
+from dialogs.statements import Statement, camel_case, is_name, is_negation_class, strings
 from kb_client.api import KbError
 
 log = logging.getLogger(__name__)
@@ -172,12 +172,16 @@ class Gateway:
         return [i for i, kind in self.lookup_any(name) if kind == "instance" and ":" not in i]
 
     def classes_of(self, term: str, direct: bool = False, models: Models = None) -> list[str]:
-        """Classes of an individual in a model (speaker's by default); none for a term the KB refuses."""
+        """Classes of an individual in a model (speaker's by default); none for a term the KB refuses.
+
+        The most specific ones (``direct``) name a thing: the classes of negative knowledge ("ComplementOfVase",
+        written for "it is not a vase") are left out."""
         def ask() -> list:
             try:
-                return list(self._call("classesof", term, direct=direct, models=self.kb_models(self._models(models))))
+                found = list(self._call("classesof", term, direct=direct, models=self.kb_models(self._models(models))))
             except KbError:
                 return []
+            return [c for c in found if not is_negation_class(c)] if direct else found
         return self._cached(("classes", term, direct, tuple(self._models(models))), ask)
 
     def superclasses(self, cls: str, direct: bool = False) -> list[str]:

@@ -101,3 +101,38 @@ def kb_name(ident: object) -> str:
     """An agent id usable as a bare KB name ("tom@jabber.org/phone" → "tom_jabber.org_phone")."""
     name = re.sub(r"[^\w\-.]", "_", str(ident or "human").strip())[:MAX_NAME].strip(".") or "human"
     return name if is_name(name) else f"agent_{name}"
+
+
+# ------------------------------------------------------------------ negative knowledge (issue 10)
+COMPLEMENT = "ComplementOf"
+VALUED = "Valued"               # "ValuedHasColorGreen": the things whose hasColor is green
+
+
+def complement_of(cls: str) -> str:
+    """The class of what is not a ``cls`` ("ComplementOfVase"), declared ``owl:complementOf`` it."""
+    return COMPLEMENT + cls[:1].upper() + cls[1:]
+
+
+def is_negation_class(cls: str) -> bool:
+    """A class the pipeline declares for negative knowledge (a complement or a value class): never a name."""
+    return isinstance(cls, str) and any(cls.startswith(p) and len(cls) > len(p) for p in (COMPLEMENT, VALUED))
+
+
+def value_class(predicate: str, value: str) -> str:
+    """The class of what has ``value`` for ``predicate`` ("ValuedHasColorGreen", an ``owl:hasValue``
+    restriction)."""
+    name = VALUED + camel_case(predicate) + camel_case(value)
+    return name if is_name(name) else VALUED + camel_case(predicate) + uuid.uuid5(uuid.NAMESPACE_OID, value).hex[:6]
+
+
+def complement_axioms(cls: str) -> list[Statement]:
+    """The declaration of ``complement_of(cls)``."""
+    other = complement_of(cls)
+    return [Statement(other, TYPE, "owl:Class"), Statement(other, "owl:complementOf", cls)]
+
+
+def value_class_axioms(predicate: str, value: str) -> list[Statement]:
+    """The declaration of ``value_class(predicate, value)`` as an ``owl:hasValue`` restriction."""
+    r = value_class(predicate, value)
+    return [Statement(r, TYPE, "owl:Restriction"), Statement(r, "owl:onProperty", predicate),
+            Statement(r, "owl:hasValue", value)]

@@ -3,17 +3,26 @@
 "The yellow banana is big" → ``banana_01 hasSize big``; "the bottle is on the
 table" → ``isOn``; "Toto is a robot" → ``rdf:type``; "bananas are fruits" →
 ``rdfs:subClassOf``; "there is a cup on the table" → a new cup; "I see the
-bottle" → ``sees``; negations retract. Facts go to the speaker's model, and to
-the robot's when consistent; a fact the speaker's model refuses is refused.
+bottle" → ``sees``. Facts go to the speaker's model, and to the robot's when
+consistent; a fact the speaker's model refuses is refused.
+
+A negation retracts what it contradicts and adds what it says (issue 10), so
+that a later "is it ...?" answers no: "X is not a vase" → X ``rdf:type``
+``ComplementOfVase`` (``owl:complementOf Vase``); "forks are not spoons" →
+``Fork rdfs:subClassOf ComplementOfSpoon``; "X is not Y" → ``owl:differentFrom``;
+"X is not green" / "not on the stove" → X in the complement of the ``owl:hasValue``
+class (``ComplementOfHasColorGreen``), and "X is not on Y" → X is on some place
+different from Y; "A doesn't give B to C" → the matching known actions are retracted.
 """
 
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import NoContent, Outcome, Refused, Speech, UnknownConcept, failed
+from dialogs.document import NoContent, Outcome, Refused, Speech, UnclearReference, UnknownConcept, failed
 from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
 from dialogs.parser.model import VerbalGroup
-from dialogs.statements import Statement, new_id
+from dialogs.statements import (Statement, complement_axioms, complement_of, is_name, new_id, value_class,
+                                value_class_axioms)
 
 
 def interpret_information(r: Reading, i: Interpreter) -> Outcome:
@@ -21,6 +30,7 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
     stmts: list[Statement] = []
     negative = False
     topic_class = topic_noun = None
+    said: list[Statement] = []           # what a negation adds instead
     for j, vg in enumerate(r.sentence.verbs):
         negative = negative or vg.negative
         key = f"verbs.{j}"
@@ -29,23 +39,91 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
             if isinstance(new, tuple):
                 new, noun = new
                 topic_noun = topic_noun or noun
+            if vg.negative and not isinstance(new, Outcome):
+                new = [x for x in new if x not in presupposed(new)]
+                said += negated(i, new)
         elif (vg.verb or "").lower() in i.vocab.relation_verbs:
             new = relation(r, i, vg, key)
+        elif vg.negative:
+            new = negated_event(r, i, vg, key)
         else:
             new = event(r, i, vg, key)
         if isinstance(new, Outcome):
             return new                     # a group the facts need could not be grounded
         stmts += new
-    if not stmts:
-        return failed(NoContent())
+    if not stmts and not (negative and r.unit.actions):
+        return failed(NoContent())        # (an action denied that the robot did not know of is no failure)
     stmts = list(dict.fromkeys(i.created_classes(r) + stmts))
     mentions = tuple(dict.fromkeys(tuple(r.unit.created) + r.mentions))
     if negative:
-        models = [i.k.speaker, i.k.robot]
-        held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
-        return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
-                       mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
+        return retract(i, stmts, said, mentions, topic_class, topic_noun)
     return commit_facts(i, stmts, mentions, topic_noun)
+
+
+def retract(i: Interpreter, stmts: list[Statement], said: list[Statement], mentions: tuple,
+            topic_class=None, topic_noun=None) -> Outcome:
+    """A negation: the statements it contradicts are retracted from both models, what it says is added."""
+    models = [i.k.speaker, i.k.robot]
+    held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
+    said = list(dict.fromkeys(said))
+    return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
+                   safe_add=tuple((m, tuple(said)) for m in models) if said else (),
+                   mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
+
+
+def presupposed(stmts: list[Statement]) -> set[Statement]:
+    """What a negation does not deny: in "that is not my cup" it is a cup, only not mine."""
+    owned = {x.s for x in stmts if x.p == OWNER}
+    return {x for x in stmts if x.p == "rdf:type" and x.s in owned}
+
+
+def negated(i: Interpreter, stmts: list[Statement]) -> list[Statement]:
+    """What "X is not ..." says, for each statement "X is ..." would make (issue 10)."""
+    out: list[Statement] = []
+    for stmt in stmts:
+        s, p, o = stmt
+        if p in ("rdf:type", "rdfs:subClassOf"):
+            if is_name(o) and ":" not in o:
+                # "the jar is not a vase", "forks are not spoons": the complement class
+                out += complement_axioms(o) + [Statement(s, p, complement_of(o))]
+        elif p == "owl:sameAs":
+            out.append(Statement(s, "owl:differentFrom", o))             # "Ravi is not Mei"
+        elif is_name(o) and ":" not in p and p != "rdfs:label":
+            # "the teapot is not green", "the pan is not on the stove": outside the owl:hasValue class
+            cls = value_class(p, o)
+            out += value_class_axioms(p, o) + complement_axioms(cls) + [Statement(s, "rdf:type", complement_of(cls))]
+            if p in i.vocab.elsewhere_predicates and not [v for v in i.k.find([Statement(s, p, "?v")], "?v")
+                                                          if v != o]:
+                # "X is not on Y": X is on some place other than Y
+                other = new_id("place")
+                out += [Statement(s, p, other), Statement(other, "owl:differentFrom", o)]
+    return out
+
+
+def negated_event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """"Ravi doesn't give the jug to Mei": the known actions matching the sentence, to retract."""
+    actions = subject_actions(r, key)
+    if isinstance(actions, Outcome):
+        return actions
+    out: list[Statement] = []
+    for action in actions:
+        pattern = action.statements("?act")
+        found: list = []
+        for models in (i.k.speaker_model, [i.k.robot]):
+            found += [a for a in i.k.find(pattern, "?act", models=models) if a not in found]
+        known_verb = i.language.actions.lookup(action.verb)
+        roles = {f.predicate for f in action.fillers} | {x.p for x in pattern} | \
+            {role.predicate for role in (known_verb.roles if known_verb else ())}
+        for act in found:
+            known = [x for m in (i.k.speaker, i.k.robot) for x in i.k.about(act, [m])]
+            out += [x.bind("?act", act) for x in pattern]
+            out += [x for x in known if (x.s == act and x.p in roles and x.p != "rdf:type")
+                    or (x.o == act and x.p == DESIRES)]
+    return out
+
+
+DESIRES = "desires"          # a desire for a retracted action goes with it
+OWNER = "belongsTo"
 
 
 def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_noun=None) -> Outcome:
@@ -98,15 +176,15 @@ def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
         g = r.g(k)
         out += list(g.facts)
         for ident in g.ids:
-            out += i.attribute_facts(r, ident, vg, key)
+            out += i.attribute_facts(r, ident, vg, key, telling=True)
     return out, first.noun
 
 
 def _class_failure(r: Reading, keys):
-    """An object noun that names no class ("the cup is a zorglub")."""
+    """An object noun that names no class ("the cup is a zorglub"), or no owner ("the cup is his")."""
     for key in keys:
         g = r.g(key)
-        if g is not None and isinstance(g.cause, UnknownConcept):
+        if g is not None and isinstance(g.cause, (UnknownConcept, UnclearReference)):
             return g.cause
     return None
 
@@ -152,9 +230,9 @@ def relation(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
     return out
 
 
-def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
-    """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
-    out = []
+def subject_actions(r: Reading, key: str):
+    """The action each subject of the verb at ``key`` performs, or the failure of a group it needs."""
+    actions = []
     for n, _ in enumerate(r.sentence.subject):
         g = r.g(f"subject.{n}")
         if g is None or not g.ok:
@@ -164,5 +242,16 @@ def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
             continue
         if action.cause is not None:
             return failed(action.cause)
+        actions.append(action)
+    return actions
+
+
+def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
+    actions = subject_actions(r, key)
+    if isinstance(actions, Outcome):
+        return actions
+    out = []
+    for action in actions:
         out += action.facts() + action.statements(new_id(action.concept))
     return out

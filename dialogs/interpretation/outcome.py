@@ -9,7 +9,7 @@ statement would clash with a model (as data, for the verbaliser).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Optional, Sequence
 
 from dialogs import forms
@@ -17,7 +17,7 @@ from dialogs.document import Clash, Grounding, Unit, UnknownConcept
 from dialogs.gateway import Gateway
 from dialogs.language import Language
 from dialogs.parser.model import Sentence, VerbalGroup
-from dialogs.statements import Statement, literal
+from dialogs.statements import Statement, complement_of, is_name, literal, value_class
 
 
 @dataclass
@@ -54,36 +54,43 @@ class Interpreter:
 
     # ------------------------------------------------------------ copula complements
     def attribute_facts(self, r: Reading, subject: str, vg: VerbalGroup, key: str,
-                        generic: bool = False) -> list[Statement]:
-        """What "X is ..." says about X: features, classes, owner, identity, location (thesis 5.3.1)."""
+                        generic: bool = False, telling: bool = False) -> list[Statement]:
+        """What "X is ..." says about X: features, classes, owner, identity, location (thesis 5.3.1).
+
+        ``telling``: the speaker states it (a relational place is then the scene's place individual there,
+        "X isAt P", when it has one); else the facts are asked about or searched for."""
         out: list[Statement] = []
         for i, obj in enumerate(vg.direct_objects):
-            noun = (obj.noun or "").lower()
-            if noun in self.vocab.possessive_pronouns:
-                owner = {"speaker": self.k.speaker, "robot": self.k.robot}.get(self.vocab.possessive_pronouns[noun])
-                if owner:
-                    out.append(Statement(subject, "belongsTo", owner))
-                continue
             g = r.g(f"{key}.direct_objects.{i}")
             if g is None:
                 continue
             out += self.object_facts(subject, obj, g, generic)
-        for _, pred, g in self.places(r, vg, key):
+        for _, pred, g in self.places(r, vg, key, telling):
             if g.ok:
                 out.extend(g.facts)
                 out += [Statement(subject, pred, x) for x in g.ids]
         return out
 
-    def places(self, r: Reading, vg: VerbalGroup, key: str):
-        """(preposition, location predicate, grounding) of each group of the verb's place complements."""
+    def places(self, r: Reading, vg: VerbalGroup, key: str, telling: bool = False):
+        """(preposition, location predicate, grounding) of each group of the verb's place complements.
+
+        A relational place ("on my left") yields its relation to its anchor (``isLeftOf`` the speaker: what is
+        at a place there is there too, commonsense.ttl), or, when ``telling`` and the scene has one place
+        individual there, ``isAt`` that place."""
         for j, ic in enumerate(vg.indirect):
-            pred = self.vocab.preposition_predicate(ic.prep)
+            pred = self.vocab.place_predicate(ic.prep, ic.groups)
             if not pred:
                 continue
             for n, _ in enumerate(ic.groups):
                 g = r.g(f"{key}.indirect.{j}.groups.{n}")
-                if g is not None:
+                if g is None:
+                    continue
+                if g.place is None or not g.ok:
                     yield ic.prep, pred, g
+                elif telling and len(g.place.ids) == 1:
+                    yield ic.prep, self.vocab.location_root, replace(g, ids=g.place.ids)
+                else:
+                    yield ic.prep, g.place.predicate, replace(g, ids=(g.place.anchor,))
 
     def object_facts(self, subject: str, obj, g: Grounding, generic: bool) -> list[Statement]:
         """The statements one direct object of a copula makes about the subject."""
@@ -107,6 +114,9 @@ class Interpreter:
     def clash(self, stmt: Statement, models: Sequence[str]) -> Clash:
         """Why a statement cannot hold in a model: "the banana is already yellow", "a table can't be a fruit"."""
         s, p, o = stmt
+        denied = complement_of(o) if p == "rdf:type" else complement_of(value_class(p, o)) if is_name(o) else None
+        if denied and denied in self.k.classes_of(s, models=models):
+            return Clash(stmt, "denied")        # "the cup is not mine", said before
         if p == "rdf:type":
             for c in self.k.classes_of(s, direct=True, models=models) or self.k.classes_of(s, models=models):
                 if c != o and not self.k.check([Statement(s, "rdf:type", o)], models=models):

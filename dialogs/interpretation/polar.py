@@ -12,7 +12,7 @@ from dialogs import forms
 from dialogs.document import Outcome, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
 from dialogs.parser.model import VerbalGroup
-from dialogs.statements import Statement
+from dialogs.statements import Statement, complement_of, is_generated
 
 
 def yes_no(value: str, facts=(), ids=(), mentions=()) -> Outcome:
@@ -45,9 +45,12 @@ def taxonomy(r: Reading, i: Interpreter) -> Outcome:
     for g in (sub, sup):
         if g is None or not g.ok:
             return failed(g.cause if g is not None else Unanswerable("vague"))
-    if sub.cls == sup.cls or sup.cls in i.k.superclasses(sub.cls):
+    supers = i.k.superclasses(sub.cls)
+    if sub.cls == sup.cls or sup.cls in supers:
         return yes_no("yes")
-    return yes_no("no" if i.k.classes_disjoint(sub.cls, sup.cls) else "unknown")
+    # "cups are not boxes" made cups a subclass of ComplementOfBox
+    return yes_no("no" if complement_of(sup.cls) in supers or i.k.classes_disjoint(sub.cls, sup.cls)
+                  else "unknown")
 
 
 def existential(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -124,7 +127,8 @@ def instead(i: Interpreter, stmt: Statement) -> tuple[Statement, bool]:
     """What holds instead of an impossible fact ("the toolbox is red" for "is the toolbox green?")."""
     s, p, o = stmt
     for models in (i.k.speaker_model, [i.k.robot]):
-        others = [v for v in i.k.find([Statement(s, p, "?v")], "?v", models=models) if v != o]
+        others = [v for v in i.k.find([Statement(s, p, "?v")], "?v", models=models)
+                  if v != o and not is_generated(v)]     # "some other place" is no answer
         if others and p != "rdf:type":
             return Statement(s, p, others[0]), False
     return stmt, True

@@ -121,7 +121,8 @@ def _constraints(r: Reading, i: Interpreter, vg: VerbalGroup, var: str):
         if not g.ok:
             return [], [], failed(g.cause)
         patterns += [Statement(var, pred, x) for x in g.ids]
-        said.append((prep, g.group, g.id))
+        relational = g.place is not None and i.vocab.relational_noun(g.group.noun)
+        said.append((prep, g.group, None if relational else g.id))  # "at your left" is said as typed
     return patterns, said, None
 
 
@@ -157,7 +158,9 @@ def there(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     if not patterns:
         return failed(Unanswerable("vague"))
     found = _keep(i, d, query(i, patterns, "?x"))
-    places = tuple(x for _, _, x in said)
+    spots = {p for _, _, g in i.places(r, vg, "verbs.0") if g.place for p in g.place.ids}
+    found = [x for x in found if x not in spots]      # "what is at my left?": what is there, not the place
+    places = tuple(x for _, _, x in said if x)
     if not found:
         return answer(Speech("there_none", values=tuple(said)), [], places)
     return answer(Speech("there", ids=tuple(found), values=tuple(said)), found, tuple(found) + places)
@@ -208,7 +211,8 @@ def which_is(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     var = d.description.var
     facts = i.attribute_facts(r, var, vg, "verbs.0")
     found = _keep(i, d, query(i, list(d.description.patterns) + facts, var))
-    said = tuple(" ".join([a for a, _ in o.adjectives] + ([o.noun] if o.noun else [])) for o in vg.direct_objects)
+    said = tuple(" ".join([a for a, _ in o.adjectives] + ([o.noun] if o.noun else [])) or o.text
+                 for o in vg.direct_objects)            # "which plate is Tom's?"
     if not found:
         return answer(Speech("which_none", words=(d.group.noun or "thing",)), [])
     return answer(Speech("which", ids=tuple(found), words=said,

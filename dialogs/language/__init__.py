@@ -52,6 +52,8 @@ class Phrases:
     """How the robot says things (``phrases.yaml``), plus the determiners it replaces by "the"."""
 
     locations: dict
+    places: dict                        # isLeftOf -> "left": a place named by its relation ("your left")
+    vague_place_classes: tuple          # a place of these classes is named by its relation
     relations: dict
     features: dict
     plurals: dict
@@ -107,7 +109,9 @@ def load_language(data_dir: Union[str, Path, None] = None,
     p = read(folder / "phrases.yaml", PhrasesFile)
     neutral = frozenset(words.demonstratives) | frozenset(words.wh_words) | \
         frozenset(d for d, q in words.determiner_quantifiers.items() if q == "some")
-    phrases = Phrases(locations=dict(p.locations), relations=dict(p.relations), features=dict(p.features),
+    phrases = Phrases(locations=dict(p.locations), places=dict(p.places),
+                      vague_place_classes=tuple(p.vague_place_classes), relations=dict(p.relations),
+                      features=dict(p.features),
                       plurals=dict(p.plurals), numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,

@@ -12,7 +12,7 @@ from typing import Literal, Optional
 from pydantic import BaseModel, ConfigDict, Field
 
 Quantifier = Literal["one", "some", "all", "digit", "none"]
-Owner = Literal["speaker", "robot", "anaphoric"]
+Owner = Literal["speaker", "robot", "agent", "anaphoric"]   # agent: the last agent spoken about
 SentenceType = Literal["greeting", "farewell", "gratitude", "agreement", "disagreement", "apology",
                        "exclamation"]
 Words = list[str]
@@ -132,6 +132,11 @@ class GroundingFile(_Strict):
     special_adjectives: dict[Literal["other", "ordinal"], Words]
     prepositions: dict[str, str]
     directions: Words
+    relational_nouns: dict[str, str]
+    place_prepositions: Words
+    place_class: str
+    place_excluded_classes: Words
+    elsewhere_predicates: Words
     location_predicates: Words
     location_root: str
     capability_verbs: Words
@@ -148,6 +153,8 @@ class PhrasesFile(_Strict):
     """``phrases.yaml``: how the robot says things."""
 
     locations: dict[str, str]
+    places: dict[str, str]
+    vague_place_classes: Words
     relations: dict[str, tuple[str, str]]
     features: dict[str, str]
     plurals: dict[str, str]

@@ -41,6 +41,11 @@ class Vocabulary:
     location_predicates: tuple
     location_root: str
     directions: frozenset
+    relational_nouns: dict                  # "left" → isLeftOf: a place named by its relation to an anchor
+    place_prepositions: frozenset           # "to": a place only before a relational noun ("to my left")
+    place_class: str                        # of a place created for "put it on my left"
+    place_excluded_classes: tuple           # individuals of these classes are things, never such places
+    elsewhere_predicates: frozenset         # "X is not on Y": X is on some other place
     relation_verbs: dict
     goal_verbs: dict
     goal_object_action: str
@@ -66,9 +71,22 @@ class Vocabulary:
         """"other", "another", "different": the group excludes what was just mentioned."""
         return adjective.lower() in self.special_adjectives.get("other", ())
 
+    def relational_noun(self, noun: Optional[str]) -> Optional[str]:
+        """The spatial predicate a relational place noun stands for ("left" → isLeftOf), or None."""
+        return self.relational_nouns.get((noun or "").lower().strip())
+
     def preposition_predicate(self, prep: Optional[str]) -> Optional[str]:
         """The spatial predicate of a preposition ("next to" → isNextTo), or None."""
         return self.prepositions.get((prep or "").lower().strip())
+
+    def place_predicate(self, prep: Optional[str], groups=()) -> Optional[str]:
+        """The spatial predicate of a place complement: its preposition's, or ``location_root`` for "to" and the
+        like before relational nouns only ("to my left"); None when the complement says no place."""
+        pred = self.preposition_predicate(prep)
+        if pred is None and (prep or "").lower().strip() in self.place_prepositions and groups \
+                and all(self.relational_noun(g.noun) for g in groups):
+            return self.location_root
+        return pred
 
 
 def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserFile) -> Vocabulary:
@@ -111,6 +129,11 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         location_predicates=tuple(g.location_predicates),
         location_root=g.location_root,
         directions=lower(g.directions),
+        relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
+        place_prepositions=lower(g.place_prepositions),
+        place_class=g.place_class,
+        place_excluded_classes=tuple(g.place_excluded_classes),
+        elsewhere_predicates=frozenset(g.elsewhere_predicates),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,

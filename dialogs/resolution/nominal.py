@@ -11,12 +11,13 @@ writes anything, to the KB or to the dialogue context.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from dataclasses import dataclass, field, replace
 from typing import Optional
 
-from dialogs.document import (Description, EmptyGroup, Grounding, NotFound, TooFew, TooVague, UnclearReference,
-                              UnknownConcept, UnknownName)
+from dialogs.document import (Description, EmptyGroup, Grounding, NotFound, Place, TooFew, TooVague,
+                              UnclearReference, UnknownConcept, UnknownName)
 from dialogs.gateway import Gateway
 from dialogs.language.vocabulary import Vocabulary
 from dialogs.parser.model import NominalGroup, Sentence
@@ -27,6 +28,8 @@ log = logging.getLogger(__name__)
 
 OBJ = "?obj"
 SMALL = 8            # candidates few enough to read what is known about each rather than to query the scene
+RECENT_AGENTS = 4    # mentions looked through for the owner of "his", "her"
+AGENT = "Agent"      # what can own things (the range of belongsTo)
 
 
 class Ungrounded(Exception):
@@ -71,9 +74,12 @@ class _Desc:
     demonstrative: bool = False
     possessor: Optional[str] = None
     generic: bool = False
+    excluded: list[list[Statement]] = field(default_factory=list)    # what must not hold as well
+    perspective: list[Statement] = field(default_factory=list)      # "on the left": agent-dependent placements
 
     def frozen(self) -> Description:
-        return Description(self.var, tuple(self.patterns), tuple(self.constraints), self.cls, self.generic)
+        return Description(self.var, tuple(self.patterns), tuple(self.constraints), self.cls, self.generic,
+                           tuple(tuple(x) for x in self.excluded))
 
 
 class Resolver:
@@ -120,6 +126,17 @@ class Resolver:
                                  cls=self._noun_class(group, required=False))
         if _constrains_nothing(group):
             raise Ungrounded(EmptyGroup())
+        place = self.place(group)
+        if place is not None:
+            # "move it to my left": the place individual the scene has there, else a new one
+            if not place.ids:
+                new = new_id("place")
+                facts = (Statement(new, "rdf:type", self.vocab.place_class),
+                         Statement(new, place.predicate, place.anchor))
+                return Grounding(group=group, ids=(new,), place=replace(place, ids=(new,)), facts=facts)
+            if len(place.ids) == 1:
+                return Grounding(group=group, ids=place.ids, place=place)
+            return replace(self._select(group, _Desc(OBJ), list(place.ids)), place=place)
         typed = self._typed_name(group)
         if len(typed) == 1:
             return self._ref(group, typed, self._class_of(typed[0]))
@@ -151,6 +168,10 @@ class Resolver:
         if not candidates and desc.possessor:
             # open world: the speaker may own it without the robot knowing; drop the possessive
             desc.patterns = [p for p in desc.patterns if p.p != "belongsTo"]
+            candidates = self._restrict_to_choices(group, self._find(desc))
+        if not candidates and desc.perspective:
+            # the same for "on the left": the robot may not know what the speaker sees on their left
+            desc.patterns = [p for p in desc.patterns if p not in desc.perspective]
             candidates = self._restrict_to_choices(group, self._find(desc))
         if desc.other:
             candidates = self._other(desc, candidates, group)
@@ -214,6 +235,38 @@ class Resolver:
                 return ids
         return []
 
+    # ---------------------------------------------------------- relational places
+    def place(self, group: NominalGroup, individuals: bool = True) -> Optional[Place]:
+        """A group naming a place by its relation to an anchor ("my left", "your right", "the back of the box",
+        "the left": the speaker's), or None; the place individuals the scene has there come with it
+        (unless ``individuals`` is false: the relation alone is needed)."""
+        predicate = self.vocab.relational_noun(group.noun)
+        if predicate is None or group.pronoun or group.proper:
+            return None
+        owner = self.vocab.possessive_determiners.get((group.det or "").lower())
+        if group.complements:
+            anchor = self._term(group.complements[0])          # "Tom's left", "the back of the box"
+        elif owner:
+            anchor = self.owner(owner) or self.k.speaker
+        else:
+            anchor = self.k.speaker                            # no anchor said: the speaker's perspective
+        return self.place_at(predicate, anchor) if individuals else Place(predicate, anchor)
+
+    def place_at(self, predicate: str, anchor: str) -> Place:
+        """The place standing in ``predicate`` to ``anchor``, with the scene's place individuals there."""
+        return Place(predicate, anchor, tuple(self._places_at(predicate, anchor)))
+
+    def _places_at(self, predicate: str, anchor: str) -> list[str]:
+        """Individuals standing in ``predicate`` to ``anchor`` that are places, not things (at most a few queries)."""
+        at = [Statement("?p", predicate, anchor)]
+        found = self.k.find(at, "?p")
+        if not found:
+            return []
+        things: set = set()
+        for cls in self.vocab.place_excluded_classes:
+            things.update(self.k.find(at + [Statement("?p", "rdf:type", cls)], "?p"))
+        return sorted((p for p in found if p not in things and p != anchor and is_name(str(p))), key=str)
+
     def _anaphora(self, group: NominalGroup) -> Grounding:
         """"it", "them", "that": the last concept spoken about (not the speaker or the robot)."""
         agents = (self.k.speaker, self.k.robot)
@@ -251,7 +304,7 @@ class Resolver:
         det = (group.det or "").lower()
         owner = self.vocab.possessive_determiners.get(det)
         if owner:
-            who = self._owner(owner)
+            who = self.owner(owner)
             if who:
                 desc.patterns.append(Statement(var, "belongsTo", who))
                 desc.possessor = who
@@ -302,13 +355,25 @@ class Resolver:
             return None
         if kind == "substitute":
             return self.context.last_class
-        cls = self.k.find_class(noun)
+        cls = self.noun_class(group)
         if cls is None and required:
             if self.learn and is_word_name(noun.replace(" ", "_")):
                 return None
             if self.k.find_instances_named(noun):
                 return None
             raise Ungrounded(UnknownConcept(noun))
+        return cls
+
+    def noun_class(self, group: NominalGroup) -> Optional[str]:
+        """The class the head noun names, also by the word as typed when the lemma names none ("my thermos",
+        lemmatised "thermo")."""
+        noun = (group.noun or "").strip()
+        cls = self.k.find_class(noun) if noun else None
+        if cls is None and noun and not group.proper:
+            words = (group.text or "").split()
+            typed = words[-1].strip(".,!?;:").lower() if words else ""
+            if typed != noun.lower() and typed.startswith(noun.lower()) and is_word_name(typed):
+                cls = self.k.find_class(typed)
         return cls
 
     def adjective(self, adj: str) -> tuple[str, str]:
@@ -331,60 +396,89 @@ class Resolver:
             value = key if is_name(key) else literal(adj)
         return pred, value
 
-    def _owner(self, who: str) -> Optional[str]:
-        """Who a possessive determiner points to: the speaker, the robot or the last thing spoken about."""
+    def owner(self, who: str) -> Optional[str]:
+        """Who a possessive word points to: the speaker, the robot, the last agent or thing spoken about
+        (``who``: the owner kind of words.yaml); None when nobody was spoken about."""
         if who == "speaker":
             return self.k.speaker
         if who == "robot":
             return self.k.robot
-        return self.context.last_mentioned(exclude=(self.k.speaker, self.k.robot))
+        agents = (self.k.speaker, self.k.robot)
+        if who == "agent":
+            # "his plate": the last person spoken about, not the last thing
+            recent = [i for i in self.current if i not in agents] + \
+                list(itertools.islice(self.context.recent(exclude=agents), RECENT_AGENTS))
+            return next((i for i in recent if self.k.is_instance_of(i, AGENT)), None)
+        return self.context.last_mentioned(exclude=agents)
+
 
     def _term(self, group: NominalGroup) -> str:
         """A nested group as a term: its id, resolved recursively."""
         return self._resolve(group).id
 
     def _relative(self, rel: Sentence, var: str, desc: _Desc) -> None:
-        """Relative clauses: "the tape that is on the table", "the bottle I see", "the one on the left"."""
+        """Relative clauses: "the tape that is on the table", "the bottle I see", "the one on the left";
+        a negative one ("the cup that is not blue") says what must not hold."""
         for vg in rel.verbs:
-            verb = (vg.verb or "").lower()
-            subject_is_antecedent = not rel.subject or all(
-                self.vocab.pronoun_class(s.noun) == "interrogative"
-                or (s.noun or "").lower() in self.vocab.relative_pronouns
-                for s in rel.subject)
-            for ic in vg.indirect:
-                pred = self.vocab.preposition_predicate(ic.prep)
-                if pred and verb in ("be", ""):
-                    for g in ic.groups:
-                        if (g.noun or "").lower() in self.vocab.directions:
-                            continue          # "the one on the left": no reference frame to ground it
+            said = len(desc.patterns)
+            self._relative_verb(rel, vg, var, desc)
+            if vg.negative and len(desc.patterns) > said:
+                desc.excluded.append(desc.patterns[said:])
+                del desc.patterns[said:]
+
+    def _relative_verb(self, rel: Sentence, vg, var: str, desc: _Desc) -> None:
+        """The patterns one verb of a relative clause adds to the description."""
+        verb = (vg.verb or "").lower()
+        subject_is_antecedent = not rel.subject or all(
+            self.vocab.pronoun_class(s.noun) == "interrogative"
+            or (s.noun or "").lower() in self.vocab.relative_pronouns
+            for s in rel.subject)
+        for ic in vg.indirect:
+            pred = self.vocab.place_predicate(ic.prep, ic.groups)
+            if pred and verb in ("be", ""):
+                for g in ic.groups:
+                    if (g.noun or "").lower() in self.vocab.directions:
+                        continue          # "the one in the middle": no reference frame to ground it
+                    place = self.place(g, individuals=False)
+                    if place is not None:
+                        # "the one on the left": what is there, seen from the anchor (places included:
+                        # what is at a place on the left is on the left, commonsense.ttl)
+                        desc.patterns.append(Statement(var, place.predicate, place.anchor))
+                        desc.perspective.append(desc.patterns[-1])
+                    else:
                         desc.patterns.append(Statement(var, pred, self._term(g)))
-                elif pred and verb in self.vocab.relation_verbs:
-                    # "the bottle I look at"
-                    rel_pred = self.vocab.relation_verbs[verb]
-                    for s in rel.subject:
-                        if not subject_is_antecedent:
-                            desc.patterns.append(Statement(self._term(s), rel_pred, var))
-            if verb == "be":
+            elif pred and verb in self.vocab.relation_verbs:
+                # "the bottle I look at"
+                rel_pred = self.vocab.relation_verbs[verb]
+                for s in rel.subject:
+                    if not subject_is_antecedent:
+                        desc.patterns.append(Statement(self._term(s), rel_pred, var))
+        if verb == "be":
+            for obj in vg.direct_objects:
+                if obj.noun is None:
+                    for adj, _ in obj.adjectives:
+                        pred, value = self.adjective(adj)
+                        desc.patterns.append(Statement(var, pred, value))
+                elif self.k.find_class(obj.noun):
+                    desc.patterns.append(Statement(var, "rdf:type", self.k.find_class(obj.noun)))
+        elif verb in self.vocab.relation_verbs:
+            pred = self.vocab.relation_verbs[verb]
+            if subject_is_antecedent:
                 for obj in vg.direct_objects:
-                    if obj.noun is None:
-                        for adj, _ in obj.adjectives:
-                            pred, value = self.adjective(adj)
-                            desc.patterns.append(Statement(var, pred, value))
-                    elif self.k.find_class(obj.noun):
-                        desc.patterns.append(Statement(var, "rdf:type", self.k.find_class(obj.noun)))
-            elif verb in self.vocab.relation_verbs:
-                pred = self.vocab.relation_verbs[verb]
-                if subject_is_antecedent:
-                    for obj in vg.direct_objects:
-                        desc.patterns.append(Statement(var, pred, self._term(obj)))
-                else:
-                    for s in rel.subject:
-                        desc.patterns.append(Statement(self._term(s), pred, var))
+                    desc.patterns.append(Statement(var, pred, self._term(obj)))
+            else:
+                for s in rel.subject:
+                    desc.patterns.append(Statement(self._term(s), pred, var))
 
     # ---------------------------------------------------------- finding and narrowing
     def _find(self, desc: _Desc) -> list[str]:
-        """Candidates of a description in the speaker's model, sorted (deterministic)."""
+        """Candidates of a description in the speaker's model, sorted (deterministic); those that what it
+        excludes holds for are left out (one more query per negative relative)."""
         found = self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None)
+        for excluded in desc.excluded:
+            if found:
+                ruled_out = set(self.k.find(desc.patterns + excluded, desc.var, constraints=desc.constraints or None))
+                found = [f for f in found if f not in ruled_out]
         return sorted(self.keep_individuals(desc, found), key=str)
 
     def _restrict_to_choices(self, group: NominalGroup, candidates: list[str]) -> list[str]:

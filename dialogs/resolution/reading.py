@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import replace
 from action_library import ActionLibrary
 from dialogs import forms
-from dialogs.document import Action, EmptyGroup, Grounding, Unit, UnknownConcept
+from dialogs.document import Action, EmptyGroup, Grounding, UnclearReference, Unit, UnknownConcept
 from dialogs.gateway import singular
 from dialogs.language.vocabulary import Vocabulary
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
@@ -24,6 +24,7 @@ from dialogs.resolution.verbal import ground_action
 from dialogs.statements import camel_case, is_word_name
 
 ME = NominalGroup(noun="me", pronoun=True)
+OWNER = "belongsTo"          # "my cup", "the cup is mine" (thesis 5.3.1)
 
 
 def to_speaker(verb: str, objects) -> VerbalGroup:
@@ -82,7 +83,7 @@ class Reader:
         """The class a noun names; an unknown noun becomes a new class when ``create``."""
         features = tuple(self.r.adjective(a) for a, _ in group.adjectives
                          if not self.vocab.is_other(a) and a.lower() not in self.vocab.special_adjectives["ordinal"])
-        cls = self.r.k.find_class(group.noun or "")
+        cls = self.r.noun_class(group)
         if cls:
             return self.keep(key, Grounding(group=group, cls=cls, features=features))
         noun = (group.noun or "").strip()
@@ -92,8 +93,10 @@ class Reader:
         return self.keep(key, Grounding(group=group, cause=UnknownConcept(noun)))
 
     def features(self, key: str, group: NominalGroup) -> Grounding:
-        """An adjective-only group ("blue", "big and heavy") as (predicate, value) pairs."""
-        return self.keep(key, Grounding(group=group, features=tuple(self.r.adjective(a) for a, _ in group.adjectives)))
+        """An adjective-only group ("blue", "big and heavy") as (predicate, value) pairs; a possessive without a
+        noun ("Sofia's") says the owner."""
+        g = self.keep(key, Grounding(group=group, features=tuple(self.r.adjective(a) for a, _ in group.adjectives)))
+        return self.owner_of(key, group, g) if group.complements else g
 
     def action(self, key: str, vg: VerbalGroup, performer: str) -> None:
         """A verb as an action with its roles; its complements are kept under their own keys."""
@@ -116,32 +119,85 @@ class Reader:
         for i, obj in enumerate(vg.direct_objects):
             key = f"{prefix}.direct_objects.{i}"
             noun = (obj.noun or "").lower()
-            if not noun:
-                self.features(key, obj)
-            elif noun in self.vocab.possessive_pronouns:
-                continue                                     # "mine": the owner, said by the word itself
+            if noun in self.vocab.possessive_pronouns:
+                self.owned(key, obj, self.vocab.possessive_pronouns[noun])      # "mine", "his"
+            elif not noun:
+                self.features(key, obj)                      # "blue", "Sofia's"
             elif forms.is_wh(obj, self.vocab):
                 self.describe(key, forms.strip_wh(obj, self.vocab))
             elif obj.proper or obj.pronoun or (forms.is_definite(obj, self.vocab) and not generic
                                                and not self.r.k.find_class(noun)):
                 self.ground(key, obj, exclude)               # "Toto is Jerry", "you are me", "X is the toto"
+            elif vg.negative and not generic and forms.is_definite(obj, self.vocab) and not self.possessed(obj) \
+                    and self.ground(key, obj, exclude).ok:
+                pass                                         # "the red cup is not the blue cup": another one
             else:
-                self.classify(key, obj, create=self.unit.learn or generic)
+                g = self.classify(key, obj, create=self.unit.learn or generic)
+                if g.ok and not generic and self.possessed(obj):
+                    self.owner_of(key, obj, g)               # "this is my glass", "that is Tom's cup"
         self.places(prefix, vg, exclude)
 
     def places(self, prefix: str, vg: VerbalGroup, exclude: tuple = ()) -> None:
-        """The groups of the copula's location complements."""
+        """The groups of the copula's location complements; a relational noun ("on my left") is a place."""
         for j, ic in enumerate(vg.indirect):
-            if not self.vocab.preposition_predicate(ic.prep):
+            predicate = self.vocab.place_predicate(ic.prep, ic.groups)
+            if not predicate:
                 continue
             for i, g in enumerate(ic.groups):
-                self.ground(f"{prefix}.indirect.{j}.groups.{i}", g, exclude)
+                key = f"{prefix}.indirect.{j}.groups.{i}"
+                try:
+                    place = self.r.place(g)
+                except Ungrounded as e:
+                    self.keep(key, Grounding(group=g, cause=e.cause))      # the anchor ("Tom's left")
+                    continue
+                except AmbiguousGroup as amb:
+                    amb.key = key
+                    raise
+                if place is not None:
+                    self.keep(key, Grounding(group=g, ids=place.ids, place=place))
+                    continue
+                anchor = self.ground(key, g, exclude)
+                if anchor.ok and len(anchor.ids) == 1 and predicate in self.vocab.relational_nouns.values():
+                    # "behind the fridge", "in front of me": the place individual there, if the scene has one
+                    self.keep(key, replace(anchor, place=self.r.place_at(predicate, anchor.id)))
 
     def asserted(self, vg: VerbalGroup) -> tuple[str, ...]:
         """Predicates a copula asserts, so that disambiguation never asks about them."""
         preds = [self.r.adjective(a)[0] for o in vg.direct_objects if not o.noun for a, _ in o.adjectives]
-        preds += [p for p in (self.vocab.preposition_predicate(ic.prep) for ic in vg.indirect) if p]
-        return tuple(preds)
+        preds += [p for p in (self.vocab.place_predicate(ic.prep, ic.groups) for ic in vg.indirect) if p]
+        preds += [p for ic in vg.indirect for g in ic.groups for p in (self.vocab.relational_noun(g.noun),) if p]
+        if any(o.det in self.vocab.possessive_determiners or o.complements for o in vg.direct_objects):
+            preds.append(OWNER)
+        return tuple(dict.fromkeys(preds))
+
+    # ------------------------------------------------------------ possession
+    def possessed(self, group: NominalGroup) -> bool:
+        """Does the group say whose it is ("my cup", "Tom's cup")?"""
+        return bool(self.vocab.possessive_determiners.get((group.det or "").lower()) or group.complements)
+
+    def owner_of(self, key: str, group: NominalGroup, g: Grounding) -> Grounding:
+        """Add to what a copula's object says (its class, its features) who owns it: the possessive determiner's
+        owner or the noun complement ("Tom's")."""
+        kind = self.vocab.possessive_determiners.get((group.det or "").lower())
+        if kind:
+            owner = self.r.owner(kind)
+            if owner is None:
+                return self.keep(key, replace(g, cause=UnclearReference(group.det or "")))
+            return self.keep(key, replace(g, features=g.features + ((OWNER, owner),)))
+        owners = []
+        for n, c in enumerate(group.complements):
+            o = self.ground(f"{key}.complements.{n}", c)
+            if not o.ok:
+                return self.keep(key, replace(g, cause=o.cause))
+            owners += [(OWNER, i) for i in o.ids]
+        return self.keep(key, replace(g, features=g.features + tuple(owners)))
+
+    def owned(self, key: str, group: NominalGroup, kind: str) -> Grounding:
+        """"the tape is mine", "the cup is his": the owner a possessive pronoun stands for."""
+        owner = self.r.owner(kind)
+        if owner is None:
+            return self.keep(key, Grounding(group=group, cause=UnclearReference(group.noun or "")))
+        return self.keep(key, Grounding(group=group, features=((OWNER, owner),)))
 
     # ------------------------------------------------------------ by intent
     def read(self, intent: str, sentence: Sentence, prefix: str = "") -> None:

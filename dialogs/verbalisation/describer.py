@@ -71,12 +71,32 @@ class Describer:
         named_after = self.k.find_class(re.sub(r"[\d_ ]+$", "", words_of(ident)).strip() or ident) \
             if not is_generated(ident) else None
         specific = self.most_specific_class(ident)
+        if specific is None or specific in self.en.phrases.vague_place_classes:
+            if is_generated(ident):
+                return "something"              # "X is not on Y": X is on something else
+            place = self.place_of(ident)
+            if place:
+                return place                    # "your left", "the back of the oven"
         cls = specific if specific and (not named_after or specific == named_after
                                          or named_after in self.k.superclasses(specific)) else named_after
         if cls:
             noun = self.class_name(cls)
             return f"the {noun}" if definite else indefinite(noun)
         return "something" if is_generated(ident) else (words_of(ident) or ident)
+
+    def place_of(self, ident: str) -> Optional[str]:
+        """A place individual by its relation to an anchor ("your left", "the back of the oven"), or None."""
+        for predicate, noun in self.en.phrases.places.items():
+            anchors = [a for a in self.k.values(ident, predicate) if a != ident]
+            if anchors:
+                return self.place(noun, anchors[0])
+        return None
+
+    def place(self, noun: str, anchor: str) -> str:
+        """A relational place from the robot's side: "your left", "my right", "Tom's left", "the back of the box"."""
+        if anchor in (self.k.speaker, self.k.robot):
+            return f"{self.name(anchor, 'possessive')} {noun}"
+        return f"the {noun} of {self.name(anchor)}"
 
     def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object") -> str:
         """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle").
@@ -125,7 +145,8 @@ class Describer:
         noun = (group.noun or "").strip()
         if not noun or noun.lower() in self.substitutes and ident is not None:
             return self.name(ident, role) if ident is not None else "it"     # "the one", "the things"
-        if ident is not None and not group.adjectives and not self.k.find_class(noun):
+        if ident is not None and not group.adjectives and not self.k.find_class(noun) \
+                and noun.lower() not in self.en.phrases.places.values():
             # "jerry", "toto": a name typed in lower case; its label, else the name as a name
             if self.k.label(ident):
                 return self.name(ident, role)
@@ -136,6 +157,9 @@ class Describer:
         det = self.en.swap(det)
         if det in self.en.phrases.neutral_determiners:
             det = "the"
+        owner = group.complements[0] if group.complements and not group.det else None
+        if owner is not None and owner.proper and owner.noun:
+            det = f"{owner.noun}'s"             # "Tom's left", "Tom's cup"
         words = [det] + [a for a, _ in group.adjectives] + [noun]
         return " ".join(w for w in words if w)
 

@@ -92,6 +92,9 @@ def clash(c: d.Clash, w: Describer) -> str:
         return f"{w.name(subj)} is already {value}"
     if c.kind == "known":
         return f"that contradicts what I know about {w.name(subj)}"
+    if c.kind == "denied":
+        said = w.fact(c.statement, negative=True)
+        return f"I know that {said}" if said else f"that contradicts what I know about {w.name(subj)}"
     return "that contradicts what I know"
 
 
@@ -294,6 +297,8 @@ def _unknown_concept(c: d.UnknownConcept, w: Describer) -> str:
 
 
 def _not_found(c: d.NotFound, w: Describer) -> str:
+    if c.place is not None:
+        return f"I don't know what is at {w.place(c.noun, c.place)}."
     if c.other:
         return f"I don't know any other {c.noun}."
     return f"I don't know any {' '.join(list(c.adjectives) + [c.noun])}."

@@ -34,3 +34,13 @@ def session_for(kb, language):
     def make(speaker="human", robot="myself"):
         return Session(kb, speaker, robot=robot, language=language)
     return make
+
+
+@pytest.fixture
+def scene_of(kb):
+    """``scene_of([statements])`` → the fresh KB with them in the robot's and the speaker's models."""
+    def load(stmts, speaker="human"):
+        kb.add(list(stmts))
+        kb.add(list(stmts), models=[speaker])
+        return kb
+    return load

@@ -87,22 +87,49 @@ prepositions:
   underneath: isBelow
   above: isAbove
   over: isAbove
-  behind: behind
-  "in front of": inFrontOf
-  "on the left of": leftOf
-  "to the left of": leftOf
-  "left of": leftOf
-  "on the right of": rightOf
-  "to the right of": rightOf
-  "right of": rightOf
+  behind: isBehind
+  "in back of": isBehind
+  "at the back of": isBehind
+  "in the back of": isBehind
+  "in front of": isFrontOf
+  "at the front of": isFrontOf
+  "on the left of": isLeftOf
+  "to the left of": isLeftOf
+  "at the left of": isLeftOf
+  "left of": isLeftOf
+  "on the right of": isRightOf
+  "to the right of": isRightOf
+  "at the right of": isRightOf
+  "right of": isRightOf
   at: isAt
 
-# Vague directions ("the one on the left") the robot cannot ground without a reference:
-# a relative clause using them adds no constraint.
-directions: [left, right, front, back, top, bottom, middle, side, corner]
+# Vague directions ("the one in the middle") the robot cannot ground without a reference: a relative
+# clause using them adds no constraint (the relational nouns below are grounded).
+directions: [top, bottom, middle, side, corner]
+
+# Relational nouns of places (SPARK's agent-dependent placements, thesis table 4.2): "on my left",
+# "behind me", "the back of the box" name the place that stands in the predicate to an anchor: the
+# possessor ("my", "your", "Tom's"), the noun complement ("of the box"), else the speaker (their
+# perspective). Where the scene has a place individual there (a Location that is no object), the
+# place is that individual; where it has none, the relation to the anchor is stated directly.
+relational_nouns:
+  left: isLeftOf
+  right: isRightOf
+  front: isFrontOf
+  back: isBehind
+  rear: isBehind
+# Prepositions that introduce a place only before a relational noun ("the cup is to my left").
+place_prepositions: [to, towards, toward]
+# The class of the place an order creates where the scene has none ("put it on my left").
+place_class: Location
+# Individuals of these classes are things, never places that a relational noun names.
+place_excluded_classes: [PartiallyTangible]
+
+# "X is not on Y" says that X is on something else (issue 10): these predicates get a place other than Y.
+elsewhere_predicates: [isOn, isIn]
 
 # "where is X?" is answered with the most specific of these (isAt is their super-property)
-location_predicates: [isOn, isIn, isNextTo, isAbove, isBelow, behind, inFrontOf, leftOf, rightOf, isAt]
+location_predicates: [isOn, isIn, isNextTo, isAbove, isBelow, isBehind, isFrontOf, isLeftOf, isRightOf, isAt]
 location_root: isAt
 
 # Verbs whose "can you ...?" is a question about the robot, not a request.

@@ -7,11 +7,24 @@ locations:
   isNextTo: next to
   isAbove: above
   isBelow: under
+  isBehind: behind
+  isFrontOf: in front of
+  isLeftOf: on the left of
+  isRightOf: on the right of
   behind: behind
   inFrontOf: in front of
   leftOf: on the left of
   rightOf: on the right of
   isAt: at
+
+# A place individual with no name of its own (its class one of `vague_place_classes`) is named by its
+# relation to an anchor: "your left", "the back of the oven" (relative position predicate -> noun)
+places:
+  isLeftOf: left
+  isRightOf: right
+  isFrontOf: front
+  isBehind: back
+vague_place_classes: [Location, SpatialThing, SpaceRegion]
 
 # relation predicate -> verb (third person singular, base form)
 relations:

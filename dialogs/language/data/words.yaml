@@ -14,13 +14,14 @@ demonstratives: [this, that, these, those]
 substitutes: [one, ones]
 
 # Possessive determiners: the pronoun they stand for ("what is its colour?" asks the colour of "it")
-# and who owns the thing: the speaker, the robot, or someone spoken about before (anaphoric).
+# and who owns the thing: the speaker, the robot, someone spoken about before (agent: the last person or
+# robot; anaphoric: the last thing, whatever it is).
 possessive_determiners:
   my: {pronoun: I, owner: speaker}
   our: {pronoun: we, owner: speaker}
   your: {pronoun: you, owner: robot}
-  his: {pronoun: he, owner: anaphoric}
-  her: {pronoun: she, owner: anaphoric}
+  his: {pronoun: he, owner: agent}
+  her: {pronoun: she, owner: agent}
   its: {pronoun: it, owner: anaphoric}
   their: {pronoun: they, owner: anaphoric}
   whose: {pronoun: who}
@@ -30,8 +31,8 @@ possessive_pronouns:
   mine: speaker
   ours: speaker
   yours: robot
-  his: anaphoric
-  hers: anaphoric
+  his: agent
+  hers: agent
   theirs: anaphoric
 
 # Indefinite pronouns and their quantifier ("everything" = all, "something" = some).

@@ -1,0 +1,358 @@
+suite: phenomena-negation
+description: >
+  Negation adds what it says and retracts what it contradicts (issue 10): negated features of any
+  category, classes, identities, places, actions and relations; negative relative clauses; polar
+  questions answered "no" from negative knowledge. A home scene of the common-sense ontology,
+  other nouns and adjectives than the blind cases.
+kb:
+  all:
+    - tom rdf:type Human
+    - tom rdfs:label "Tom"
+    - ann rdf:type Human
+    - ann rdfs:label "Ann"
+    - shelf_1 rdf:type Shelf
+    - sofa_1 rdf:type Sofa
+    - box_1 rdf:type Box
+cases:
+  - id: colour-denied-then-asked
+    kb:
+      all: [bottle_1 rdf:type Bottle, bottle_1 hasColor blue]
+    turns:
+      - say: The bottle is not blue.
+        expect:
+          removed: [bottle_1 hasColor blue]
+          reply: won't believe
+      - say: Is the bottle blue?
+        expect:
+          answer: 'no'
+          reply: not blue
+
+  - id: colour-denied-other-colour-unknown
+    description: denying red says nothing of green
+    kb:
+      all: [cup_1 rdf:type Cup]
+    turns:
+      - say: the cup isn't red
+        expect:
+          absent: [cup_1 hasColor red]
+      - say: is the cup green?
+        expect:
+          answer: unknown
+
+  - id: colour-denied-then-another-colour-said
+    kb:
+      all: [book_1 rdf:type Book]
+    turns:
+      - say: The book is not red.
+      - say: The book is green.
+        expect:
+          statements: [book_1 hasColor green]
+
+  - id: colour-denied-then-asserted-refused
+    description: what was denied cannot be asserted without a retraction; the reply says why
+    kb:
+      all: [book_1 rdf:type Book]
+    turns:
+      - say: The book is not red.
+      - say: The book is red.
+        expect:
+          understood: false
+          reply: not red
+
+  - id: feature-denied-answers-no
+    description: hasFeature is no functional category, yet the denial answers the question
+    kb:
+      all: [plate_1 rdf:type Plate]
+    turns:
+      - say: the plate is not clean
+        expect:
+          statements: ['plate_1 rdf:type ?c', '?c owl:complementOf ?r', '?r owl:hasValue clean']
+      - say: is the plate clean
+        expect:
+          answer: 'no'
+
+  - id: size-said-then-denied
+    kb:
+      all: [lamp_1 rdf:type Lamp]
+    turns:
+      - say: The lamp is big.
+        expect:
+          statements: [lamp_1 hasSize big]
+      - say: The lamp is not big.
+        expect:
+          removed: [lamp_1 hasSize big]
+      - say: Is the lamp big?
+        expect:
+          answer: 'no'
+
+  - id: class-denied-with-axiom
+    kb:
+      all: [mug_1 rdf:type Mug]
+    turns:
+      - say: The mug is not a glass.
+        expect:
+          statements: [mug_1 rdf:type ComplementOfGlass, ComplementOfGlass owl:complementOf Glass]
+      - say: Is the mug a glass?
+        expect:
+          answer: 'no'
+          reply: not a glass
+
+  - id: class-denied-against-taxonomy
+    description: a mug is a cup by the ontology; denying it is refused, nothing is written
+    kb:
+      all: [mug_1 rdf:type Mug]
+    turns:
+      - say: The mug is not a cup.
+        expect:
+          understood: false
+
+  - id: generic-class-denied-taxonomy-question
+    turns:
+      - say: Books are not boxes.
+        expect:
+          statements: [Book rdfs:subClassOf ComplementOfBox]
+      - say: Are books boxes?
+        expect:
+          answer: 'no'
+
+  - id: generic-class-denied-instance-question
+    kb:
+      all: [book_1 rdf:type Book]
+    turns:
+      - say: books aren't plates
+        expect:
+          statements: [Book rdfs:subClassOf ComplementOfPlate]
+      - say: is the book a plate?
+        expect:
+          answer: 'no'
+
+  - id: identity-of-two-descriptions
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 hasColor red, cup_2 rdf:type Cup, cup_2 hasColor blue]
+    turns:
+      - say: The red cup is not the blue cup.
+        expect:
+          statements: [cup_1 owl:differentFrom cup_2]
+
+  - id: identity-of-a-robot-and-a-name
+    kb:
+      all: [myself rdfs:label "Jido"]
+    turns:
+      - say: You are not Ann.
+        expect:
+          statements: [myself owl:differentFrom ann]
+      - say: Jido is not Tom
+        expect:
+          statements: [myself owl:differentFrom tom]
+
+  - id: identity-speaker-and-named-agent
+    speaker: ann
+    turns:
+      - say: i'm not Tom
+        expect:
+          statements: [ann owl:differentFrom tom]
+
+  - id: place-denied-then-asked
+    kb:
+      all: [book_1 rdf:type Book, book_1 isIn box_1]
+    turns:
+      - say: The book is not in the box anymore.
+        expect:
+          removed: [book_1 isIn box_1]
+      - say: Is the book in the box?
+        expect:
+          answer: 'no'
+          reply: not in the box
+
+  - id: place-denied-gives-another-support
+    description: '"X is not on Y" puts X on some other place, never named by its id'
+    kb:
+      all: [cup_1 rdf:type Cup]
+    turns:
+      - say: the cup is not on the shelf
+        expect:
+          statements: ['cup_1 isOn ?p', '?p owl:differentFrom shelf_1']
+          absent: [cup_1 isOn shelf_1]
+      - say: where is the cup?
+        expect:
+          reply: '^(?!.*place_)'
+
+  - id: next-to-denied-no-other-place
+    description: '"not next to" makes no claim of another neighbour, but answers no'
+    kb:
+      all: [lamp_1 rdf:type Lamp]
+    turns:
+      - say: The lamp is not next to the sofa.
+        expect:
+          absent: ['lamp_1 isNextTo *']
+      - say: Is the lamp next to the sofa?
+        expect:
+          answer: 'no'
+
+  - id: plural-subject-denied
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 hasColor red, cup_2 rdf:type Cup, cup_2 hasColor red]
+    turns:
+      - say: The cups are not red.
+        expect:
+          removed: [cup_1 hasColor red, cup_2 hasColor red]
+
+  - id: ownership-denied-then-asked
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 belongsTo human]
+    turns:
+      - say: The cup is not mine.
+        expect:
+          removed: [cup_1 belongsTo human]
+      - say: Is the cup mine?
+        expect:
+          answer: 'no'
+
+  - id: not-my-cup-is-still-a-cup
+    description: '"that is not my cup" denies the ownership only: it is a cup'
+    kb:
+      all: [cup_1 rdf:type Cup, human pointsAt cup_1]
+    turns:
+      - say: That is not my cup.
+        expect:
+          absent: [cup_1 rdf:type ComplementOfCup]
+          removed: []
+      - say: is that a cup
+        expect:
+          answer: 'yes'
+
+  - id: relation-denied-retracts
+    kb:
+      all: [bottle_1 rdf:type Bottle, tom sees bottle_1]
+    turns:
+      - say: Tom doesn't see the bottle.
+        expect:
+          removed: [tom sees bottle_1]
+
+  - id: action-denied-retracts-the-desire-too
+    kb:
+      all:
+        - book_1 rdf:type Book
+        - take_1 rdf:type Get
+        - take_1 performedBy tom
+        - take_1 actsOnObject book_1
+        - ann desires take_1
+    turns:
+      - say: Tom doesn't take the book.
+        expect:
+          removed: [take_1 actsOnObject book_1, ann desires take_1]
+
+  - id: action-denied-unknown
+    kb:
+      all: [book_1 rdf:type Book]
+    turns:
+      - say: Ann does not give the book to Tom.
+        expect:
+          reply: didn't think so
+          absent: ['* rdf:type Give']
+
+  - id: action-denied-other-action-kept
+    description: only the action the sentence describes goes
+    kb:
+      all:
+        - book_1 rdf:type Book
+        - cup_1 rdf:type Cup
+        - give_1 rdf:type Give
+        - give_1 performedBy tom
+        - give_1 actsOnObject book_1
+        - give_2 rdf:type Give
+        - give_2 performedBy tom
+        - give_2 actsOnObject cup_1
+        - give_2 receivedBy ann
+    turns:
+      - say: Tom doesn't give the cup to Ann.
+        expect:
+          absent: []
+          removed: [give_2 actsOnObject cup_1]
+          holds:
+            myself: [give_1 actsOnObject book_1]
+
+  - id: negative-relative-place-order
+    kb:
+      all:
+        - bottle_1 rdf:type Bottle
+        - bottle_1 isOn shelf_1
+        - bottle_2 rdf:type Bottle
+        - bottle_2 isIn box_1
+    turns:
+      - say: Give me the bottle that is not on the shelf.
+        expect:
+          statements: ['?a rdf:type Give', '?a actsOnObject bottle_2']
+
+  - id: negative-relative-in-where-question
+    kb:
+      all:
+        - book_1 rdf:type Book
+        - book_1 hasColor red
+        - book_1 isOn shelf_1
+        - book_2 rdf:type Book
+        - book_2 hasColor green
+        - book_2 isOn sofa_1
+    turns:
+      - say: where is the book which isn't red?
+        expect:
+          reply: sofa
+
+  - id: negative-relative-class
+    kb:
+      all:
+        - mug_1 rdf:type Mug
+        - glass_1 rdf:type Glass
+        - mug_1 isOn shelf_1
+        - glass_1 isOn shelf_1
+    turns:
+      - say: the thing on the shelf that is not a mug is dirty
+        expect:
+          statements: [glass_1 hasFeature dirty]
+          absent: [mug_1 hasFeature dirty]
+
+  - id: negative-relative-clarified
+    kb:
+      all:
+        - lamp_1 rdf:type Lamp
+        - lamp_1 hasColor red
+        - lamp_2 rdf:type Lamp
+        - lamp_2 hasColor blue
+        - lamp_3 rdf:type Lamp
+        - lamp_3 hasColor white
+    turns:
+      - say: the lamp that isn't white is hot
+        clarify:
+          - question: red.*blue|blue.*red
+            answer: the blue one
+        expect:
+          statements: [lamp_2 hasFeature hot]
+
+  - id: negative-relative-nothing-left
+    description: every candidate is ruled out
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 hasColor red]
+    turns:
+      - say: Give me the cup that is not red.
+        expect:
+          understood: false
+
+  - id: denied-feature-used-in-description
+    description: a denial made earlier does not stop the thing from being found by its other features
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 hasColor red, cup_2 rdf:type Cup, cup_2 hasColor blue]
+    turns:
+      - say: the red cup is not big
+      - say: give me the red cup
+        expect:
+          statements: ['?a actsOnObject cup_1']
+
+  - id: negated-identity-then-question
+    description: no internal class name reaches the reply of a later identity question
+    kb:
+      all: [mug_1 rdf:type Mug]
+    turns:
+      - say: the mug is not a glass
+      - say: what is the mug?
+        expect:
+          reply: '^(?!.*(complement|Complement|valued)).*mug'

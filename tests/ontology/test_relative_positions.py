@@ -1,7 +1,7 @@
 """SPARK's agent-dependent placements (thesis table 4.2, issue 10) in the common-sense ontology.
 
 ``isLeftOf`` / ``isRightOf`` / ``isFrontOf`` / ``isBehind`` are the names perception modules write; the
-thesis' ``leftOf`` ... are the same properties. What is at a place on the left of an anchor is on its left
+thesis' ``leftOf`` ... are read as them. What is at a place on the left of an anchor is on its left
 (property chains), nothing is on both sides of one anchor, and a complement class or an ``owl:hasValue``
 class is enough for a later question to be answered "no" (the negations of issue 10).
 """
@@ -22,9 +22,10 @@ def kb():
 
 @pytest.mark.parametrize("spark,thesis", [("isLeftOf", "leftOf"), ("isRightOf", "rightOf"),
                                           ("isFrontOf", "inFrontOf"), ("isBehind", "behind")])
-def test_spark_names_are_the_thesis_properties(kb, spark, thesis):
+def test_the_thesis_names_read_as_sparks(kb, spark, thesis):
     kb.add([f"cup_1 {spark} human", f"cup_2 {thesis} human"])
-    assert kb.exist([f"cup_1 {thesis} human", f"cup_2 {spark} human", "cup_1 hasRelativePosition human"])
+    assert kb.exist([f"cup_2 {spark} human", "cup_1 hasRelativePosition human"])
+    assert not kb.exist([f"cup_1 {thesis} human"])      # one name inferred: disambiguation sees it once
 
 
 @pytest.mark.parametrize("pred,inverse", [("isLeftOf", "isRightOf"), ("isBehind", "isFrontOf")])

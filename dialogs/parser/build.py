@@ -550,7 +550,8 @@ class _Builder:
         if v.lower_ in ("'s", "'re", "'m"):
             lemma = "be"
         negative = any(c.dep_ == "neg" for c in children) or any(
-            c.dep_ == "neg" for a in auxes for c in a.children)
+            c.dep_ == "neg" for a in auxes for c in a.children) or any(
+            c.dep_ == "neg" for a in children if a.dep_ == "advmod" for c in a.children)   # "no longer"
         # "I am going to take it" -> take, future
         going = [c for c in children if c.dep_ == "xcomp" and c.pos_ in VERB_POS and c.tag_ == "VB"]
         if lemma == "go" and v.tag_ == "VBG" and going and any(a.lemma_ == "be" for a in auxes) \

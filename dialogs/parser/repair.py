@@ -337,9 +337,10 @@ def _relabel_possessed_directions(doc, lex: Lexicon):
     return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
 
 
-def _relabel_possessive_questions(doc, lex: Lexicon):
-    """Copula questions with a possessor that spaCy misreads: "is this Tom's book?" (the demonstrative is the
-    subject), "is the phone Ann's?" (the possessor is the predicate), "is Ann's cup red" (no subject)."""
+def _relabel_question_subjects(doc, lex: Lexicon):
+    """Copula questions whose subject spaCy misreads: "is this Tom's book?" (the demonstrative is the subject),
+    "is the phone Ann's?" (the possessor is the predicate), "is Ann's cup red" (no subject), "is Tom hungry?"
+    (the name hung on the adjective)."""
     words = [t for t in doc if not t.is_punct]
     if len(words) < 3:
         return doc
@@ -382,6 +383,13 @@ def _relabel_possessive_questions(doc, lex: Lexicon):
     elif not subj and len(attrs) == 1 and len(acomps) == 1 and attrs[0].i < acomps[0].i \
             and attrs[0].pos_ in ("NOUN", "PROPN") and acomps[0].i == words[-1].i:
         labels[attrs[0].i] = "nsubj"          # "is Ann's cup red"
+    elif not subj and not attrs and len(acomps) == 1 and acomps[0].i == words[-1].i:
+        a = acomps[0]
+        name = next((c for c in a.children if c.i == a.i - 1 and c.pos_ in ("PROPN", "NOUN")
+                     and c.dep_ in ("compound", "npadvmod", "nsubj")), None)
+        if name is None:
+            return doc
+        heads[name.i], labels[name.i] = root.i, "nsubj"           # "is Tom hungry?"
     else:
         return doc
     return _rebuilt(doc, heads, labels, tags, pos, lemmas)
@@ -592,7 +600,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
     doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(doc, lex)))
-    doc = _relabel_possessive_questions(_relabel_possessed_directions(doc, lex), lex)
+    doc = _relabel_question_subjects(_relabel_possessed_directions(doc, lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -23,3 +23,5 @@
    s: [{type: w_question, aim: choice, subject: [{det: which, noun: mug}], verbs: [{verb: be, indirect: [{prep: "on", groups: ["my left"]}]}]}]}
 - {text: "the stool is at the back of the sink", s: [{type: statement, verbs: [{verb: be, indirect: [{prep: at the back of, groups: ["the sink"]}]}]}]}
 - {text: "is that pen Tom's?", s: [{type: yes_no_question, subject: ["that pen"], verbs: [{verb: be, direct_objects: [{noun: null, complements: ["Tom"]}]}]}]}
+- {text: "is Tom hungry?", s: [{type: yes_no_question, subject: [{noun: Tom}], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[hungry, []]]}]}]}]}
+- {text: "the ball is no longer on the bench", s: [{type: statement, verbs: [{verb: be, negative: true, indirect: [{prep: "on", groups: ["the bench"]}]}]}]}

@@ -356,3 +356,50 @@ cases:
       - say: what is the mug?
         expect:
           reply: '^(?!.*(complement|Complement|valued)).*mug'
+
+  - id: no-longer-is-a-negation
+    kb:
+      all: [book_1 rdf:type Book, book_1 isOn shelf_1]
+    turns:
+      - say: the book is no longer on the shelf
+        expect:
+          removed: [book_1 isOn shelf_1]
+
+  - id: there-is-no-thing-there
+    description: '"there is no X on Y" denies it of every X, and invents no other place for them'
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 isOn shelf_1, cup_2 rdf:type Cup]
+    turns:
+      - say: There is no cup on the shelf.
+        expect:
+          removed: [cup_1 isOn shelf_1]
+          absent: ['cup_2 isOn *', 'cup_1 isOn *']
+      - say: is the cup on the shelf
+        expect:
+          answer: 'no'
+
+  - id: there-is-no-thing-known
+    turns:
+      - say: there are no apples on the sofa
+        expect:
+          reply: didn't think so
+          absent: ['* isOn sofa_1']
+
+  - id: negative-polar-question-asks-the-fact
+    kb:
+      all: [lamp_1 rdf:type Lamp, lamp_1 hasColor white]
+    turns:
+      - say: isn't the lamp white?
+        expect:
+          answer: 'yes'
+      - say: the lamp is not white
+      - say: Isn't the lamp white?
+        expect:
+          answer: 'no'
+
+  - id: named-feature-denied-then-asked
+    turns:
+      - say: Tom is not hungry.
+      - say: is Tom hungry?
+        expect:
+          answer: 'no'

@@ -18,7 +18,8 @@ different from Y; "A doesn't give B to C" → the matching known actions are ret
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import NoContent, Outcome, Refused, Speech, UnclearReference, UnknownConcept, failed
+from dialogs.document import (NoContent, NotFound, Outcome, Refused, Speech, UnclearReference, UnknownConcept,
+                              failed)
 from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import (Statement, complement_axioms, complement_of, is_name, new_id, value_class,
@@ -31,17 +32,21 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
     negative = False
     topic_class = topic_noun = None
     said: list[Statement] = []           # what a negation adds instead
+    nobody = bool(r.sentence.subject) and r.sentence.subject[0].quantifier == "none"   # "no ball is on it"
     for j, vg in enumerate(r.sentence.verbs):
-        negative = negative or vg.negative
+        denied = vg.negative != (nobody and is_copula(vg))
+        negative = negative or denied
         key = f"verbs.{j}"
         if is_copula(vg):
             new = copula(r, i, vg, key)
             if isinstance(new, tuple):
                 new, noun = new
                 topic_noun = topic_noun or noun
-            if vg.negative and not isinstance(new, Outcome):
+            if nobody and isinstance(new, Outcome) and isinstance(new.speech.cause, NotFound):
+                new = []                   # "there is no ball on the bench" and the robot knows of none
+            if denied and not isinstance(new, Outcome):
                 new = [x for x in new if x not in presupposed(new)]
-                said += negated(i, new)
+                said += negated(i, new, elsewhere=not nobody)
         elif (vg.verb or "").lower() in i.vocab.relation_verbs:
             new = relation(r, i, vg, key)
         elif vg.negative:
@@ -51,8 +56,8 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
         if isinstance(new, Outcome):
             return new                     # a group the facts need could not be grounded
         stmts += new
-    if not stmts and not (negative and r.unit.actions):
-        return failed(NoContent())        # (an action denied that the robot did not know of is no failure)
+    if not stmts and not (negative and (r.unit.actions or nobody)):
+        return failed(NoContent())        # (what the robot did not know of can still be denied)
     stmts = list(dict.fromkeys(i.created_classes(r) + stmts))
     mentions = tuple(dict.fromkeys(tuple(r.unit.created) + r.mentions))
     if negative:
@@ -77,8 +82,9 @@ def presupposed(stmts: list[Statement]) -> set[Statement]:
     return {x for x in stmts if x.p == "rdf:type" and x.s in owned}
 
 
-def negated(i: Interpreter, stmts: list[Statement]) -> list[Statement]:
-    """What "X is not ..." says, for each statement "X is ..." would make (issue 10)."""
+def negated(i: Interpreter, stmts: list[Statement], elsewhere: bool = True) -> list[Statement]:
+    """What "X is not ..." says, for each statement "X is ..." would make (issue 10); ``elsewhere``: "X is not
+    on Y" also puts X on some other place."""
     out: list[Statement] = []
     for stmt in stmts:
         s, p, o = stmt
@@ -92,7 +98,7 @@ def negated(i: Interpreter, stmts: list[Statement]) -> list[Statement]:
             # "the teapot is not green", "the pan is not on the stove": outside the owl:hasValue class
             cls = value_class(p, o)
             out += value_class_axioms(p, o) + complement_axioms(cls) + [Statement(s, "rdf:type", complement_of(cls))]
-            if p in i.vocab.elsewhere_predicates and not [v for v in i.k.find([Statement(s, p, "?v")], "?v")
+            if elsewhere and p in i.vocab.elsewhere_predicates and not [v for v in i.k.find([Statement(s, p, "?v")], "?v")
                                                           if v != o]:
                 # "X is not on Y": X is on some place other than Y
                 other = new_id("place")

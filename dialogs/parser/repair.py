@@ -340,7 +340,7 @@ def _relabel_possessed_directions(doc, lex: Lexicon):
 def _relabel_question_subjects(doc, lex: Lexicon):
     """Copula questions whose subject spaCy misreads: "is this Tom's book?" (the demonstrative is the subject),
     "is the phone Ann's?" (the possessor is the predicate), "is Ann's cup red" (no subject), "is Tom hungry?"
-    (the name hung on the adjective)."""
+    (the name hung on the adjective), "is mine red"."""
     words = [t for t in doc if not t.is_punct]
     if len(words) < 3:
         return doc
@@ -385,13 +385,40 @@ def _relabel_question_subjects(doc, lex: Lexicon):
         labels[attrs[0].i] = "nsubj"          # "is Ann's cup red"
     elif not subj and not attrs and len(acomps) == 1 and acomps[0].i == words[-1].i:
         a = acomps[0]
-        name = next((c for c in a.children if c.i == a.i - 1 and c.pos_ in ("PROPN", "NOUN")
-                     and c.dep_ in ("compound", "npadvmod", "nsubj")), None)
+        name = next((c for c in a.children if c.i == a.i - 1 and c.dep_ in ("compound", "npadvmod", "nsubj")
+                     and (c.pos_ in ("PROPN", "NOUN") or c.lower_ in lex.possessive_pronouns)), None)
         if name is None:
             return doc
         heads[name.i], labels[name.i] = root.i, "nsubj"           # "is Tom hungry?"
     else:
         return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+_PRESENT_BE = {"is", "are", "am", "'s", "'re", "'m"}
+_STATE_DEPS = {"nsubjpass", "auxpass", "neg", "advmod", "punct", "cc", "conj"}
+
+
+def _relabel_stative_passives(doc):
+    """ "the cup is broken", "the window is closed": a present passive with no agent and no complement is a
+    state; the participle is the copula's adjective (a feature), not an event of breaking."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.tag_ != "VBN" or root.lower_ not in word_index("adj"):
+        return doc
+    be = [c for c in root.children if c.dep_ == "auxpass" and c.lower_ in _PRESENT_BE]
+    if len(be) != 1 or any(c.dep_ not in _STATE_DEPS for c in root.children) \
+            or any(c.dep_ == "aux" for c in root.children):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    aux = be[0]
+    heads[aux.i], labels[aux.i], pos[aux.i], lemmas[aux.i] = aux.i, "ROOT", "AUX", "be"
+    heads[root.i], labels[root.i], tags[root.i], pos[root.i] = aux.i, "acomp", "JJ", "ADJ"
+    lemmas[root.i] = root.lower_
+    for c in root.children:
+        if c.dep_ != "conj":
+            heads[c.i] = aux.i
+            if c.dep_ == "nsubjpass":
+                labels[c.i] = "nsubj"
     return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
@@ -599,7 +626,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
-    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(doc, lex)))
+    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(_relabel_stative_passives(doc), lex)))
     doc = _relabel_question_subjects(_relabel_possessed_directions(doc, lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))

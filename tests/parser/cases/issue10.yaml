@@ -25,3 +25,7 @@
 - {text: "is that pen Tom's?", s: [{type: yes_no_question, subject: ["that pen"], verbs: [{verb: be, direct_objects: [{noun: null, complements: ["Tom"]}]}]}]}
 - {text: "is Tom hungry?", s: [{type: yes_no_question, subject: [{noun: Tom}], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[hungry, []]]}]}]}]}
 - {text: "the ball is no longer on the bench", s: [{type: statement, verbs: [{verb: be, negative: true, indirect: [{prep: "on", groups: ["the bench"]}]}]}]}
+- {text: "is mine red", s: [{type: yes_no_question, subject: [{noun: mine, pronoun: true}], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[red, []]]}]}]}]}
+- {text: "the vase is broken", why: "a present passive without agent is a state (a feature)",
+   s: [{type: statement, subject: ["the vase"], verbs: [{verb: be, passive: false, direct_objects: [{noun: null, adjectives: [[broken, []]]}]}]}]}
+- {text: "the box was opened by Tom", s: [{type: statement, verbs: [{verb: open, passive: true}]}]}

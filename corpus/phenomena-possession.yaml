@@ -224,3 +224,30 @@ cases:
       - say: the red pen is mine and the blue pen is yours
         expect:
           statements: [pen_1 belongsTo human, pen_2 belongsTo myself]
+
+  - id: mine-as-a-referent
+    description: '"mine" alone is the thing of the kind spoken about that belongs to the speaker'
+    kb:
+      all: [cup_1 rdf:type Cup, cup_1 belongsTo human, cup_1 hasColor red,
+            cup_2 rdf:type Cup, cup_2 belongsTo tom, cup_2 hasColor blue, cup_2 isOn desk_1]
+    turns:
+      - say: where is Tom's cup?
+        expect:
+          reply: desk
+      - say: give me mine
+        expect:
+          statements: ['?a rdf:type Give', '?a actsOnObject cup_1']
+      - say: is mine red
+        expect:
+          answer: 'yes'
+
+  - id: yours-as-a-subject
+    kb:
+      all: [pen_1 rdf:type Pen, pen_1 belongsTo myself, pen_2 rdf:type Pen]
+    turns:
+      - say: the pen is on the desk
+        clarify:
+          - answer: the first one
+      - say: yours is broken
+        expect:
+          statements: [pen_1 hasFeature broken]

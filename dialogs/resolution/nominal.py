@@ -287,7 +287,15 @@ class Resolver:
 
     def _describe(self, group: NominalGroup, var: str) -> _Desc:
         desc = _Desc(var)
-        cls = self._noun_class(group, required=True)
+        owned = self.vocab.possessive_pronouns.get((group.noun or "").lower()) if group.pronoun else None
+        if owned:
+            # "give me mine", "where is his?": the one of the kind spoken about that belongs to the owner
+            who = self.owner(owned)
+            if who is None:
+                raise Ungrounded(UnclearReference(group.noun or ""))
+            desc.patterns.append(Statement(var, "belongsTo", who))
+            desc.possessor = who
+        cls = self.context.last_class if owned else self._noun_class(group, required=True)
         adjectives = list(group.adjectives)
         if group.noun and adjectives:
             # "the cardboard one" for "the box": adjective + noun may name a class (CardBoardBox)

@@ -240,3 +240,23 @@ cases:
       - say: what is on my left?
         expect:
           answer: [cup_1]
+
+  - id: left-side-of-furniture
+    kb:
+      all: [lamp_1 rdf:type Lamp]
+    turns:
+      - say: the lamp is on the left side of the sofa
+        expect:
+          statements: [lamp_1 isLeftOf sofa_1]
+      - say: what is on the left hand side of the sofa?
+        expect:
+          answer: [lamp_1]
+          reply: left hand side of the sofa
+
+  - id: right-hand-side-of-the-speaker
+    kb:
+      all: [pen_1 rdf:type Pen, pen_1 isRightOf human, pen_2 rdf:type Pen, pen_2 isLeftOf human]
+    turns:
+      - say: give me the pen on the right-hand side
+        expect:
+          statements: ['?a actsOnObject pen_1']

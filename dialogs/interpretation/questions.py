@@ -121,7 +121,7 @@ def _constraints(r: Reading, i: Interpreter, vg: VerbalGroup, var: str):
         if not g.ok:
             return [], [], failed(g.cause)
         patterns += [Statement(var, pred, x) for x in g.ids]
-        relational = g.place is not None and i.vocab.relational_noun(g.group.noun)
+        relational = g.place is not None and i.vocab.relational_noun(g.group)
         said.append((prep, g.group, None if relational else g.id))  # "at your left" is said as typed
     return patterns, said, None
 

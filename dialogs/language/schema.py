@@ -134,6 +134,7 @@ class GroundingFile(_Strict):
     directions: Words
     relational_nouns: dict[str, str]
     place_prepositions: Words
+    place_sides: Words
     place_class: str
     place_excluded_classes: Words
     elsewhere_predicates: Words

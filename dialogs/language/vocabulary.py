@@ -43,6 +43,7 @@ class Vocabulary:
     directions: frozenset
     relational_nouns: dict                  # "left" → isLeftOf: a place named by its relation to an anchor
     place_prepositions: frozenset           # "to": a place only before a relational noun ("to my left")
+    place_sides: frozenset                  # "the left side": a relational adjective on these nouns
     place_class: str                        # of a place created for "put it on my left"
     place_excluded_classes: tuple           # individuals of these classes are things, never such places
     elsewhere_predicates: frozenset         # "X is not on Y": X is on some other place
@@ -71,9 +72,17 @@ class Vocabulary:
         """"other", "another", "different": the group excludes what was just mentioned."""
         return adjective.lower() in self.special_adjectives.get("other", ())
 
-    def relational_noun(self, noun: Optional[str]) -> Optional[str]:
-        """The spatial predicate a relational place noun stands for ("left" → isLeftOf), or None."""
-        return self.relational_nouns.get((noun or "").lower().strip())
+    def relational_noun(self, group) -> Optional[str]:
+        """The spatial predicate a group naming a relational place stands for ("my left" → isLeftOf, also "the
+        left side", "the left hand side"), or None."""
+        noun = (getattr(group, "noun", None) or "").lower().strip()
+        if noun in self.relational_nouns:
+            return self.relational_nouns[noun]
+        if noun in self.place_sides:
+            words = [a.lower() for a, _ in group.adjectives] + (group.text or "").lower().split()
+            words = [w.replace("-", "").removesuffix("hand") for w in words]       # "right-hand side"
+            return next((self.relational_nouns[w] for w in words if w in self.relational_nouns), None)
+        return None
 
     def preposition_predicate(self, prep: Optional[str]) -> Optional[str]:
         """The spatial predicate of a preposition ("next to" → isNextTo), or None."""
@@ -84,7 +93,7 @@ class Vocabulary:
         like before relational nouns only ("to my left"); None when the complement says no place."""
         pred = self.preposition_predicate(prep)
         if pred is None and (prep or "").lower().strip() in self.place_prepositions and groups \
-                and all(self.relational_noun(g.noun) for g in groups):
+                and all(self.relational_noun(g) for g in groups):
             return self.location_root
         return pred
 
@@ -131,6 +140,7 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         directions=lower(g.directions),
         relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
         place_prepositions=lower(g.place_prepositions),
+        place_sides=lower(g.place_sides),
         place_class=g.place_class,
         place_excluded_classes=tuple(g.place_excluded_classes),
         elsewhere_predicates=frozenset(g.elsewhere_predicates),

@@ -240,7 +240,7 @@ class Resolver:
         """A group naming a place by its relation to an anchor ("my left", "your right", "the back of the box",
         "the left": the speaker's), or None; the place individuals the scene has there come with it
         (unless ``individuals`` is false: the relation alone is needed)."""
-        predicate = self.vocab.relational_noun(group.noun)
+        predicate = self.vocab.relational_noun(group)
         if predicate is None or group.pronoun or group.proper:
             return None
         owner = self.vocab.possessive_determiners.get((group.det or "").lower())
@@ -445,16 +445,15 @@ class Resolver:
             pred = self.vocab.place_predicate(ic.prep, ic.groups)
             if pred and verb in ("be", ""):
                 for g in ic.groups:
-                    if (g.noun or "").lower() in self.vocab.directions:
-                        continue          # "the one in the middle": no reference frame to ground it
                     place = self.place(g, individuals=False)
                     if place is not None:
                         # "the one on the left": what is there, seen from the anchor (places included:
                         # what is at a place on the left is on the left, commonsense.ttl)
                         desc.patterns.append(Statement(var, place.predicate, place.anchor))
                         desc.perspective.append(desc.patterns[-1])
-                    else:
+                    elif (g.noun or "").lower() not in self.vocab.directions:
                         desc.patterns.append(Statement(var, pred, self._term(g)))
+                    # (else "the one in the middle": no reference frame to ground it)
             elif pred and verb in self.vocab.relation_verbs:
                 # "the bottle I look at"
                 rel_pred = self.vocab.relation_verbs[verb]

@@ -165,7 +165,7 @@ class Reader:
         """Predicates a copula asserts, so that disambiguation never asks about them."""
         preds = [self.r.adjective(a)[0] for o in vg.direct_objects if not o.noun for a, _ in o.adjectives]
         preds += [p for p in (self.vocab.place_predicate(ic.prep, ic.groups) for ic in vg.indirect) if p]
-        preds += [p for ic in vg.indirect for g in ic.groups for p in (self.vocab.relational_noun(g.noun),) if p]
+        preds += [p for ic in vg.indirect for g in ic.groups for p in (self.vocab.relational_noun(g),) if p]
         if any(o.det in self.vocab.possessive_determiners or o.complements for o in vg.direct_objects):
             preds.append(OWNER)
         return tuple(dict.fromkeys(preds))

@@ -161,7 +161,12 @@ class Describer:
         if owner is not None and owner.proper and owner.noun:
             det = f"{owner.noun}'s"             # "Tom's left", "Tom's cup"
         words = [det] + [a for a, _ in group.adjectives] + [noun]
-        return " ".join(w for w in words if w)
+        said = " ".join(w for w in words if w)
+        typed = (group.text or "").split()
+        if ident is None and typed and not set(said.split()[1:]) >= set(w.lower() for w in typed[1:]):
+            # the words as typed say more ("the left hand side of the box"), from the robot's side
+            return " ".join([det] + [self.en.swap(w) for w in typed[1:]])
+        return said
 
     def fact(self, stmt, negative: bool = False) -> Optional[str]:
         """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable)."""

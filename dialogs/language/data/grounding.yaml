@@ -118,6 +118,8 @@ relational_nouns:
   front: isFrontOf
   back: isBehind
   rear: isBehind
+# Nouns that name a relational place with one of the relational nouns as adjective ("my left side").
+place_sides: [side, hand side, hand-side]
 # Prepositions that introduce a place only before a relational noun ("the cup is to my left").
 place_prepositions: [to, towards, toward]
 # The class of the place an order creates where the scene has none ("put it on my left").

@@ -313,8 +313,8 @@ class _Builder:
             noun = None
             if o is not None:
                 ordinal = o
-            elif det is not None and low in lex.direction_words:
-                noun = low                      # "on the left"
+            elif (det is not None or complements) and low in lex.direction_words:
+                noun = low                      # "on the left", "on Lea's left"
             elif low in lex.pronoun_nouns:
                 noun, pronoun = low, True
             else:

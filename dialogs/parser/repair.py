@@ -216,6 +216,8 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         compounds = [c for c in s.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")]
         adjective = s.tag_ == "JJ" or s.lower_ in lex.compound_adjectives or (
             s.lower_ in word_index("adj") and s.lower_ not in word_index("noun"))
+        if compounds and s.i == words[-1].i and s.lower_ in word_index("adj") and compounds[-1].i == s.i - 1:
+            adjective = True                # "Is the soap wet?": a last word English knows as an adjective
         before = _noun_before(s, lex)
         last = words[-1]
         hanging = (last.head.i == root.i and last.dep_ in ("punct", "dep")) or \
@@ -429,7 +431,8 @@ def _relabel_wh_determiners(doc):
     if len(words) < 3:
         return doc
     wh, noun = words[0], words[1]
-    if wh.tag_ != "WDT" or wh.dep_ != "dep" or noun.pos_ not in ("NOUN", "PROPN") or noun.head.i != wh.head.i:
+    if wh.tag_ != "WDT" or wh.dep_ not in ("dep", "attr") or noun.pos_ not in ("NOUN", "PROPN") \
+            or noun.head.i != wh.head.i or noun.dep_ != "nsubj":
         return doc
     heads, labels, tags, pos, lemmas = _arrays(doc)
     heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"

@@ -29,3 +29,6 @@
 - {text: "the vase is broken", why: "a present passive without agent is a state (a feature)",
    s: [{type: statement, subject: ["the vase"], verbs: [{verb: be, passive: false, direct_objects: [{noun: null, adjectives: [[broken, []]]}]}]}]}
 - {text: "the box was opened by Tom", s: [{type: statement, verbs: [{verb: open, passive: true}]}]}
+- {text: "Is the soap wet?", s: [{type: yes_no_question, subject: ["the soap"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[wet, []]]}]}]}]}
+- {text: "which toothbrush is on my right", s: [{type: w_question, subject: [{det: which, noun: toothbrush}]}]}
+- {text: "is the towel on Lea's left?", s: [{type: yes_no_question, verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: left, complements: ["Lea"]}]}]}]}]}

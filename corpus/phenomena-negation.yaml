@@ -403,3 +403,181 @@ cases:
       - say: is Tom hungry?
         expect:
           answer: 'no'
+
+  - id: bathroom-colour-denied-sloppy
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_1 rdf:type Towel
+      - towel_1 hasColor blue
+    turns:
+    - say: the towel isn't blue
+      expect:
+        removed:
+        - towel_1 hasColor blue
+    - say: is the towel blue
+      expect:
+        answer: 'no'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-feature-denied-then-asked
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - soap_1 rdf:type Soap
+    turns:
+    - say: The soap is not wet.
+    - say: Is the soap wet?
+      expect:
+        answer: 'no'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-class-denied
+    kb:
+      all:
+      - Brush rdfs:subClassOf Artifact
+      - Toothbrush rdfs:subClassOf Brush
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - brush_1 rdf:type Toothbrush
+    turns:
+    - say: the toothbrush is not a towel
+      expect:
+        statements:
+        - brush_1 rdf:type ComplementOfTowel
+    - say: is the toothbrush a towel?
+      expect:
+        answer: 'no'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-generic-denied-lower-case
+    turns:
+    - say: towels are not brushes
+      expect:
+        statements:
+        - Towel rdfs:subClassOf ComplementOfBrush
+    kb:
+      all:
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-identity-denied
+    turns:
+    - say: Lea is not Omar
+      expect:
+        statements:
+        - lea owl:differentFrom omar
+    kb:
+      all:
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-place-denied
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - Basin rdfs:subClassOf Furniture
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - soap_2 rdf:type Soap
+      - basin_1 rdf:type Basin
+      - soap_2 isIn basin_1
+    turns:
+    - say: the soap is not in the basin
+      expect:
+        removed:
+        - soap_2 isIn basin_1
+    - say: is the soap in the basin?
+      expect:
+        answer: 'no'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-negative-relative-order
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_2 rdf:type Towel
+      - towel_2 hasColor white
+      - towel_3 rdf:type Towel
+      - towel_3 hasColor green
+    turns:
+    - say: give me the towel that is not white
+      expect:
+        statements:
+        - ?a actsOnObject towel_3
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-negative-relative-where
+    kb:
+      all:
+      - Cabinet rdfs:subClassOf Furniture
+      - Bathtub rdfs:subClassOf Furniture
+      - Shampoo rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - sh_1 rdf:type Shampoo
+      - cab_1 rdf:type Cabinet
+      - sh_1 isIn cab_1
+      - sh_2 rdf:type Shampoo
+      - tub_1 rdf:type Bathtub
+      - sh_2 isOn tub_1
+    turns:
+    - say: where is the shampoo that is not in the cabinet?
+      expect:
+        reply: bathtub
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-past-action-denied-sloppy
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - give_9 rdf:type Give
+      - give_9 performedBy lea
+      - give_9 actsOnObject soap_9
+      - soap_9 rdf:type Soap
+      - give_9 receivedBy omar
+    turns:
+    - say: Lea didnt give the soap to Omar
+      expect:
+        removed:
+        - give_9 * *
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-size-denied-sloppy
+    kb:
+      all:
+      - Mirror rdfs:subClassOf Furniture
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - mirror_1 rdf:type Mirror
+      - mirror_1 hasSize big
+    turns:
+    - say: the mirror isnt big
+      expect:
+        removed:
+        - mirror_1 hasSize big
+    - say: is the mirror big
+      expect:
+        answer: 'no'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)

@@ -260,3 +260,134 @@ cases:
       - say: give me the pen on the right-hand side
         expect:
           statements: ['?a actsOnObject pen_1']
+
+  - id: bathroom-on-your-left
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - soap_5 rdf:type Soap
+    turns:
+    - say: the soap is on your left
+      expect:
+        statements:
+        - soap_5 isLeftOf myself
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-under-furniture
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - Mirror rdfs:subClassOf Furniture
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_10 rdf:type Towel
+      - mirror_2 rdf:type Mirror
+    turns:
+    - say: the towel is under the mirror
+      expect:
+        statements:
+        - towel_10 isBelow mirror_2
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-which-on-my-right-sloppy
+    kb:
+      all:
+      - Brush rdfs:subClassOf Artifact
+      - Toothbrush rdfs:subClassOf Brush
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - brush_5 rdf:type Toothbrush
+      - brush_5 isRightOf human
+      - brush_6 rdf:type Toothbrush
+      - brush_6 isLeftOf human
+    turns:
+    - say: which toothbrush is on my right
+      expect:
+        answer:
+        - brush_5
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-behind-you-place
+    kb:
+      all:
+      - Shampoo rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - z_1 rdf:type Location
+      - z_1 isBehind myself
+      - sh_4 rdf:type Shampoo
+    turns:
+    - say: the shampoo is behind you
+      expect:
+        statements:
+        - sh_4 isAt z_1
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-whats-in-front-of
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - Basin rdfs:subClassOf Furniture
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - basin_2 rdf:type Basin
+      - soap_6 rdf:type Soap
+      - soap_6 isFrontOf basin_2
+    turns:
+    - say: whats in front of the basin?
+      expect:
+        answer:
+        - soap_6
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-nothing-on-your-right
+    turns:
+    - say: what is on your right?
+      expect:
+        reply: ^(?!.*\ban? right\b).*right
+    kb:
+      all:
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-polar-on-names-left
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_11 rdf:type Towel
+      - towel_11 isLeftOf lea
+    turns:
+    - say: is the towel on Lea's left?
+      expect:
+        answer: 'yes'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-put-on-my-right-place
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - soap_7 rdf:type Soap
+      - z_2 rdf:type Location
+      - z_2 isRightOf human
+    turns:
+    - say: put the soap on my right
+      expect:
+        statements:
+        - ?a receivedBy z_2
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)

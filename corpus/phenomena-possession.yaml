@@ -251,3 +251,144 @@ cases:
       - say: yours is broken
         expect:
           statements: [pen_1 hasFeature broken]
+
+  - id: bathroom-thats-my
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_4 rdf:type Towel
+      - human pointsAt towel_4
+    turns:
+    - say: thats my towel
+      expect:
+        statements:
+        - towel_4 belongsTo human
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-pass-me-names
+    kb:
+      all:
+      - Brush rdfs:subClassOf Artifact
+      - Toothbrush rdfs:subClassOf Brush
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - brush_2 rdf:type Toothbrush
+      - brush_3 rdf:type Toothbrush
+      - brush_2 belongsTo omar
+      - brush_3 belongsTo lea
+    turns:
+    - say: pass me Omar's toothbrush
+      expect:
+        statements:
+        - ?a actsOnObject brush_2
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-x-is-names
+    kb:
+      all:
+      - Soap rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - soap_3 rdf:type Soap
+    turns:
+    - say: the soap is Lea's
+      expect:
+        statements:
+        - soap_3 belongsTo lea
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-feature-of-your
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_5 rdf:type Towel
+      - towel_5 belongsTo myself
+      - towel_6 rdf:type Towel
+      - towel_6 belongsTo lea
+      - towel_5 hasColor red
+    turns:
+    - say: what colour is your towel?
+      expect:
+        answer:
+        - red
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-this-x-is-yours
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_7 rdf:type Towel
+      - human focusesOn towel_7
+    turns:
+    - say: this towel is yours
+      expect:
+        statements:
+        - towel_7 belongsTo myself
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-is-this-x-mine
+    kb:
+      all:
+      - Brush rdfs:subClassOf Artifact
+      - Toothbrush rdfs:subClassOf Brush
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - brush_4 rdf:type Toothbrush
+      - brush_4 belongsTo human
+    turns:
+    - say: is this toothbrush mine?
+      before:
+        add:
+          all:
+          - human pointsAt brush_4
+      expect:
+        answer: 'yes'
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-his-after-mention
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_8 rdf:type Towel
+    turns:
+    - say: Omar is tired
+    - say: the towel is his
+      expect:
+        statements:
+        - towel_8 belongsTo omar
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+  - id: bathroom-put-my
+    kb:
+      all:
+      - Towel rdfs:subClassOf Artifact
+      - Cabinet rdfs:subClassOf Furniture
+      - lea rdf:type Human
+      - lea rdfs:label "Lea"
+      - omar rdf:type Human
+      - omar rdfs:label "Omar"
+      - towel_9 rdf:type Towel
+      - towel_9 belongsTo human
+      - cab_2 rdf:type Cabinet
+    turns:
+    - say: put my towel in the cabinet
+      expect:
+        statements:
+        - ?a actsOnObject towel_9
+        - ?a receivedBy cab_2
+    source: scene written to probe the issue-10 phenomena in a bathroom (not blind)

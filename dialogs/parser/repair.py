@@ -424,6 +424,25 @@ def _relabel_stative_passives(doc):
     return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
+def _relabel_copula_contrasts(doc):
+    """ "the cup is not red but blue", "not a bowl but a plate": spaCy hangs the second predicate on the verb;
+    it is coordinated with the first (the conjunction is kept, so a denial can be told from an assertion)."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.lemma_.lower() != "be":
+        return doc
+    preds = [c for c in root.children if c.dep_ in ("acomp", "attr") or (c.dep_ == "conj" and c.pos_ in ("ADJ", "NOUN"))]
+    if len(preds) != 2 or preds[0].dep_ == "conj":
+        return doc
+    first, second = preds
+    cc = [t for t in doc[first.i + 1:second.i] if t.dep_ == "cc" and t.head.i in (root.i, first.i, second.i)]
+    if not cc:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[second.i], labels[second.i] = first.i, "conj"
+    heads[cc[-1].i] = first.i
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
 def _relabel_wh_determiners(doc):
     """ "which mug is on my left?" typed in lower case: spaCy hangs "which" on the verb; it is the noun's
     determiner."""
@@ -630,6 +649,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
     doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(_relabel_stative_passives(doc), lex)))
+    doc = _relabel_copula_contrasts(doc)
     doc = _relabel_question_subjects(_relabel_possessed_directions(doc, lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))

@@ -32,3 +32,6 @@
 - {text: "Is the soap wet?", s: [{type: yes_no_question, subject: ["the soap"], verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[wet, []]]}]}]}]}
 - {text: "which toothbrush is on my right", s: [{type: w_question, subject: [{det: which, noun: toothbrush}]}]}
 - {text: "is the towel on Lea's left?", s: [{type: yes_no_question, verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: left, complements: ["Lea"]}]}]}]}]}
+- {text: "the mug is not red but green", why: "the contrast keeps its conjunction",
+   s: [{type: statement, verbs: [{verb: be, negative: true, direct_objects: [{adjectives: [[red, []]]}, {adjectives: [[green, []]], conjunction: but}]}]}]}
+- {text: "the cup is not a bowl but a plate", s: [{verbs: [{verb: be, negative: true, direct_objects: ["a bowl", {noun: plate, conjunction: but}]}]}]}

@@ -581,3 +581,103 @@ cases:
       expect:
         answer: 'no'
     source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+
+  - id: contrast-not-red-but-blue
+    kb:
+      all:
+      - cup_1 rdf:type Cup
+      - cup_1 hasColor red
+    turns:
+    - say: the cup is not red but blue
+      expect:
+        removed:
+        - cup_1 hasColor red
+        statements:
+        - cup_1 hasColor blue
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: plural-denied-in-possessed-place
+    kb:
+      all:
+      - Key rdfs:subClassOf Artifact
+      - Bag rdfs:subClassOf Container
+      - key_1 rdf:type Key
+      - key_2 rdf:type Key
+      - bag_1 rdf:type Bag
+      - bag_1 belongsTo human
+      - key_1 isIn bag_1
+      - key_2 isIn bag_1
+    turns:
+    - say: the keys aren't in my bag
+      expect:
+        removed:
+        - key_1 isIn bag_1
+        - key_2 isIn bag_1
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: possessed-subject-denied-place
+    kb:
+      all:
+      - table_1 rdf:type Table
+      - cup_2 rdf:type Cup
+      - cup_2 belongsTo human
+      - cup_2 isOn table_1
+    turns:
+    - say: my cup isn't on the table
+      expect:
+        removed:
+        - cup_2 isOn table_1
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: names-subject-denied-colour
+    kb:
+      all:
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - cup_3 rdf:type Cup
+      - cup_3 belongsTo nina
+      - cup_3 hasColor red
+    turns:
+    - say: Nina's cup is not red
+      expect:
+        removed:
+        - cup_3 hasColor red
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: neither-nor
+    kb:
+      all:
+      - cup_6 rdf:type Cup
+      - cup_6 hasColor red
+    turns:
+    - say: The cup is neither red nor blue.
+      expect:
+        removed:
+        - cup_6 hasColor red
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: denied-drawer-elsewhere-unnamed
+    kb:
+      all:
+      - Key rdfs:subClassOf Artifact
+      - Drawer rdfs:subClassOf Furniture
+      - drawer_1 rdf:type Drawer
+      - key_4 rdf:type Key
+    turns:
+    - say: the key is not in the drawer
+      expect:
+        statements:
+        - key_4 isIn *
+        absent:
+        - key_4 isIn drawer_1
+    - say: where is the key?
+      expect:
+        reply: ^(?!.*place_)
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: no-it-is-not-there
+    kb:
+      all:
+      - Wallet rdfs:subClassOf Artifact
+      - wallet_4 rdf:type Wallet
+    turns:
+    - say: the wallet is on the sofa
+    - say: no, it is not on the sofa
+      expect:
+        removed:
+        - wallet_4 isOn sofa_1
+    source: probe of the issue-10 phenomena in a flat (not blind)

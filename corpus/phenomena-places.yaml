@@ -391,3 +391,69 @@ cases:
         statements:
         - ?a receivedBy z_2
     source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+
+  - id: who-is-on-my-left
+    kb:
+      all:
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - nina isLeftOf human
+    turns:
+    - say: who is on my left?
+      expect:
+        answer:
+        - nina
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: is-anything-behind
+    kb:
+      all:
+      - Wallet rdfs:subClassOf Artifact
+      - sofa_1 rdf:type Sofa
+      - wallet_2 rdf:type Wallet
+      - wallet_2 isBehind sofa_1
+    turns:
+    - say: is anything behind the sofa?
+      expect:
+        answer: 'yes'
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: what-is-behind-a-person
+    kb:
+      all:
+      - Key rdfs:subClassOf Artifact
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - key_3 rdf:type Key
+      - key_3 isBehind nina
+    turns:
+    - say: what is behind Nina?
+      expect:
+        answer:
+        - key_3
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: polar-your-thing-on-my-left
+    kb:
+      all:
+      - cup_5 rdf:type Cup
+      - cup_5 belongsTo myself
+      - cup_5 isLeftOf human
+    turns:
+    - say: is your cup on my left
+      expect:
+        answer: 'yes'
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: in-front-of-you-place-then-where
+    kb:
+      all:
+      - Bag rdfs:subClassOf Container
+      - bag_2 rdf:type Bag
+      - z_9 rdf:type Location
+      - z_9 isFrontOf myself
+    turns:
+    - say: the bag is in front of you
+      expect:
+        statements:
+        - bag_2 isAt z_9
+    - say: where is the bag?
+      expect:
+        reply: front of me
+    source: probe of the issue-10 phenomena in a flat (not blind)

@@ -392,3 +392,50 @@ cases:
         - ?a actsOnObject towel_9
         - ?a receivedBy cab_2
     source: scene written to probe the issue-10 phenomena in a bathroom (not blind)
+
+  - id: demonstrative-not-names
+    kb:
+      all:
+      - Wallet rdfs:subClassOf Artifact
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - wallet_1 rdf:type Wallet
+      - human pointsAt wallet_1
+    turns:
+    - say: that is not Nina's
+      expect:
+        absent:
+        - wallet_1 belongsTo nina
+    - say: is that Nina's?
+      expect:
+        answer: 'no'
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: relative-place-subject-is-names
+    kb:
+      all:
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - cup_4 rdf:type Cup
+      - cup_4 isFrontOf human
+    turns:
+    - say: the cup in front of me is Nina's
+      expect:
+        statements:
+        - cup_4 belongsTo nina
+    source: probe of the issue-10 phenomena in a flat (not blind)
+  - id: not-names-but-mine
+    kb:
+      all:
+      - Wallet rdfs:subClassOf Artifact
+      - nina rdf:type Human
+      - nina rdfs:label "Nina"
+      - wallet_3 rdf:type Wallet
+      - wallet_3 belongsTo nina
+    turns:
+    - say: the wallet isn't Nina's, it's mine
+      expect:
+        removed:
+        - wallet_3 belongsTo nina
+        statements:
+        - wallet_3 belongsTo human
+    source: probe of the issue-10 phenomena in a flat (not blind)

@@ -34,11 +34,12 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
     said: list[Statement] = []           # what a negation adds instead
     nobody = bool(r.sentence.subject) and r.sentence.subject[0].quantifier == "none"   # "no ball is on it"
     for j, vg in enumerate(r.sentence.verbs):
-        denied = vg.negative != (nobody and is_copula(vg))
+        denied = (vg.negative or neither(vg, i.vocab)) != (nobody and is_copula(vg))
         negative = negative or denied
         key = f"verbs.{j}"
         if is_copula(vg):
-            new = copula(r, i, vg, key)
+            kept = contrasted(vg, i.vocab) if denied else None          # "not red *but blue*"
+            new = copula(r, i, vg, key, objects=denials(vg, i.vocab) if kept else None)
             if isinstance(new, tuple):
                 new, noun = new
                 topic_noun = topic_noun or noun
@@ -47,6 +48,9 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
             if denied and not isinstance(new, Outcome):
                 new = [x for x in new if x not in presupposed(new)]
                 said += negated(i, new, elsewhere=not nobody)
+                if kept:
+                    also = copula(r, i, vg, key, objects=kept, places=False)
+                    said += also[0] if isinstance(also, tuple) else []
         elif (vg.verb or "").lower() in i.vocab.relation_verbs:
             new = relation(r, i, vg, key)
         elif vg.negative:
@@ -152,8 +156,30 @@ def _failure_among(r: Reading, keys) -> object:
     return None
 
 
-def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
-    """"X is Y": features, class membership, location; generic subjects give subclass axioms."""
+def neither(vg: VerbalGroup, vocab) -> bool:
+    """"the cup is neither red nor blue": a denial of every object."""
+    return is_copula(vg) and any((o.conjunction or "").lower() in vocab.denying_conjunctions
+                                 for o in vg.direct_objects)
+
+
+def contrasted(vg: VerbalGroup, vocab):
+    """The objects a denial asserts instead ("not red but blue": blue), as indices, or None."""
+    if neither(vg, vocab):
+        return None
+    start = next((n for n, o in enumerate(vg.direct_objects)
+                  if (o.conjunction or "").lower() in vocab.contrast_conjunctions), None)
+    return set(range(start, len(vg.direct_objects))) if start else None
+
+
+def denials(vg: VerbalGroup, vocab) -> set:
+    """The objects a denial denies: those before the contrast."""
+    kept = contrasted(vg, vocab) or set()
+    return {n for n in range(len(vg.direct_objects)) if n not in kept}
+
+
+def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str, objects=None, places: bool = True):
+    """"X is Y": features, class membership, location; generic subjects give subclass axioms (``objects`` and
+    ``places`` select the complements, as ``Interpreter.attribute_facts``)."""
     sentence, vocab = r.sentence, i.vocab
     if not sentence.subject:
         return [], None
@@ -170,7 +196,7 @@ def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
             return failed(bad)
         out = []
         for g in classes:
-            out += i.attribute_facts(r, g.cls, vg, key, generic=True)
+            out += i.attribute_facts(r, g.cls, vg, key, generic=True, objects=objects, places=places)
         return out, None
     if forms.existential(sentence, vg, vocab):
         return existential(r, i, vg, key)
@@ -182,7 +208,7 @@ def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
         g = r.g(k)
         out += list(g.facts)
         for ident in g.ids:
-            out += i.attribute_facts(r, ident, vg, key, telling=True)
+            out += i.attribute_facts(r, ident, vg, key, telling=True, objects=objects, places=places)
     return out, first.noun
 
 

@@ -53,19 +53,20 @@ class Interpreter:
         self.vocab = language.vocab
 
     # ------------------------------------------------------------ copula complements
-    def attribute_facts(self, r: Reading, subject: str, vg: VerbalGroup, key: str,
-                        generic: bool = False, telling: bool = False) -> list[Statement]:
+    def attribute_facts(self, r: Reading, subject: str, vg: VerbalGroup, key: str, generic: bool = False,
+                        telling: bool = False, objects=None, places: bool = True) -> list[Statement]:
         """What "X is ..." says about X: features, classes, owner, identity, location (thesis 5.3.1).
 
         ``telling``: the speaker states it (a relational place is then the scene's place individual there,
-        "X isAt P", when it has one); else the facts are asked about or searched for."""
+        "X isAt P", when it has one); else the facts are asked about or searched for. ``objects`` (indices)
+        and ``places`` select the complements ("not red *but blue*")."""
         out: list[Statement] = []
         for i, obj in enumerate(vg.direct_objects):
             g = r.g(f"{key}.direct_objects.{i}")
-            if g is None:
+            if g is None or (objects is not None and i not in objects):
                 continue
             out += self.object_facts(subject, obj, g, generic)
-        for _, pred, g in self.places(r, vg, key, telling):
+        for _, pred, g in (self.places(r, vg, key, telling) if places else ()):
             if g.ok:
                 out.extend(g.facts)
                 out += [Statement(subject, pred, x) for x in g.ids]

@@ -138,6 +138,8 @@ class GroundingFile(_Strict):
     place_class: str
     place_excluded_classes: Words
     elsewhere_predicates: Words
+    contrast_conjunctions: Words
+    denying_conjunctions: Words
     location_predicates: Words
     location_root: str
     capability_verbs: Words

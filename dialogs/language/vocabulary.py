@@ -47,6 +47,8 @@ class Vocabulary:
     place_class: str                        # of a place created for "put it on my left"
     place_excluded_classes: tuple           # individuals of these classes are things, never such places
     elsewhere_predicates: frozenset         # "X is not on Y": X is on some other place
+    contrast_conjunctions: frozenset        # "not red *but* blue": asserted instead
+    denying_conjunctions: frozenset         # "neither red *nor* blue": denied too
     relation_verbs: dict
     goal_verbs: dict
     goal_object_action: str
@@ -144,6 +146,8 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         place_class=g.place_class,
         place_excluded_classes=tuple(g.place_excluded_classes),
         elsewhere_predicates=frozenset(g.elsewhere_predicates),
+        contrast_conjunctions=lower(g.contrast_conjunctions),
+        denying_conjunctions=lower(g.denying_conjunctions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,

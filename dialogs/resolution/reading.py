@@ -435,6 +435,12 @@ class Reader:
         vg = sentence.verbs[0] if sentence.verbs else VerbalGroup(verb=forms.COPULA)
         key = f"{prefix}verbs.0"
         verb = (vg.verb or forms.COPULA).lower()
+        if verb == forms.COPULA and not sentence.subject and len(vg.direct_objects) == 1 \
+                and forms.is_indefinite(vg.direct_objects[0], vocab) and forms.locations(vg, vocab):
+            # "is anything behind the sofa?": the indefinite object is the subject
+            vg = replace(vg, direct_objects=())
+            self.unit.sentence = sentence = replace(sentence, subject=sentence.verbs[0].direct_objects,
+                                                    verbs=(vg,) + tuple(sentence.verbs[1:]))
         if verb == forms.COPULA and sentence.subject:
             first = sentence.subject[0]
             if forms.is_generic(first) and vg.direct_objects and vg.direct_objects[0].noun:

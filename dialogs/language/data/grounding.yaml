@@ -127,6 +127,11 @@ place_class: Location
 # Individuals of these classes are things, never places that a relational noun names.
 place_excluded_classes: [PartiallyTangible]
 
+# Conjunctions of a copula's objects: after a denial, these assert instead ("not red but blue"); these deny
+# every object ("neither red nor blue").
+contrast_conjunctions: [but, instead]
+denying_conjunctions: [nor]
+
 # "X is not on Y" says that X is on something else (issue 10): these predicates get a place other than Y.
 elsewhere_predicates: [isOn, isIn]
 

@@ -308,6 +308,10 @@ class _Builder:
         elif n.pos_ == "ADJ" and n.text[:1].isupper() and n.is_alpha and not self._sentence_initial(n) \
                 and self._nominal_slot(n):
             proper, noun = True, n.text         # "She speaks French, German and Italian": names, tagged JJ
+        elif n.pos_ == "ADJ" and complements and n.dep_ in ("dobj", "pobj", "nsubj", "attr") \
+                and low in word_index("noun") and low not in lex.compound_adjectives \
+                and low not in lex.direction_words:
+            noun = low                          # "bring me Kai's remote": a possessed word is a noun
         elif n.pos_ == "ADJ" or (n.pos_ not in NOMINAL_POS and n.pos_ != "X"):
             o = ordinal_value(n.text, self.lex)
             noun = None

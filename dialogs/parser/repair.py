@@ -328,13 +328,36 @@ def _relabel_possessed_directions(doc, lex: Lexicon):
     heads, labels, tags, pos, lemmas = _arrays(doc)
     changed = False
     for p in doc:
-        if p.dep_ != "prep" or any(c.dep_ == "pobj" for c in p.children) or p.i + 2 >= len(doc):
+        if p.dep_ != "prep" or p.i + 2 >= len(doc):
             continue
         owner = doc[p.i + 1]
-        head = owner.head
-        if owner.dep_ == "poss" and head.i > owner.i and head.lower_ in lex.direction_words and head.head.i != p.i:
+        objects = [c for c in p.children if c.dep_ == "pobj"]
+        if not objects and owner.dep_ == "poss":
+            head = owner.head                       # "on Tom's left": "left" hung on the verb
+        elif objects == [owner] and any(c.dep_ == "case" for c in owner.children) and p.i + 3 < len(doc):
+            head = doc[p.i + 3]                     # "on kai's left": "kai" taken for the object
+            if head.head.i == owner.i:
+                continue
+            heads[owner.i], labels[owner.i] = head.i, "poss"
+        else:
+            continue
+        if head.i > owner.i and head.lower_ in lex.direction_words and head.head.i != p.i:
             heads[head.i], labels[head.i], tags[head.i], pos[head.i] = p.i, "pobj", "NN", "NOUN"
             lemmas[head.i] = head.lower_
+            changed = True
+        else:
+            heads[owner.i], labels[owner.i] = owner.head.i, owner.dep_      # leave it as it was
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
+
+
+def _relabel_dative_compounds(doc, lex: Lexicon):
+    """ "bring me kai's remote": spaCy makes "me" a compound of the possessor; it is the verb's dative."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        if t.lower_ in lex.dative_pronouns and t.dep_ == "compound" and t.head.dep_ == "poss" \
+                and t.head.head.head.pos_ == "VERB" and t.i == t.head.i - 1:
+            heads[t.i], labels[t.i] = t.head.head.head.i, "dative"
             changed = True
     return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
 
@@ -367,7 +390,8 @@ def _relabel_question_subjects(doc, lex: Lexicon):
         s = subj[0]
         first = min(s.subtree, key=lambda t: t.i)
         case = [c for c in s.children if c.dep_ == "case"]
-        noun = next((c for c in s.children if c.dep_ == "compound" and c.i < s.i and c.pos_ == "NOUN"), None)
+        noun = next((c for c in s.children if c.dep_ == "compound" and c.i < s.i and c.pos_ in ("NOUN", "PROPN")
+                     and (c.pos_ == "NOUN" or c.lower_ in word_index("noun"))), None)
         if first.lower_ in demonstratives and first.dep_ == "det" and first.head.i != s.i \
                 and first.head.dep_ == "poss":
             # "is this Tom's book?"
@@ -650,7 +674,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _retag_one_word(doc, nlp)
     doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(_relabel_stative_passives(doc), lex)))
     doc = _relabel_copula_contrasts(doc)
-    doc = _relabel_question_subjects(_relabel_possessed_directions(doc, lex), lex)
+    doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -35,3 +35,6 @@
 - {text: "the mug is not red but green", why: "the contrast keeps its conjunction",
    s: [{type: statement, verbs: [{verb: be, negative: true, direct_objects: [{adjectives: [[red, []]]}, {adjectives: [[green, []]], conjunction: but}]}]}]}
 - {text: "the cup is not a bowl but a plate", s: [{verbs: [{verb: be, negative: true, direct_objects: ["a bowl", {noun: plate, conjunction: but}]}]}]}
+- {text: "bring me kai's remote", s: [{type: imperative, verbs: [{verb: bring, direct_objects: [{noun: remote, complements: [{noun: kai}]}], indirect: [{prep: null, groups: ["me"]}]}]}]}
+- {text: "is the blue cushion kai's", s: [{type: yes_no_question, subject: ["the blue cushion"], verbs: [{verb: be, direct_objects: [{noun: null, complements: [{noun: kai}]}]}]}]}
+- {text: "hand me the plant on kai's left", s: [{type: imperative, verbs: [{verb: hand, direct_objects: [{noun: plant, relatives: [{verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: left, complements: [{noun: kai}]}]}]}]}]}]}]}]}

@@ -681,3 +681,29 @@ cases:
         removed:
         - wallet_4 isOn sofa_1
     source: probe of the issue-10 phenomena in a flat (not blind)
+
+  - id: aint-sloppy
+    kb:
+      all:
+      - Cushion rdfs:subClassOf Artifact
+      - cushion_2 rdf:type Cushion
+      - cushion_2 hasColor red
+    turns:
+    - say: the cushion aint red
+      expect:
+        removed:
+        - cushion_2 hasColor red
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: not-there-any-more
+    kb:
+      all:
+      - Cushion rdfs:subClassOf Artifact
+      - sofa_1 rdf:type Sofa
+      - cushion_3 rdf:type Cushion
+      - cushion_3 isOn sofa_1
+    turns:
+    - say: The cushion is not on the sofa any more.
+      expect:
+        removed:
+        - cushion_3 isOn sofa_1
+    source: probe of the issue-10 phenomena in a living room (not blind)

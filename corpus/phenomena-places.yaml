@@ -457,3 +457,61 @@ cases:
       expect:
         reply: front of me
     source: probe of the issue-10 phenomena in a flat (not blind)
+
+  - id: to-the-right-of-furniture
+    kb:
+      all:
+      - Remote rdfs:subClassOf Artifact
+      - remote_1 rdf:type Remote
+    turns:
+    - say: the remote is to the right of the sofa
+      expect:
+        statements:
+        - remote_1 isRightOf sofa_1
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: whats-behind-me-sloppy
+    kb:
+      all:
+      - Cushion rdfs:subClassOf Artifact
+      - cushion_1 rdf:type Cushion
+      - cushion_1 isBehind human
+    turns:
+    - say: whats behind me
+      expect:
+        answer:
+        - cushion_1
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: order-on-names-left-lower-case
+    kb:
+      all:
+      - Plant rdfs:subClassOf Artifact
+      - kai rdf:type Human
+      - kai rdfs:label "Kai"
+      - plant_1 rdf:type Plant
+      - plant_2 rdf:type Plant
+      - plant_1 isLeftOf kai
+      - plant_2 isRightOf kai
+    turns:
+    - say: hand me the plant on kai's left
+      expect:
+        statements:
+        - ?a actsOnObject plant_1
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: in-front-of-with-place-then-asked
+    kb:
+      all:
+      - Rug rdfs:subClassOf Artifact
+      - sofa_1 rdf:type Sofa
+      - rug_1 rdf:type Rug
+      - spot_1 rdf:type Location
+      - spot_1 isFrontOf sofa_1
+    turns:
+    - say: the rug is in front of the sofa
+      expect:
+        statements:
+        - rug_1 isAt spot_1
+    - say: what is in front of the sofa?
+      expect:
+        answer:
+        - rug_1
+    source: probe of the issue-10 phenomena in a living room (not blind)

@@ -439,3 +439,70 @@ cases:
         statements:
         - wallet_3 belongsTo human
     source: probe of the issue-10 phenomena in a flat (not blind)
+
+  - id: bring-me-names-lower-case
+    kb:
+      all:
+      - Remote rdfs:subClassOf Artifact
+      - kai rdf:type Human
+      - kai rdfs:label "Kai"
+      - remote_2 rdf:type Remote
+      - remote_2 belongsTo kai
+    turns:
+    - say: bring me kai's remote
+      expect:
+        statements:
+        - ?a actsOnObject remote_2
+        - ?a receivedBy human
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: this-one-is-names
+    kb:
+      all:
+      - Remote rdfs:subClassOf Artifact
+      - kai rdf:type Human
+      - kai rdfs:label "Kai"
+      - remote_3 rdf:type Remote
+      - human focusesOn remote_3
+    turns:
+    - say: this one is kai's
+      expect:
+        statements:
+        - remote_3 belongsTo kai
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: whose-after-pointing
+    kb:
+      all:
+      - Remote rdfs:subClassOf Artifact
+      - kai rdf:type Human
+      - kai rdfs:label "Kai"
+      - remote_4 rdf:type Remote
+      - remote_4 belongsTo kai
+    turns:
+    - say: whose remote is this
+      before:
+        add:
+          all:
+          - human pointsAt remote_4
+      expect:
+        answer:
+        - kai
+    source: probe of the issue-10 phenomena in a living room (not blind)
+  - id: names-denied-then-asked-lower-case
+    kb:
+      all:
+      - Cushion rdfs:subClassOf Artifact
+      - kai rdf:type Human
+      - kai rdfs:label "Kai"
+      - cushion_4 rdf:type Cushion
+      - cushion_5 rdf:type Cushion
+      - cushion_4 hasColor blue
+      - cushion_5 hasColor green
+    turns:
+    - say: The blue cushion isn't Kai's.
+      expect:
+        absent:
+        - cushion_4 belongsTo kai
+    - say: is the blue cushion kai's
+      expect:
+        answer: 'no'
+    source: probe of the issue-10 phenomena in a living room (not blind)

@@ -3,17 +3,27 @@
 "The yellow banana is big" → ``banana_01 hasSize big``; "the bottle is on the
 table" → ``isOn``; "Toto is a robot" → ``rdf:type``; "bananas are fruits" →
 ``rdfs:subClassOf``; "there is a cup on the table" → a new cup; "I see the
-bottle" → ``sees``; negations retract. Facts go to the speaker's model, and to
-the robot's when consistent; a fact the speaker's model refuses is refused.
+bottle" → ``sees``. Facts go to the speaker's model, and to the robot's when
+consistent; a fact the speaker's model refuses is refused.
+
+A negation retracts what it contradicts and adds what it says (issue 10), so
+that a later "is it ...?" answers no: "X is not a vase" → X ``rdf:type``
+``ComplementOfVase`` (``owl:complementOf Vase``); "forks are not spoons" →
+``Fork rdfs:subClassOf ComplementOfSpoon``; "X is not Y" → ``owl:differentFrom``;
+"X is not green" / "not on the stove" → X in the complement of the ``owl:hasValue``
+class (``ComplementOfHasColorGreen``), and "X is not on Y" → X is on some place
+different from Y; "A doesn't give B to C" → the matching known actions are retracted.
 """
 
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import NoContent, Outcome, Refused, Speech, TooMany, UnknownConcept, failed
+from dialogs.document import (NoContent, NotFound, Outcome, Refused, Speech, TooMany, UnclearReference,
+                              UnknownConcept, failed)
 from dialogs.interpretation.outcome import Interpreter, Reading, is_copula
 from dialogs.parser.model import VerbalGroup
-from dialogs.statements import Statement, literal, new_id
+from dialogs.statements import (Statement, complement_axioms, complement_of, is_name, literal, new_id, value_class,
+                                value_class_axioms)
 
 
 def interpret_information(r: Reading, i: Interpreter) -> Outcome:
@@ -21,32 +31,110 @@ def interpret_information(r: Reading, i: Interpreter) -> Outcome:
     stmts: list[Statement] = []
     negative = False
     topic_class = topic_noun = None
+    said: list[Statement] = []           # what a negation adds instead
+    nobody = bool(r.sentence.subject) and r.sentence.subject[0].quantifier == "none"   # "no ball is on it"
     for j, vg in enumerate(r.sentence.verbs):
-        negative = negative or vg.negative
+        denied = (vg.negative or neither(vg, i.vocab)) != (nobody and is_copula(vg))
+        negative = negative or denied
         key = f"verbs.{j}"
         if is_copula(vg):
-            new = copula(r, i, vg, key)
+            kept = contrasted(vg, i.vocab) if denied else None          # "not red *but blue*"
+            new = copula(r, i, vg, key, objects=denials(vg, i.vocab) if kept else None)
             if isinstance(new, tuple):
                 new, noun = new
                 topic_noun = topic_noun or noun
+            if nobody and isinstance(new, Outcome) and isinstance(new.speech.cause, NotFound):
+                new = []                   # "there is no ball on the bench" and the robot knows of none
+            if denied and not isinstance(new, Outcome):
+                new = [x for x in new if x not in presupposed(new)]
+                said += negated(i, new, elsewhere=not nobody)
+                if kept:
+                    also = copula(r, i, vg, key, objects=kept, places=False)
+                    said += also[0] if isinstance(also, tuple) else []
         elif (vg.verb or "").lower() in i.vocab.relation_verbs:
             new = relation(r, i, vg, key)
+        elif vg.negative:
+            new = negated_event(r, i, vg, key)
         else:
             new = event(r, i, vg, key)
         if isinstance(new, Outcome):
             return new                     # a group the facts need could not be grounded
         stmts += new
-    if not stmts:
-        return failed(NoContent())
+    if not stmts and not (negative and (r.unit.actions or nobody)):
+        return failed(NoContent())        # (what the robot did not know of can still be denied)
     stmts = list(dict.fromkeys(i.created_classes(r) + stmts))
     mentions = tuple(dict.fromkeys(tuple(r.unit.created) + r.mentions))
     if negative:
-        models = [i.k.speaker, i.k.robot]
-        held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
-        return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
-                       mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
+        return retract(i, stmts, said, mentions, topic_class, topic_noun)
     chosen = tuple((g.id, g.among) for g in r.unit.groundings.values() if len(g.among) > 1 and len(g.ids) == 1)
     return commit_facts(i, stmts, mentions, topic_noun, chosen)
+
+
+def retract(i: Interpreter, stmts: list[Statement], said: list[Statement], mentions: tuple,
+            topic_class=None, topic_noun=None) -> Outcome:
+    """A negation: the statements it contradicts are retracted from both models, what it says is added."""
+    models = [i.k.speaker, i.k.robot]
+    held = [s for s in stmts if any(i.k.exist([s], models=[m]) for m in models)]
+    said = list(dict.fromkeys(said))
+    return Outcome("ack", Speech("retract", count=len(held)), remove=tuple((m, tuple(stmts)) for m in models),
+                   safe_add=tuple((m, tuple(said)) for m in models) if said else (),
+                   mentions=mentions, topic_class=topic_class, topic_noun=topic_noun, active=mentions)
+
+
+def presupposed(stmts: list[Statement]) -> set[Statement]:
+    """What a negation does not deny: in "that is not my cup" it is a cup, only not mine."""
+    owned = {x.s for x in stmts if x.p == OWNER}
+    return {x for x in stmts if x.p == "rdf:type" and x.s in owned}
+
+
+def negated(i: Interpreter, stmts: list[Statement], elsewhere: bool = True) -> list[Statement]:
+    """What "X is not ..." says, for each statement "X is ..." would make (issue 10); ``elsewhere``: "X is not
+    on Y" also puts X on some other place."""
+    out: list[Statement] = []
+    for stmt in stmts:
+        s, p, o = stmt
+        if p in ("rdf:type", "rdfs:subClassOf"):
+            if is_name(o) and ":" not in o:
+                # "the jar is not a vase", "forks are not spoons": the complement class
+                out += complement_axioms(o) + [Statement(s, p, complement_of(o))]
+        elif p == "owl:sameAs":
+            out.append(Statement(s, "owl:differentFrom", o))             # "Ravi is not Mei"
+        elif is_name(o) and ":" not in p and p != "rdfs:label":
+            # "the teapot is not green", "the pan is not on the stove": outside the owl:hasValue class
+            cls = value_class(p, o)
+            out += value_class_axioms(p, o) + complement_axioms(cls) + [Statement(s, "rdf:type", complement_of(cls))]
+            if elsewhere and p in i.vocab.elsewhere_predicates and not [v for v in i.k.find([Statement(s, p, "?v")], "?v")
+                                                          if v != o]:
+                # "X is not on Y": X is on some place other than Y
+                other = new_id("place")
+                out += [Statement(s, p, other), Statement(other, "owl:differentFrom", o)]
+    return out
+
+
+def negated_event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """"Ravi doesn't give the jug to Mei": the known actions matching the sentence, to retract."""
+    actions = subject_actions(r, key)
+    if isinstance(actions, Outcome):
+        return actions
+    out: list[Statement] = []
+    for action in actions:
+        pattern = action.statements("?act")
+        found: list = []
+        for models in (i.k.speaker_model, [i.k.robot]):
+            found += [a for a in i.k.find(pattern, "?act", models=models) if a not in found]
+        known_verb = i.language.actions.lookup(action.verb)
+        roles = {f.predicate for f in action.fillers} | {x.p for x in pattern} | \
+            {role.predicate for role in (known_verb.roles if known_verb else ())}
+        for act in found:
+            known = [x for m in (i.k.speaker, i.k.robot) for x in i.k.about(act, [m])]
+            out += [x.bind("?act", act) for x in pattern]
+            out += [x for x in known if (x.s == act and x.p in roles and x.p != "rdf:type")
+                    or (x.o == act and x.p == DESIRES)]
+    return out
+
+
+DESIRES = "desires"          # a desire for a retracted action goes with it
+OWNER = "belongsTo"
 
 
 def commit_facts(i: Interpreter, stmts: list[Statement], mentions: tuple, topic_noun=None,
@@ -77,8 +165,30 @@ def _failure_among(r: Reading, keys) -> object:
     return None
 
 
-def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
-    """"X is Y": features, class membership, location; generic subjects give subclass axioms."""
+def neither(vg: VerbalGroup, vocab) -> bool:
+    """"the cup is neither red nor blue": a denial of every object."""
+    return is_copula(vg) and any((o.conjunction or "").lower() in vocab.denying_conjunctions
+                                 for o in vg.direct_objects)
+
+
+def contrasted(vg: VerbalGroup, vocab):
+    """The objects a denial asserts instead ("not red but blue": blue), as indices, or None."""
+    if neither(vg, vocab):
+        return None
+    start = next((n for n, o in enumerate(vg.direct_objects)
+                  if (o.conjunction or "").lower() in vocab.contrast_conjunctions), None)
+    return set(range(start, len(vg.direct_objects))) if start else None
+
+
+def denials(vg: VerbalGroup, vocab) -> set:
+    """The objects a denial denies: those before the contrast."""
+    kept = contrasted(vg, vocab) or set()
+    return {n for n in range(len(vg.direct_objects)) if n not in kept}
+
+
+def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str, objects=None, places: bool = True):
+    """"X is Y": features, class membership, location; generic subjects give subclass axioms (``objects`` and
+    ``places`` select the complements, as ``Interpreter.attribute_facts``)."""
     sentence, vocab = r.sentence, i.vocab
     if not sentence.subject:
         return [], None
@@ -95,7 +205,7 @@ def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
             return failed(bad)
         out = []
         for g in classes:
-            out += i.attribute_facts(r, g.cls, vg, key, generic=True)
+            out += i.attribute_facts(r, g.cls, vg, key, generic=True, objects=objects, places=places)
         return out, None
     if forms.existential(sentence, vg, vocab):
         return existential(r, i, vg, key)
@@ -107,15 +217,15 @@ def copula(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
         g = r.g(k)
         out += list(g.facts)
         for ident in g.ids:
-            out += i.attribute_facts(r, ident, vg, key)
+            out += i.attribute_facts(r, ident, vg, key, telling=True, objects=objects, places=places)
     return out, first.noun
 
 
 def _class_failure(r: Reading, keys):
-    """An object noun that names no class ("the cup is a zorglub")."""
+    """An object noun that names no class ("the cup is a zorglub"), or no owner ("the cup is his")."""
     for key in keys:
         g = r.g(key)
-        if g is not None and isinstance(g.cause, UnknownConcept):
+        if g is not None and isinstance(g.cause, (UnknownConcept, UnclearReference)):
             return g.cause
     return None
 
@@ -163,15 +273,9 @@ def relation(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
     return out
 
 
-def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
-    """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
-    out = []
-    if vg.passive:
-        action = r.action(f"{key}.0")
-        if action is None or action.cause is not None:
-            return failed(action.cause if action is not None else NoContent())
-        sit = new_id(action.concept)
-        return action.facts() + action.statements(sit) + when(i, vg, sit)
+def subject_actions(r: Reading, key: str):
+    """The action each subject of the verb at ``key`` performs, or the failure of a group it needs."""
+    actions = []
     for n, _ in enumerate(r.sentence.subject):
         g = r.g(f"subject.{n}")
         if g is None or not g.ok:
@@ -181,6 +285,23 @@ def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
             continue
         if action.cause is not None:
             return failed(action.cause)
+        actions.append(action)
+    return actions
+
+
+def event(r: Reading, i: Interpreter, vg: VerbalGroup, key: str):
+    """Any other verb: the situation it describes, with its thematic roles ("I gave you the bottle")."""
+    if vg.passive:
+        action = r.action(f"{key}.0")
+        if action is None or action.cause is not None:
+            return failed(action.cause if action is not None else NoContent())
+        sit = new_id(action.concept)
+        return action.facts() + action.statements(sit) + when(i, vg, sit)
+    actions = subject_actions(r, key)
+    if isinstance(actions, Outcome):
+        return actions
+    out = []
+    for action in actions:
         sit = new_id(action.concept)
         out += action.facts() + action.statements(sit) + when(i, vg, sit)
     return out

@@ -14,7 +14,7 @@ from pydantic import Field
 from dialogs.datafiles import Schema
 
 Quantifier = Literal["one", "some", "all", "digit", "none"]
-Owner = Literal["speaker", "robot", "anaphoric"]
+Owner = Literal["speaker", "robot", "agent", "anaphoric"]   # agent: the last agent spoken about
 SentenceType = Literal["greeting", "farewell", "gratitude", "agreement", "disagreement", "apology",
                        "exclamation"]
 Words = list[str]
@@ -138,6 +138,14 @@ class GroundingFile(_Strict):
     agent_class: str
     prepositions: dict[str, str]
     directions: Words
+    relational_nouns: dict[str, str]
+    place_prepositions: Words
+    place_sides: Words
+    place_class: str
+    place_excluded_classes: Words
+    elsewhere_predicates: Words
+    contrast_conjunctions: Words
+    denying_conjunctions: Words
     location_predicates: Words
     location_root: str
     capability_verbs: Words
@@ -156,6 +164,8 @@ class PhrasesFile(_Strict):
     """``phrases.yaml``: how the robot says things."""
 
     locations: dict[str, str]
+    places: dict[str, str]
+    vague_place_classes: Words
     relations: dict[str, Annotated[list[str], Field(min_length=2, max_length=2)]]   # [third person, base]
     features: dict[str, str]
     plurals: dict[str, str]

@@ -41,6 +41,14 @@ class Vocabulary:
     location_predicates: tuple
     location_root: str
     directions: frozenset
+    relational_nouns: dict                  # "left" → isLeftOf: a place named by its relation to an anchor
+    place_prepositions: frozenset           # "to": a place only before a relational noun ("to my left")
+    place_sides: frozenset                  # "the left side": a relational adjective on these nouns
+    place_class: str                        # of a place created for "put it on my left"
+    place_excluded_classes: tuple           # individuals of these classes are things, never such places
+    elsewhere_predicates: frozenset         # "X is not on Y": X is on some other place
+    contrast_conjunctions: frozenset        # "not red *but* blue": asserted instead
+    denying_conjunctions: frozenset         # "neither red *nor* blue": denied too
     relation_verbs: dict
     goal_verbs: dict
     goal_object_action: str
@@ -76,9 +84,30 @@ class Vocabulary:
         """"other", "another", "different": the group excludes what was just mentioned."""
         return adjective.lower() in self.special_adjectives.get("other", ())
 
+    def relational_noun(self, group) -> Optional[str]:
+        """The spatial predicate a group naming a relational place stands for ("my left" → isLeftOf, also "the
+        left side", "the left hand side"), or None."""
+        noun = (getattr(group, "noun", None) or "").lower().strip()
+        if noun in self.relational_nouns:
+            return self.relational_nouns[noun]
+        if noun in self.place_sides:
+            words = [a.lower() for a, _ in group.adjectives] + (group.text or "").lower().split()
+            words = [w.replace("-", "").removesuffix("hand") for w in words]       # "right-hand side"
+            return next((self.relational_nouns[w] for w in words if w in self.relational_nouns), None)
+        return None
+
     def preposition_predicate(self, prep: Optional[str]) -> Optional[str]:
         """The spatial predicate of a preposition ("next to" → isNextTo), or None."""
         return self.prepositions.get((prep or "").lower().strip())
+
+    def place_predicate(self, prep: Optional[str], groups=()) -> Optional[str]:
+        """The spatial predicate of a place complement: its preposition's, or ``location_root`` for "to" and the
+        like before relational nouns only ("to my left"); None when the complement says no place."""
+        pred = self.preposition_predicate(prep)
+        if pred is None and (prep or "").lower().strip() in self.place_prepositions and groups \
+                and all(self.relational_noun(g) for g in groups):
+            return self.location_root
+        return pred
 
 
 def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserFile) -> Vocabulary:
@@ -121,6 +150,14 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         location_predicates=tuple(g.location_predicates),
         location_root=g.location_root,
         directions=lower(g.directions),
+        relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
+        place_prepositions=lower(g.place_prepositions),
+        place_sides=lower(g.place_sides),
+        place_class=g.place_class,
+        place_excluded_classes=tuple(g.place_excluded_classes),
+        elsewhere_predicates=frozenset(g.elsewhere_predicates),
+        contrast_conjunctions=lower(g.contrast_conjunctions),
+        denying_conjunctions=lower(g.denying_conjunctions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,

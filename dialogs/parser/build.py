@@ -294,6 +294,11 @@ class _Builder:
             else:
                 number = v
                 det = det or low
+        elif n.dep_ == "acomp" and not det and not compounds and (
+                (n.pos_ in VERB_POS and (low in lex.compound_adjectives or low in word_index("adj")))
+                or (n.pos_ == "NOUN" and low in lex.compound_adjectives)):
+            noun = None                         # "is the cup red?": "red" tagged as a participle or a noun
+            adjectives.append(self.adjective(n))
         elif n.pos_ in VERB_POS:            # a lone word the tagger took for a verb ("Artifact")
             noun = low
         elif n.pos_ == "NOUN" and det is not None and not compounds and low in lex.compound_adjectives \
@@ -303,13 +308,17 @@ class _Builder:
         elif n.pos_ == "ADJ" and n.text[:1].isupper() and n.is_alpha and not self._sentence_initial(n) \
                 and self._nominal_slot(n):
             proper, noun = True, n.text         # "She speaks French, German and Italian": names, tagged JJ
+        elif n.pos_ == "ADJ" and complements and n.dep_ in ("dobj", "pobj", "nsubj", "attr") \
+                and low in word_index("noun") and low not in lex.compound_adjectives \
+                and low not in lex.direction_words:
+            noun = low                          # "bring me Kai's remote": a possessed word is a noun
         elif n.pos_ == "ADJ" or (n.pos_ not in NOMINAL_POS and n.pos_ != "X"):
             o = ordinal_value(n.text, self.lex)
             noun = None
             if o is not None:
                 ordinal = o
-            elif det is not None and low in lex.direction_words:
-                noun = low                      # "on the left"
+            elif (det is not None or complements) and low in lex.direction_words:
+                noun = low                      # "on the left", "on Lea's left"
             elif low in lex.pronoun_nouns:
                 noun, pronoun = low, True
             else:
@@ -338,10 +347,16 @@ class _Builder:
             else:
                 quantifier = "one"
         negative = any(c.dep_ == "neg" for c in self.kids(n))      # "not the bottle"
-        return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
-                            adjectives=tuple(adjectives), quantifier=quantifier, number=number,
-                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
-                            negative=negative, text=self.typed(n, skipped))
+        group = NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
+                             adjectives=tuple(adjectives), quantifier=quantifier, number=number,
+                             ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
+                             negative=negative, text=self.typed(n, skipped))
+        if n.dep_ in ("attr", "acomp", "oprd") and n.head.lemma_.lower() == "be" \
+                and any(c.dep_ == "case" for c in n.children):
+            # "the apron is Sofia's": no head noun, the possessor is its complement
+            return NominalGroup(noun=None, quantifier="one", complements=(replace(group, text=n.text),),
+                                negative=negative, text=group.text)
+        return group
 
     def typed(self, n, skipped: set[int]) -> str:
         """The words of the group headed by ``n`` as typed: its subtree without its coordinated groups,
@@ -567,7 +582,8 @@ class _Builder:
         if v.lower_ in ("'s", "'re", "'m"):
             lemma = "be"
         negative = any(c.dep_ == "neg" for c in children) or any(
-            c.dep_ == "neg" for a in auxes for c in a.children)
+            c.dep_ == "neg" for a in auxes for c in a.children) or any(
+            c.dep_ == "neg" for a in children if a.dep_ == "advmod" for c in a.children)   # "no longer"
         # "I am going to take it" -> take, future
         going = [c for c in children if c.dep_ == "xcomp" and c.pos_ in VERB_POS and c.tag_ == "VB"]
         if lemma == "go" and v.tag_ == "VBG" and going and any(a.lemma_ == "be" for a in auxes) \

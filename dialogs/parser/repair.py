@@ -216,7 +216,27 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         compounds = [c for c in s.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")]
         adjective = s.tag_ == "JJ" or s.lower_ in lex.compound_adjectives or (
             s.lower_ in word_index("adj") and s.lower_ not in word_index("noun"))
-        if compounds and adjective and s.i == words[-1].i:
+        if compounds and s.i == words[-1].i and s.lower_ in word_index("adj") and compounds[-1].i == s.i - 1:
+            adjective = True                # "Is the soap wet?": a last word English knows as an adjective
+        before = _noun_before(s, lex)
+        last = words[-1]
+        hanging = (last.head.i == root.i and last.dep_ in ("punct", "dep")) or \
+            (last.head.i == s.i and last.dep_ == "amod")         # "is the blue cup hot?"
+        trailing = last if hanging and last.is_alpha and last.i > s.i and _adjective_word(last, lex) else None
+        if not compounds and before is not None and adjective and s.i == words[-1].i:
+            # "Is the ladle black?", "is the bowl orange?": spaCy hangs the subject on the colour word
+            heads[before.i], labels[before.i], tags[before.i], pos[before.i] = root.i, "nsubj", "NN", "NOUN"
+            lemmas[before.i] = before.lower_
+            for c in s.children:
+                if c.i < before.i:
+                    heads[c.i] = before.i
+            heads[s.i], labels[s.i], tags[s.i], pos[s.i] = root.i, "acomp", "JJ", "ADJ"
+            changed = True
+        elif subj and trailing is not None and not compounds:
+            # "is the bowl orange" (no question mark): the last word is left hanging
+            heads[trailing.i], labels[trailing.i], tags[trailing.i], pos[trailing.i] = root.i, "acomp", "JJ", "ADJ"
+            changed = True
+        elif compounds and adjective and s.i == words[-1].i:
             # "Is the banana yellow?": "banana" is the subject, "yellow" the predicate
             noun = compounds[-1]
             heads[noun.i], labels[noun.i] = root.i, "nsubj"
@@ -253,6 +273,229 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         return _doc_from(doc, heads, labels, tags, pos, lemmas)
     except Exception:  # noqa: BLE001
         return doc
+
+
+def _rebuilt(doc, heads, labels, tags, pos, lemmas):
+    """The doc with the new annotations, or the doc itself when spaCy refuses them."""
+    try:
+        return _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
+def _adjective_word(t, lex: Lexicon) -> bool:
+    """Can the word be a predicate adjective ("orange", "white", "dirty")?"""
+    return t.tag_ == "JJ" or t.lower_ in lex.compound_adjectives or t.lower_ in word_index("adj")
+
+
+def _noun_before(s, lex: Lexicon):
+    """The noun just before ``s`` hung on it as a modifier ("the *sink* white"), or None."""
+    prev = s.doc[s.i - 1] if s.i > 0 else None
+    if prev is None or prev.head.i != s.i or prev.dep_ not in ("amod", "compound", "nsubj") or not prev.is_alpha:
+        return None
+    if prev.pos_ in ("NOUN", "PROPN") or (prev.lower_ in word_index("noun") and prev.lower_ not in lex.compound_adjectives):
+        return prev
+    return None
+
+
+def _relabel_noun_roots(doc, lex: Lexicon):
+    """ "plates are not bowls": spaCy makes the plural noun the root, with "are" as its auxiliary; the copula
+    is the root, the noun its attribute."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.pos_ != "NOUN":
+        return doc
+    aux = [c for c in root.children if c.dep_ in ("aux", "auxpass") and c.lemma_.lower() == "be" and c.i < root.i]
+    subj = [c for c in root.children if c.dep_ in ("nsubj", "nsubjpass") and c.i < (aux[0].i if aux else 0)]
+    if len(aux) != 1 or not subj:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    be = aux[0]
+    heads[be.i], labels[be.i], pos[be.i] = be.i, "ROOT", "AUX"
+    heads[root.i], labels[root.i] = be.i, "attr"
+    for c in root.children:
+        if c.i < root.i and c.dep_ in ("nsubj", "nsubjpass", "neg", "aux", "auxpass", "advmod") and c.i != be.i:
+            heads[c.i] = be.i
+            if c.dep_ == "nsubjpass":
+                labels[c.i] = "nsubj"
+        elif c.dep_ == "punct":
+            heads[c.i] = be.i
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_possessed_directions(doc, lex: Lexicon):
+    """ "the cup is on Tom's left": spaCy leaves "on" without its object and hangs "left" on the verb; the
+    possessed direction word is the preposition's object."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for p in doc:
+        if p.dep_ != "prep" or p.i + 2 >= len(doc):
+            continue
+        owner = doc[p.i + 1]
+        objects = [c for c in p.children if c.dep_ == "pobj"]
+        if not objects and owner.dep_ == "poss":
+            head = owner.head                       # "on Tom's left": "left" hung on the verb
+        elif objects == [owner] and any(c.dep_ == "case" for c in owner.children) and p.i + 3 < len(doc):
+            head = doc[p.i + 3]                     # "on kai's left": "kai" taken for the object
+            if head.head.i == owner.i:
+                continue
+            heads[owner.i], labels[owner.i] = head.i, "poss"
+        else:
+            continue
+        if head.i > owner.i and head.lower_ in lex.direction_words and head.head.i != p.i:
+            heads[head.i], labels[head.i], tags[head.i], pos[head.i] = p.i, "pobj", "NN", "NOUN"
+            lemmas[head.i] = head.lower_
+            changed = True
+        else:
+            heads[owner.i], labels[owner.i] = owner.head.i, owner.dep_      # leave it as it was
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
+
+
+def _relabel_dative_compounds(doc, lex: Lexicon):
+    """ "bring me kai's remote": spaCy makes "me" a compound of the possessor; it is the verb's dative."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        if t.lower_ in lex.dative_pronouns and t.dep_ == "compound" and t.head.dep_ == "poss" \
+                and t.head.head.head.pos_ == "VERB" and t.i == t.head.i - 1:
+            heads[t.i], labels[t.i] = t.head.head.head.i, "dative"
+            changed = True
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
+
+
+def _relabel_question_subjects(doc, lex: Lexicon):
+    """Copula questions whose subject spaCy misreads: "is this Tom's book?" (the demonstrative is the subject),
+    "is the phone Ann's?" (the possessor is the predicate), "is Ann's cup red" (no subject), "is Tom hungry?"
+    (the name hung on the adjective), "is mine red"."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 3:
+        return doc
+    root = words[0]
+    if root.lemma_.lower() != "be" or root.dep_ != "ROOT":
+        return doc
+    kids = [c for c in root.children if not c.is_punct]
+    subj = [c for c in kids if c.dep_ == "nsubj"]
+    attrs = [c for c in kids if c.dep_ == "attr"]
+    acomps = [c for c in kids if c.dep_ == "acomp"]
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    owner = next((c for c in kids if any(x.dep_ == "case" for x in c.children) and c.dep_ != "nsubj"), None)
+    demonstratives = lex.pronoun_nouns - lex.substitutes
+    if len(subj) == 1 and len(attrs) == 1 and owner is not None and owner is not attrs[0] \
+            and subj[0].lower_ in demonstratives and attrs[0].i == subj[0].i + 1 and owner.i > attrs[0].i:
+        # "is that pen Tom's?": "that pen" is the subject, "Tom's" the predicate
+        d, n = subj[0], attrs[0]
+        heads[d.i], labels[d.i], pos[d.i] = n.i, "det", "DET"
+        labels[n.i] = "nsubj"
+        labels[owner.i] = "attr"
+    elif len(subj) == 1 and not attrs and not acomps:
+        s = subj[0]
+        first = min(s.subtree, key=lambda t: t.i)
+        case = [c for c in s.children if c.dep_ == "case"]
+        noun = next((c for c in s.children if c.dep_ == "compound" and c.i < s.i and c.pos_ in ("NOUN", "PROPN")
+                     and (c.pos_ == "NOUN" or c.lower_ in word_index("noun"))), None)
+        if first.lower_ in demonstratives and first.dep_ == "det" and first.head.i != s.i \
+                and first.head.dep_ == "poss":
+            # "is this Tom's book?"
+            heads[first.i], labels[first.i], pos[first.i], tags[first.i] = root.i, "nsubj", "PRON", "DT"
+            labels[s.i] = "attr"
+        elif case and noun is not None:
+            # "is the phone Ann's?"
+            heads[noun.i], labels[noun.i] = root.i, "nsubj"
+            for c in s.children:
+                if c.i < noun.i:
+                    heads[c.i] = noun.i
+            labels[s.i] = "attr"
+        else:
+            return doc
+    elif not subj and len(attrs) == 1 and len(acomps) == 1 and attrs[0].i < acomps[0].i \
+            and attrs[0].pos_ in ("NOUN", "PROPN") and acomps[0].i == words[-1].i:
+        labels[attrs[0].i] = "nsubj"          # "is Ann's cup red"
+    elif not subj and not attrs and len(acomps) == 1 and acomps[0].i == words[-1].i:
+        a = acomps[0]
+        name = next((c for c in a.children if c.i == a.i - 1 and c.dep_ in ("compound", "npadvmod", "nsubj")
+                     and (c.pos_ in ("PROPN", "NOUN") or c.lower_ in lex.possessive_pronouns)), None)
+        if name is None:
+            return doc
+        heads[name.i], labels[name.i] = root.i, "nsubj"           # "is Tom hungry?"
+    else:
+        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+_PRESENT_BE = {"is", "are", "am", "'s", "'re", "'m"}
+_STATE_DEPS = {"nsubjpass", "auxpass", "neg", "advmod", "punct", "cc", "conj"}
+
+
+def _relabel_stative_passives(doc):
+    """ "the cup is broken", "the window is closed": a present passive with no agent and no complement is a
+    state; the participle is the copula's adjective (a feature), not an event of breaking."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.tag_ != "VBN" or root.lower_ not in word_index("adj"):
+        return doc
+    be = [c for c in root.children if c.dep_ == "auxpass" and c.lower_ in _PRESENT_BE]
+    if len(be) != 1 or any(c.dep_ not in _STATE_DEPS for c in root.children) \
+            or any(c.dep_ == "aux" for c in root.children):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    aux = be[0]
+    heads[aux.i], labels[aux.i], pos[aux.i], lemmas[aux.i] = aux.i, "ROOT", "AUX", "be"
+    heads[root.i], labels[root.i], tags[root.i], pos[root.i] = aux.i, "acomp", "JJ", "ADJ"
+    lemmas[root.i] = root.lower_
+    for c in root.children:
+        if c.dep_ != "conj":
+            heads[c.i] = aux.i
+            if c.dep_ == "nsubjpass":
+                labels[c.i] = "nsubj"
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_copula_contrasts(doc):
+    """ "the cup is not red but blue", "not a bowl but a plate": spaCy hangs the second predicate on the verb;
+    it is coordinated with the first (the conjunction is kept, so a denial can be told from an assertion)."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.lemma_.lower() != "be":
+        return doc
+    preds = [c for c in root.children if c.dep_ in ("acomp", "attr") or (c.dep_ == "conj" and c.pos_ in ("ADJ", "NOUN"))]
+    if len(preds) != 2 or preds[0].dep_ == "conj":
+        return doc
+    first, second = preds
+    cc = [t for t in doc[first.i + 1:second.i] if t.dep_ == "cc" and t.head.i in (root.i, first.i, second.i)]
+    if not cc:
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[second.i], labels[second.i] = first.i, "conj"
+    heads[cc[-1].i] = first.i
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_determiners(doc):
+    """ "which mug is on my left?" typed in lower case: spaCy hangs "which" on the verb; it is the noun's
+    determiner."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 3:
+        return doc
+    wh, noun = words[0], words[1]
+    if wh.tag_ != "WDT" or wh.dep_ not in ("dep", "attr") or noun.pos_ not in ("NOUN", "PROPN") \
+            or noun.head.i != wh.head.i or noun.dep_ != "nsubj":
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_relatives(doc):
+    """ "What is on the plate that is not white?": a relative clause spaCy hangs on the wh-word belongs to the
+    noun just before its relative pronoun."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        if t.dep_ != "relcl" or t.head.tag_ not in ("WP", "WDT"):
+            continue
+        first = min(t.subtree, key=lambda x: x.i)
+        prev = doc[first.i - 1] if first.i > 0 else None
+        if prev is not None and prev.pos_ in ("NOUN", "PROPN") and prev.i > t.head.i:
+            heads[t.i] = prev.i
+            changed = True
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas) if changed else doc
 
 
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
@@ -429,6 +672,9 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
+    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(_relabel_stative_passives(doc), lex)))
+    doc = _relabel_copula_contrasts(doc)
+    doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

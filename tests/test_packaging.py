@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import sys
 import tomllib
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -44,3 +46,26 @@ def test_make_clean_removes_everything_gitignore_lists(tmp_path):
     left = [str(p.relative_to(tmp_path)) for p in made if p.exists()]
     assert not left, f"make clean left {left}"
     assert keep.exists()
+
+
+@pytest.mark.slow
+@pytest.mark.needs("git")
+def test_the_wheel_ships_the_pages_and_the_vendored_graph_library_with_its_licence(tmp_path):
+    """The KB view draws with a vendored Cytoscape.js (no CDN): an installed package must serve it, licence included."""
+    listed = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard"], cwd=ROOT,
+                            capture_output=True, text=True, timeout=60, check=True).stdout.split("\n")
+    source = tmp_path / "source"
+    for name in filter(None, listed):
+        if (ROOT / name).is_file():
+            (source / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(ROOT / name, source / name)
+    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path / "dist"),
+                            str(source)], capture_output=True, text=True, timeout=600)
+    assert built.returncode == 0, built.stderr[-2000:]
+    (wheel,) = (tmp_path / "dist").glob("dialogs-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    vendor = "dialogs/rest/static/vendor/cytoscape/"
+    for name in (vendor + "cytoscape.min.js", vendor + "LICENSE", vendor + "README.md", "dialogs/rest/static/kb.html",
+                 "dialogs/rest/static/kb.js", "dialogs/rest/static/kb.css", "dialogs/rest/static/index.html"):
+        assert name in names, f"{name} is not in the wheel"
+    assert "The Cytoscape Consortium" in zipfile.ZipFile(wheel).read(vendor + "LICENSE").decode()

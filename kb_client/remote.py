@@ -17,7 +17,7 @@ import re
 import socket
 import threading
 from dataclasses import dataclass
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Optional, Sequence
 
 from kb_client import protocol
 from kb_client.api import KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds
@@ -167,6 +167,11 @@ class RemoteKB(KB):
             if not self._alive():
                 self._connect()
             return self._exchange(method, args, kwargs)
+
+    def request(self, method: str, args: Sequence = (), kwargs: Optional[dict] = None) -> Any:
+        """One request as it goes on the wire (any method the server has, the legacy names too), its result
+        as the server sent it: for tools that replay recorded requests (``dialogs replay``)."""
+        return self._call(method, *args, **(kwargs or {}))
 
     def _kc(self) -> bool:
         """Talking to a knowledge_core server (which has a smaller API)?"""

@@ -192,9 +192,17 @@ class KBService:
         self.clients: set = set()
         self.owner: dict = {}  # event id -> Connection
         self.table = build_table()
+        self.recorder = None   # a kb_client.record.Recorder: every request is written there (--record)
 
     def call(self, conn: Optional[Connection], request: protocol.Request) -> Any:
         """Run one request (worker thread); raise KbError subclasses for client mistakes."""
+        if self.recorder is None:
+            return self._dispatch(conn, request)
+        client = f"{conn.peer}#{conn.id}" if conn is not None else "local"
+        return self.recorder.call(client, request.method, request.args, request.kwargs,
+                                  lambda: self._dispatch(conn, request))
+
+    def _dispatch(self, conn: Optional[Connection], request: protocol.Request) -> Any:
         method = self.table.get(request.method)
         if method is None:
             raise UnknownMethod(f"unknown method '{request.method}' (call 'methods' or 'help' for the list)")
@@ -889,7 +897,8 @@ def _positive(text: str) -> float:
 EXIT_CODES = """exit codes:
   0  stopped by SIGINT or SIGTERM
   1  the address or port cannot be used (e.g. the port is busy)
-  2  bad command line or configuration (unreadable ontology, token file, data or persist directory)"""
+  2  bad command line or configuration (unreadable ontology, token file, data or persist directory,
+     a --record file that cannot be written)"""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -920,6 +929,9 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--persist", metavar="DIR",
                     help="journal every acknowledged change in DIR and restore it on start")
     ap.add_argument("--no-commonsense", action="store_true", help="do not load the shipped common-sense ontology")
+    ap.add_argument("--record", metavar="FILE",
+                    help="write every request (time, client, method, arguments, result) to FILE as JSON Lines, "
+                         "for 'dialogs replay FILE' (FILE is overwritten; tokens are not written)")
     ap.add_argument("--log-level", default=None, type=str.upper,
                     choices=["DEBUG", "INFO", "WARNING", "ERROR"], help="log level (default: INFO)")
     ap.add_argument("-v", "--verbose", action="store_true", help="log every request (same as --log-level DEBUG)")
@@ -966,6 +978,12 @@ def main(argv: Optional[list] = None) -> int:
     except OSError as e:
         print(f"dialogs-kb: cannot listen on {args.host}:{args.port}: {e.strerror or e}", file=sys.stderr)
         return 1
+    try:
+        recorder = _recorder(args)
+    except OSError as e:
+        sock.close()
+        print(f"dialogs-kb: cannot write --record {args.record}: {e.strerror or e}", file=sys.stderr)
+        return 2
     from kb_client.embedded import EmbeddedKB
     try:
         kb = EmbeddedKB(**_kb_options(args))
@@ -973,11 +991,25 @@ def main(argv: Optional[list] = None) -> int:
         sock.close()
         print(f"dialogs-kb: {e}", file=sys.stderr)
         return 2
+    server = KBServer(kb, args.host, args.port, policy, args.max_connections, sock=sock)
+    server.service.recorder = recorder
     try:
-        asyncio.run(serve(KBServer(kb, args.host, args.port, policy, args.max_connections, sock=sock)))
+        asyncio.run(serve(server))
     finally:
         kb.close()
+        if recorder is not None:
+            recorder.close()
     return 0
+
+
+def _recorder(args):
+    """The --record file (None without the option); its header says how to make the same fresh KB."""
+    if not args.record:
+        return None
+    from kb_client.record import Recorder
+    return Recorder(args.record, "dialogs-kb", {
+        "commonsense": not args.no_commonsense, "ontologies": [os.path.abspath(p) for p in args.ontology],
+        "data_dirs": [os.path.abspath(d) for d in args.data_dir], "persist": bool(args.persist)})
 
 
 if __name__ == "__main__":

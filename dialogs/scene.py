@@ -11,7 +11,7 @@ import re
 import sys
 import threading
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
 log = logging.getLogger(__name__)
 
@@ -66,24 +66,32 @@ class Scene:
                 f"knows (the scenario's 'all' statements, {len(self.shared)})")
 
 
-def open_scene(scenario_path: Optional[str], kb_address: str = "embedded") -> Scene:
-    """Load a scenario (default: the built-in living room) and build its KB (embedded, or reset a remote one)."""
+def open_scene(scenario_path: Optional[str], kb_address: str = "embedded",
+               wrap: Optional[Callable[[Any, Any], Any]] = None) -> Scene:
+    """Load a scenario (default: the built-in living room) and build its KB (embedded, or reset a remote one).
+
+    ``wrap(kb, scenario)``: what the scene talks to instead of the fresh KB, before the scenario's statements
+    go in (``dialogs serve --record`` records from there on)."""
     from action_library import default_library
-    from dialogs.scenario import ALL, build_kb, load_scenario
+    from dialogs.scenario import ALL, build_kb, load_scenario, new_kb
 
     default_library()   # a malformed action library is reported now, before the KB is built
     scenario = load_scenario(scenario_path)
-    kb = build_kb(scenario, kb_address or "embedded")
+    kb = new_kb(scenario.ontology, kb_address or "embedded", scenario.agents())
+    if wrap is not None:
+        kb = wrap(kb, scenario)
+    build_kb(scenario, kb=kb)
     return Scene(kb=kb, robot=scenario.robot, speaker=scenario.speaker,
                  shared=tuple(scenario.kb.get(ALL, ())), scenario=scenario)
 
 
-def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded") -> Optional[Scene]:
+def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded",
+                   wrap: Optional[Callable[[Any, Any], Any]] = None) -> Optional[Scene]:
     """``open_scene`` for a command line: on failure, say why on stderr (prefixed by ``command``) and return None."""
     from dialogs.scenario import ScenarioError
 
     try:
-        return open_scene(scenario_path, kb_address)
+        return open_scene(scenario_path, kb_address, wrap)
     except ScenarioError as exc:
         print(f"{command}: {exc}", file=sys.stderr)
     except Exception as exc:

@@ -7,6 +7,7 @@ input becomes a 4xx with the reason, never a 500.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
 from pathlib import Path
@@ -14,13 +15,14 @@ from typing import Any, Callable, Optional
 
 from fastapi import FastAPI, HTTPException, Request, Response
 from fastapi.openapi.docs import get_swagger_ui_html
-from fastapi.responses import FileResponse, JSONResponse
+from fastapi.responses import FileResponse, JSONResponse, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 from swagger_ui_bundle import swagger_ui_path
 
 from dialogs.rest import models as m
 from dialogs.scene import speaker_problem
 from dialogs.rest.guards import MAX_BODY, BearerAuth, BodyLimit
+from dialogs.rest.kbview import KbView, TooManyViewers
 from dialogs.rest.store import Entry, SessionStore, StoreFull
 
 log = logging.getLogger(__name__)
@@ -32,13 +34,16 @@ KNOWN_MODELS = frozenset({"all", "default", "myself"})   # model names the KB al
 
 def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 1800.0,
                max_sessions: int = 1000, max_body: int = MAX_BODY,
-               session_factory: Optional[Callable[[str], Any]] = None) -> FastAPI:
+               session_factory: Optional[Callable[[str], Any]] = None, recorder: Any = None) -> FastAPI:
     """Build the ASGI app serving ``scene`` (a :class:`dialogs.scene.Scene`).
 
     ``token``: required as ``Authorization: Bearer`` on every route but /healthz.
     ``session_ttl``: seconds of idleness after which a session is dropped (0: never).
+    ``recorder``: a ``kb_client.record.Recorder`` that ``scene.kb`` writes to (``--record``): sessions and
+    turns are written there too, and the KB view reads the KB beside it (its reads are not requests to replay).
     """
     store = SessionStore(session_factory or scene.new_session, ttl=session_ttl, max_sessions=max_sessions)
+    view = KbView(scene.kb.inner if recorder is not None else scene.kb, robot_model="myself")
     api = FastAPI(
         title="Dialogs",
         version="1",
@@ -48,6 +53,7 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         docs_url=None, redoc_url=None,   # /docs is served from local assets below (robots are often offline)
     )
     api.state.store = store
+    api.state.view = view
 
     @api.exception_handler(Exception)
     async def internal_error(request: Request, exc: Exception) -> JSONResponse:
@@ -55,9 +61,10 @@ def create_app(scene: Any, token: Optional[str] = None, session_ttl: float = 180
         log.exception("internal error on %s %s", request.method, request.url.path)
         return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
 
-    _session_routes(api, scene, store)
-    _kb_routes(api, scene.kb)
-    _page_routes(api, store)
+    _session_routes(api, scene, store, view, recorder)
+    _kb_routes(api, scene.kb, view)
+    _view_routes(api, view)
+    _page_routes(api, store, view)
     # The last added runs first: authentication, then the size limit, then the routes.
     api.add_middleware(BodyLimit, limit=max_body)
     api.add_middleware(BearerAuth, token=token)
@@ -70,7 +77,12 @@ def _no_session(session_id: str) -> HTTPException:
     return HTTPException(404, f"no session {shown!r} (unknown, deleted or expired)")
 
 
-def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
+def _step(recorder: Any, kind: str) -> Any:
+    """``with _step(recorder, "turn") as line``: a dialogue step written to the recording (a dict to fill)."""
+    return recorder.step(kind) if recorder is not None else contextlib.nullcontext({})
+
+
+def _session_routes(api: FastAPI, scene: Any, store: SessionStore, view: KbView, recorder: Any) -> None:
     """``/v1/sessions``: open a dialogue, post messages, read its state, end it."""
 
     def entry_or_404(session_id: str) -> Entry:
@@ -87,11 +99,15 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
         problem = speaker_problem(speaker, scene.robot)
         if problem:
             raise HTTPException(422, f"speaker: {problem}")
-        warning = scene.ensure_agent(speaker)
-        try:
-            entry = store.create(speaker)
-        except StoreFull as exc:
-            raise HTTPException(503, str(exc)) from None
+        with _step(recorder, "session") as line:
+            line.update(speaker=speaker)
+            warning = scene.ensure_agent(speaker)
+            try:
+                entry = store.create(speaker)
+            except StoreFull as exc:
+                line.update(refused=str(exc))
+                raise HTTPException(503, str(exc)) from None
+            line.update(session=entry.id)
         return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning)
 
     @api.post("/v1/sessions/{session_id}/messages", response_model=m.ReplyOut, tags=["sessions"],
@@ -102,12 +118,15 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
         if not entry.lock.acquire(timeout=TURN_WAIT):
             raise HTTPException(409, "the session is still busy with an earlier message")
         try:
-            started = time.perf_counter()
-            reply = entry.session.handle(body.text)
-            spent = (time.perf_counter() - started) * 1000
+            with _step(recorder, "turn") as line:
+                started = time.perf_counter()
+                reply = entry.session.handle(body.text)
+                spent = (time.perf_counter() - started) * 1000
+                line.update(session=entry.id, speaker=entry.speaker, text=body.text, reply=reply.to_json())
         finally:
             store.touch(entry)
             entry.lock.release()
+        view.after_turn(reply.added)
         # Validated once against the model, serialised by pydantic's (fast) JSON encoder. Server-Timing
         # tells clients (and bench/rest.py) how much of the round trip was the turn itself.
         return Response(m.ReplyOut(**reply.to_json()).model_dump_json(), media_type="application/json",
@@ -133,7 +152,7 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
         return Response(status_code=204)
 
 
-def _kb_routes(api: FastAPI, kb: Any) -> None:
+def _kb_routes(api: FastAPI, kb: Any, view: KbView) -> None:
     """``/v1/kb/*``: change the scene as perception would, and query it."""
 
     @api.post("/v1/kb/statements", response_model=m.StatementsOut, tags=["kb"],
@@ -147,14 +166,17 @@ def _kb_routes(api: FastAPI, kb: Any) -> None:
         if not steps:
             raise HTTPException(422, "give at least one non-empty list among 'add', 'remove', 'update'")
         done = {"removed": 0, "added": 0, "updated": 0}
-        for name, stmts in steps:
-            try:
-                getattr(kb, name)(list(stmts), models=body.models)
-            except kb_client.KbError as exc:
-                applied = [k for k, v in done.items() if v]
-                raise HTTPException(400, f"{name} refused by the KB: {exc}"
-                                    + (f" (already applied: {', '.join(applied)})" if applied else "")) from None
-            done[{"remove": "removed", "add": "added", "update": "updated"}[name]] = len(stmts)
+        try:
+            for name, stmts in steps:
+                try:
+                    getattr(kb, name)(list(stmts), models=body.models)
+                except kb_client.KbError as exc:
+                    applied = [k for k, v in done.items() if v]
+                    raise HTTPException(400, f"{name} refused by the KB: {exc}"
+                                        + (f" (already applied: {', '.join(applied)})" if applied else "")) from None
+                done[{"remove": "removed", "add": "added", "update": "updated"}[name]] = len(stmts)
+        finally:
+            view.changed()
         return m.StatementsOut(**done)
 
     @api.post("/v1/kb/find", response_model=m.FindOut, tags=["kb"],
@@ -179,13 +201,40 @@ def _kb_routes(api: FastAPI, kb: Any) -> None:
         return m.FindOut(results=results)
 
 
-def _page_routes(api: FastAPI, store: SessionStore) -> None:
+def _view_routes(api: FastAPI, view: KbView) -> None:
+    """``/kb``: the live view of the KB (a page), its snapshot and its stream of snapshots."""
+
+    @api.get("/kb", include_in_schema=False)
+    def kb_page() -> FileResponse:
+        """The live KB view (static HTML/JS; the graph library is served from /static/vendor, no CDN)."""
+        return FileResponse(STATIC / "kb.html", media_type="text/html")
+
+    @api.get("/v1/kb/view", response_model=m.KbViewOut, tags=["kb"])
+    def kb_view() -> dict:
+        """Every model of the KB as the live view draws it: nodes, edges, class tree, statements, active concepts."""
+        return view.current()
+
+    @api.get("/v1/kb/view/events", tags=["kb"], response_class=StreamingResponse,
+             responses={200: {"content": {"text/event-stream": {}},
+                              "description": "server-sent events: `snapshot` (data: a KbViewOut with a `version`)"},
+                        503: {"model": m.Error}})
+    async def kb_view_events() -> StreamingResponse:
+        """The view's snapshots as server-sent events, sent when the KB changes (a slow client gets the latest)."""
+        try:
+            viewer = view.join()
+        except TooManyViewers as exc:
+            raise HTTPException(503, str(exc)) from None
+        return StreamingResponse(view.stream(viewer), media_type="text/event-stream",
+                                 headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
+
+
+def _page_routes(api: FastAPI, store: SessionStore, view: KbView) -> None:
     """Health, the chat page, and the API documentation served from local files (no CDN)."""
 
     @api.get("/healthz", response_model=m.Health, tags=["service"])
     def healthz() -> m.Health:
         """Liveness: always open, even with a token."""
-        return m.Health(sessions=len(store))
+        return m.Health(sessions=len(store), viewers=view.viewers)
 
     @api.get("/", include_in_schema=False)
     def chat_page() -> FileResponse:

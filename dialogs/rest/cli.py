@@ -30,9 +30,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-sessions", type=int, default=1000,
                         help="refuse new sessions (503) beyond this many live ones (default 1000)")
     parser.add_argument("--access-log", action="store_true", help="log every request")
-    parser.epilog = ("OpenAPI documentation at /docs, the chat page at /. Exit status: 0 stopped by a signal, "
-                     "1 the server could not run, 2 bad options, port already in use, or a scene that cannot be "
-                     "set up (the reason in one line on stderr).")
+    parser.add_argument("--record", metavar="FILE",
+                        help="write every KB request and every dialogue turn to FILE as JSON Lines, for "
+                             "'dialogs replay FILE' (FILE is overwritten)")
+    parser.epilog = ("OpenAPI documentation at /docs, the chat page at /, the live KB view at /kb. Exit status: "
+                     "0 stopped by a signal, 1 the server could not run, 2 bad options, port already in use, a "
+                     "--record file that cannot be written, or a scene that cannot be set up (the reason in one "
+                     "line on stderr).")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -57,16 +61,52 @@ def run(args: argparse.Namespace) -> int:
     from dialogs.rest.app import create_app
     from dialogs.scene import open_scene_for, warm_up
 
-    scene = open_scene_for("dialogs serve", args.scenario, args.kb)
+    recording = Recording(args.record, args.kb) if args.record else None
+    if recording is not None and recording.problem:
+        print(f"dialogs serve: cannot write --record {args.record}: {recording.problem}", file=sys.stderr)
+        return 2
+    scene = open_scene_for("dialogs serve", args.scenario, args.kb, wrap=recording.wrap if recording else None)
     if scene is None:
         return 2
+    if recording is not None:
+        scene.kb.client = "rest"   # from here on, the requests that are no dialogue step come from REST clients
     warm_up()
-    app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions)
+    app = create_app(scene, token=token, session_ttl=args.session_ttl, max_sessions=args.max_sessions,
+                     recorder=recording.recorder if recording else None)
+    # Live KB views stream for ever: past this, a stopping server closes them instead of waiting.
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level=args.log_level,
-                            access_log=args.access_log, server_header=False)
+                            access_log=args.access_log, server_header=False, timeout_graceful_shutdown=2)
     server = uvicorn.Server(config)
-    server.run()
+    try:
+        server.run()
+    finally:
+        if recording is not None and recording.recorder is not None:
+            recording.recorder.close()
     return 0 if server.started else 1
+
+
+class Recording:
+    """``--record FILE``: the file is checked at once; the recorder starts when the scene's KB exists."""
+
+    def __init__(self, path: str, kb_address: str):
+        self.path, self.kb_address = path, kb_address
+        self.recorder = None
+        try:
+            open(path, "a").close()
+            self.problem = ""
+        except OSError as exc:
+            self.problem = exc.strerror or str(exc)
+
+    def wrap(self, kb, scenario):
+        """The scene's KB, recorded; the header says how to make the same fresh KB again."""
+        from dialogs.scenario import ALL
+        from kb_client.record import Recorder, RecordingKB
+
+        self.recorder = Recorder(self.path, "dialogs serve", {
+            "ontology": scenario.ontology, "address": self.kb_address, "robot": scenario.robot,
+            "speaker": scenario.speaker, "agents": scenario.agents(), "shared": list(scenario.kb.get(ALL, ())),
+            "scenario": str(scenario.path) if scenario.path else None})
+        return RecordingKB(kb, self.recorder, client="scene")
 
 
 def port_problem(host: str, port: int) -> str:

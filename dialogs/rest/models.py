@@ -131,10 +131,54 @@ class FindOut(BaseModel):
 
 
 class Health(BaseModel):
-    """The server is up; how many sessions are live."""
+    """The server is up; how many sessions are live, how many KB views are open."""
 
     status: Literal["ok"] = "ok"
     sessions: int
+    viewers: int = 0
+
+
+# ---------------------------------------------------------------- the live KB view
+
+class ViewNode(BaseModel):
+    """An individual of the scene."""
+
+    id: str
+    label: str
+    classes: list[str] = Field(description="its most specific classes")
+    kind: Literal["agent", "action", "object"]
+    active: bool = Field(description="marked ActiveConcept (talked about in the last seconds)")
+
+
+class ViewEdge(BaseModel):
+    """A relation between two individuals, as a person would state it (isOn, not the isAt it implies)."""
+
+    source: str
+    predicate: str
+    target: str
+    family: Literal["spatial", "ownership", "attention", "action"]
+
+
+class ModelView(BaseModel):
+    """One model of the KB (the robot's, or the robot's idea of an agent's)."""
+
+    nodes: list[ViewNode]
+    edges: list[ViewEdge]
+    classes: dict[str, list[str]] = Field(description="class -> its direct superclasses, for the classes of the "
+                                          "nodes and their ancestors")
+    statements: list[str] = Field(description="what holds about the nodes, asserted and inferred")
+    truncated: bool = Field(description="true when the model had more than the view shows")
+
+
+class KbViewOut(BaseModel):
+    """What ``GET /kb`` draws: every model (the robot's first)."""
+
+    robot: str
+    models: dict[str, ModelView]
+    more_models: int = Field(description="models left out (the view shows 20 at most)")
+    active: dict[str, float] = Field(description="active concept -> when it was marked (seconds since the epoch)")
+    active_lifespan: float = Field(description="seconds an ActiveConcept mark lasts")
+    time: float = Field(description="the server's clock when this was drawn (seconds since the epoch)")
 
 
 class Error(BaseModel):

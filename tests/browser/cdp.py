@@ -8,6 +8,7 @@ wait has a deadline, and ``close`` kills every process of the browser.
 from __future__ import annotations
 
 import base64
+import contextlib
 import fcntl
 import json
 import os
@@ -19,7 +20,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Iterator, Optional
 
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -227,3 +228,16 @@ class Browser:
                 if self.profile.encode() in cmdline:
                     pids.append(int(entry.name))
         return pids
+
+
+@contextlib.contextmanager
+def started_browser(flags: tuple[str, ...] = ()) -> Iterator[Browser]:
+    """A Browser for one test: closed at the end, and then none of its processes may be left."""
+    binary = find_chromium()
+    assert binary, "chromium missing in CI: .ci/run should have installed it"
+    browser = Browser(binary, flags=flags)
+    try:
+        yield browser
+    finally:
+        browser.close()
+    assert not browser.processes(), "chromium processes left behind"

@@ -7,12 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from cdp import Browser, find_chromium
+from cdp import Browser, started_browser
 from dialogs.rest.launcher import ServerProcess
 
 HERE = Path(__file__).parent
 ARTIFACTS = HERE.parent.parent / "test-artifacts"
-CHROMIUM = find_chromium()
 
 # Debian's chromium (a system package): under CI=true its absence fails the tests.
 pytestmark = [pytest.mark.needs("chromium"), pytest.mark.slow]
@@ -27,13 +26,8 @@ def server():
 
 @pytest.fixture
 def browser():
-    assert CHROMIUM, "chromium missing in CI: .ci/run should have installed it"
-    b = Browser(CHROMIUM)
-    try:
+    with started_browser() as b:
         yield b
-    finally:
-        b.close()
-    assert not b.processes(), "chromium processes left behind"
 
 
 def texts(browser: Browser, selector: str) -> list[str]:

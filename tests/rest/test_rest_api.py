@@ -160,7 +160,8 @@ def test_idle_sessions_expire_and_the_number_of_sessions_is_bounded():
 
 
 def test_health_page_and_docs(client):
-    assert client.get("/healthz").json() == {"status": "ok", "sessions": client.get("/healthz").json()["sessions"]}
+    health = client.get("/healthz").json()
+    assert health == {"status": "ok", "sessions": health["sessions"], "viewers": health["viewers"]}
     page = client.get("/")
     assert page.status_code == 200 and "text/html" in page.headers["content-type"]
     assert 'id="messages"' in page.text and 'id="input"' in page.text
@@ -168,7 +169,7 @@ def test_health_page_and_docs(client):
     assert client.get("/docs").status_code == 200
     paths = client.get("/openapi.json").json()["paths"]
     for path in ("/v1/sessions", "/v1/sessions/{session_id}/messages", "/v1/sessions/{session_id}",
-                 "/v1/kb/statements", "/v1/kb/find", "/healthz"):
+                 "/v1/kb/statements", "/v1/kb/find", "/v1/kb/view", "/v1/kb/view/events", "/healthz"):
         assert path in paths
 
 

@@ -42,8 +42,16 @@ async function startSession() {
   sessionId = created.session_id;
   $("speaker").value = created.speaker;
   setStatus(`session ${sessionId} as ${created.speaker}`);
+  linkKnowledgeView(created.speaker);
   show(`You are talking to the robot as ${created.speaker}.`, "note");
   if (created.warning) show(`Note: ${created.warning}.`, "note");
+}
+
+// The live KB view (/kb), from this speaker's point of view; the token goes along when the page got one.
+function linkKnowledgeView(speaker) {
+  const query = new URLSearchParams({ model: speaker });
+  if (token) query.set("token", token);
+  $("kb-link").href = `kb?${query}`;
 }
 
 function showClarification(clarification) {

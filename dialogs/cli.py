@@ -24,6 +24,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "check": ("dialogs.check", "validate action libraries, corpus files and scenario files without running them"),
     "serve": ("dialogs.rest.cli", "serve dialogue sessions over HTTP (REST + web chat page)"),
     "xmpp": ("dialogs.xmpp.cli", "answer XMPP chat messages as the robot"),
+    "replay": ("dialogs.replay.cli", "replay a recording of dialogs serve or dialogs-kb --record and report the "
+                                     "first divergence"),
 }
 #: Said under a command's --help when its module does not say it (the parser's CLI lives with the parser).
 EPILOGS = {

@@ -253,7 +253,7 @@ class RemoteKB(KB):
     def methods(self) -> list:
         out = []
         for name, fn in inspect.getmembers(type(self), inspect.isfunction):
-            if not name.startswith("_"):
+            if not name.startswith("_") and hasattr(KB, name):   # the API, not helpers such as request()
                 params = [p for p in inspect.signature(fn).parameters if p != "self"]
                 out.append("%s(%s)" % (name, ", ".join(params)))
         return sorted(out)

@@ -131,8 +131,9 @@ class KbView:
         now = time.time()
         with self._lock:
             ends = [t + ACTIVE_LIFESPAN + 0.3 - now for t in self._marked.values()]
-        soon = [e for e in ends if e > 0]
-        return min([self.poll] + soon) if soon else (0.5 if ends else self.poll)
+        if any(-2.0 < e <= 0 for e in ends):
+            return 0.5        # due: look until the KB has retracted it (within 1 s), then stop expecting
+        return min([self.poll] + [e for e in ends if e > 0])
 
     def _subscribe(self) -> None:
         """Watch every model not watched yet (models appear with new speakers)."""

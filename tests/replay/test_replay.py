@@ -234,3 +234,14 @@ def test_dialogs_kb_records_every_client_and_its_recording_replays(tmp_path):
     line["result"] = []
     done = replay(str(write(tmp_path / "changed.jsonl", records)), "--fast")
     assert done.returncode == 1 and f"changed.jsonl:{number}: divergence: find(" in done.stdout, done.stdout
+
+
+def test_a_record_file_that_cannot_be_written_stops_both_servers_at_once(tmp_path):
+    from dialogs.rest.launcher import free_port
+
+    nowhere = tmp_path / "no" / "such" / "folder" / "session.jsonl"
+    for argv in ([str(DIALOGS), "serve", "--port", str(free_port()), "--record", str(nowhere)],
+                 [str(DIALOGS_KB), "--port", "0", "--record", str(nowhere)]):
+        done = subprocess.run(argv, capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+        assert done.returncode == 2, done
+        assert f"cannot write --record {nowhere}" in done.stderr and "Traceback" not in done.stderr, done.stderr

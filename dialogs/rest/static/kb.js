@@ -91,6 +91,7 @@ function elements(snap) {
 function drawGraph(snap) {
   const cy = view.cy;
   const wanted = elements(snap);
+  const empty = cy.nodes().length === 0;
   let moved = false;
   cy.batch(() => {
     cy.elements().forEach((el) => { if (!wanted.has(el.id())) { el.remove(); moved = true; } });
@@ -112,7 +113,7 @@ function drawGraph(snap) {
       moved = true;
     }
   });
-  if (moved) cy.layout({ name: "cose", animate: false, randomize: view.version <= 1, fit: true, padding: 30,
+  if (moved) cy.layout({ name: "cose", animate: false, randomize: empty, fit: true, padding: 30,
                          nodeRepulsion: () => 9000, idealEdgeLength: () => 90 }).run();
   fade();
 }

@@ -10,7 +10,7 @@ import logging
 import sys
 import threading
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
 from dialogs.statements import AGENT_ID_PATTERN as ID_PATTERN  # noqa: F401  (the one id rule, for REST)
 from dialogs.statements import is_agent_id
@@ -77,24 +77,32 @@ class Scene:
                 f"knows (the scenario's 'all' statements, {len(self.shared)})")
 
 
-def open_scene(scenario_path: Optional[str], kb_address: str = "embedded") -> Scene:
-    """Load a scenario (default: the built-in living room) and build its KB (embedded, or reset a remote one)."""
+def open_scene(scenario_path: Optional[str], kb_address: str = "embedded",
+               wrap: Optional[Callable[[Any, Any], Any]] = None) -> Scene:
+    """Load a scenario (default: the built-in living room) and build its KB (embedded, or reset a remote one).
+
+    ``wrap(kb, scenario)``: what the scene talks to instead of the fresh KB, before the scenario's statements
+    go in (``dialogs serve --record`` records from there on)."""
     from dialogs.language import load_language
-    from dialogs.scenario import ALL, build_kb, load_scenario
+    from dialogs.scenario import ALL, build_kb, load_scenario, new_kb
 
     language = load_language()   # malformed language data or action library is reported now, before the KB
     scenario = load_scenario(scenario_path)
-    kb = build_kb(scenario, kb_address or "embedded")
+    kb = new_kb(scenario.ontology, kb_address or "embedded", scenario.agents())
+    if wrap is not None:
+        kb = wrap(kb, scenario)
+    build_kb(scenario, kb=kb)
     return Scene(kb=kb, robot=scenario.robot, speaker=scenario.speaker,
                  shared=tuple(scenario.kb.get(ALL, ())), scenario=scenario, language=language)
 
 
-def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded") -> Optional[Scene]:
+def open_scene_for(command: str, scenario_path: Optional[str], kb_address: str = "embedded",
+                   wrap: Optional[Callable[[Any, Any], Any]] = None) -> Optional[Scene]:
     """``open_scene`` for a command line: on failure, say why on stderr (prefixed by ``command``) and return None."""
     from dialogs.scenario import ScenarioError
 
     try:
-        return open_scene(scenario_path, kb_address)
+        return open_scene(scenario_path, kb_address, wrap)
     except ScenarioError as exc:
         print(f"{command}: {exc}", file=sys.stderr)
     except Exception as exc:

@@ -17,7 +17,7 @@ import re
 import socket
 import threading
 from dataclasses import dataclass
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Optional, Sequence
 
 from kb_client import protocol
 from kb_client.api import KB, ROBOT_MODEL, KbError, as_list, lifespan_seconds
@@ -168,6 +168,11 @@ class RemoteKB(KB):
                 self._connect()
             return self._exchange(method, args, kwargs)
 
+    def request(self, method: str, args: Sequence = (), kwargs: Optional[dict] = None) -> Any:
+        """One request as it goes on the wire (any method the server has, the legacy names too), its result
+        as the server sent it: for tools that replay recorded requests (``dialogs replay``)."""
+        return self._call(method, *args, **(kwargs or {}))
+
     def _kc(self) -> bool:
         """Talking to a knowledge_core server (which has a smaller API)?"""
         with self._lock:
@@ -248,7 +253,7 @@ class RemoteKB(KB):
     def methods(self) -> list:
         out = []
         for name, fn in inspect.getmembers(type(self), inspect.isfunction):
-            if not name.startswith("_"):
+            if not name.startswith("_") and hasattr(KB, name):   # the API, not helpers such as request()
                 params = [p for p in inspect.signature(fn).parameters if p != "self"]
                 out.append("%s(%s)" % (name, ", ".join(params)))
         return sorted(out)

@@ -1,5 +1,6 @@
 """Blind parser cases, written from the parse format alone (issue 11) and kept unchanged: ``blind/*.yaml``
-(round 1, 200 cases) and ``blind2/*.yaml`` (round 2, 84 cases, written by someone else).
+(round 1, 200 cases), ``blind2/*.yaml`` (round 2, 84 cases, written by someone else) and ``blind3/*.yaml``
+(round 3, 84 cases, by a third writer).
 
 Same format and matching as ``cases/`` (``parser_matcher.py``). A case is never edited to make it
 pass. Those the parser does not pass are marked ``xfail`` (strict, so a fix shows) with the reason:
@@ -16,7 +17,7 @@ import pytest
 from parser_matcher import check_case, load_cases
 
 HERE = Path(__file__).parent
-SETS = {"blind": 200, "blind2": 84}           # folder -> number of cases
+SETS = {"blind": 200, "blind2": 84, "blind3": 84}           # folder -> number of cases
 GROUPS = {"complements", "coordination", "modality", "phrasal", "questions", "short", "vocatives"}
 CASES = [(s, f.stem, c) for s in SETS for f in sorted((HERE / s).glob("*.yaml")) for c in load_cases(f)]
 
@@ -31,6 +32,8 @@ NOT_YET = {
     ("blind", "phrasal", "I ran into Paolo at the bakery."): _PREPOSITIONAL_VERB,
     ("blind2", "phrasal", "Who will look after the baby?"): _PREPOSITIONAL_VERB,
     ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
+    ("blind3", "phrasal", "My neighbour looks after our cat."): _PREPOSITIONAL_VERB,
+    ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
 }
 AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 

@@ -19,11 +19,14 @@ The surrogate words live in ``dialogs/language/data/parser.yaml`` (``surrogate_v
 
 from __future__ import annotations
 
+import logging
 import re
 from typing import Optional
 
 from dialogs.language.lexicon import Lexicon
-from dialogs.nlp import word_index
+from dialogs.nlp import load_entities, verb_bases, word_index
+
+log = logging.getLogger(__name__)
 
 # an identifier typed by the user: letters with an underscore or digits inside ("bottle_2", "OBJ002", "PR2")
 _ID = re.compile(r"^(?=.*[A-Za-z])(?=.*[\d_])[A-Za-z0-9]+(?:_[A-Za-z0-9]+)*$")
@@ -38,6 +41,33 @@ def _doc_from(doc, heads, deps, tags, pos, lemmas, words=None, spaces=None):
     return Doc(doc.vocab, words=words or [t.text for t in doc],
                spaces=spaces if spaces is not None else [bool(t.whitespace_) for t in doc],
                tags=tags, pos=pos, lemmas=lemmas, heads=heads, deps=deps)
+
+
+def _rebuilt(doc, fallback, heads, deps, tags, pos, lemmas, words=None, spaces=None):
+    """``_doc_from``, or ``fallback`` when the repaired tree is impossible: spaCy refuses it with a
+    ``ValueError`` (a head out of range, arrays of unequal lengths, a tag that is no UD tag), and a cycle it
+    would accept but no rule can walk. Such a tree is a repair's mistake: logged, the sentence keeps the
+    tree it had. Any other error is a bug and goes up to ``parse_many``, which logs it with its traceback."""
+    if not _is_tree(heads):
+        log.warning("repair made a cycle in the tree of %r; the repair is dropped", doc.text)
+        return fallback
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas, words=words, spaces=spaces)
+    except ValueError:
+        log.warning("spaCy refused a repaired tree of %r; the repair is dropped", doc.text, exc_info=True)
+        return fallback
+
+
+def _is_tree(heads: list[int]) -> bool:
+    """Does every token reach a root (its own head) by its heads, with no cycle?"""
+    n = len(heads)
+    for i in range(n):
+        seen = 0
+        while 0 <= i < n and heads[i] != i and seen <= n:
+            i, seen = heads[i], seen + 1
+        if seen > n:
+            return False
+    return True
 
 
 def _arrays(doc):
@@ -93,8 +123,7 @@ def _name_spans(text: str, lex: Lexicon) -> list[tuple[int, int]]:
 
 def _protect_names(doc, nlp, lex: Lexicon):
     """Parse ids and multi-word names as the surrogate name, then put them back as single tokens."""
-    text = doc.text
-    spans = _name_spans(text, lex)
+    spans = _name_spans(doc.text, lex)
     if not spans:
         return doc
     # nothing to do when each span is already one proper-noun token
@@ -102,6 +131,47 @@ def _protect_names(doc, nlp, lex: Lexicon):
     if all(s in by_start and by_start[s].idx + len(by_start[s].text) == e and by_start[s].pos_ == "PROPN"
            for s, e in spans):
         return doc
+    return _with_surrogate_names(doc, nlp, lex, spans) or doc
+
+
+# Parts of speech whose words the lemmatizer lists (WordNet); pronouns and determiners are closed classes,
+# whose words are all stop words.
+_LISTED_POS = {"VERB": "verb", "ADV": "adv"}
+_CLOSED_POS = ("PRON", "DET")
+
+
+def _misread_name(tok, lex: Lexicon) -> bool:
+    """A word that spaCy reads in a part of speech English does not have it in: an adverb or a verb that
+    no word list of the model knows (nor, for a verb, as a noun), a pronoun or a determiner that is no stop
+    word ("Raj will wash ...",
+    "pls follow raj", "give it to marco", "Milo stop the music"). It is a name."""
+    if not tok.is_alpha or tok.is_stop or len(tok.text) < 2 or tok.tag_ == "UH":
+        return False
+    low = tok.lower_
+    if low in lex.social or low in lex.starts or low in lex.polite_words or low in lex.wh_words:
+        return False
+    if tok.pos_ in _CLOSED_POS:
+        return True
+    pos = _LISTED_POS.get(tok.pos_)
+    if pos is None or low in word_index(pos) or tok.lemma_.lower() in word_index(pos):
+        return False
+    # a noun read as a verb is the tagger's noun/verb confusion, which the rules handle ("Artifact.")
+    return not (pos == "verb" and (verb_bases(low) or low in word_index("noun")))
+
+
+def _misread_names(doc, nlp, lex: Lexicon):
+    """Parse the words spaCy misreads for want of knowing them (``_misread_name``) as the surrogate name; kept
+    only when the surrogate is read as a proper noun there, which shows the sentence wanted a name."""
+    spans = [(t.idx, t.idx + len(t.text)) for t in doc if _misread_name(t, lex)]
+    if not spans:
+        return doc
+    return _with_surrogate_names(doc, nlp, lex, spans, check=True) or doc
+
+
+def _with_surrogate_names(doc, nlp, lex: Lexicon, spans: list[tuple[int, int]], check: bool = False):
+    """The doc parsed with the surrogate name in each character span, the original words put back as
+    single proper-noun tokens; None when that cannot be done (or, with ``check``, a surrogate is no PROPN)."""
+    text = doc.text
     name = lex.surrogate_name
     pieces, originals, last = [], [], 0
     for s, e in spans:
@@ -126,13 +196,12 @@ def _protect_names(doc, nlp, lex: Lexicon):
         words.append(original if original is not None else t.text)
         spaces.append(bool(t.whitespace_))
         if original is not None:
+            if check and t.pos_ != "PROPN":
+                return None
             tags[t.i], pos[t.i], lemmas[t.i] = "NNP", "PROPN", original
     if len(mark_of) != sum(1 for t in new if t.idx in mark_of and t.text == name):
-        return doc
-    try:
-        return _doc_from(new, heads, deps, tags, pos, lemmas, words=words, spaces=spaces)
-    except Exception:  # noqa: BLE001 - a bad surrogate parse keeps spaCy's own
-        return doc
+        return None
+    return _rebuilt(new, doc, heads, deps, tags, pos, lemmas, words=words, spaces=spaces)
 
 
 # ------------------------------------------------------------------ surrogate verbs
@@ -164,10 +233,7 @@ def _surrogate_verbs(doc, nlp, lex: Lexicon):
         return doc
     heads, deps, tags, pos, lemmas = _arrays(new)
     lemmas[t.i] = t.lower_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ one-word fragments
@@ -185,10 +251,7 @@ def _retag_one_word(doc, nlp):
         return doc
     heads, deps, tags, pos, lemmas = _arrays(doc)
     tags[w.i], pos[w.i], lemmas[w.i] = alone[0].tag_, alone[0].pos_, alone[0].lemma_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ re-labelling
@@ -249,10 +312,7 @@ def _relabel_copula_questions(doc, lex: Lexicon):
             changed = True
     if not changed:
         return doc
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
 
 
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
@@ -309,17 +369,16 @@ def _relabel_progressive_questions(doc, nlp, lex: Lexicon):
                 heads[c.i], labels[c.i] = stranded.i, "pobj"     # "What is Tom pointing at?"
             elif c.tag_ == "WP" or c.pos_ == "NOUN":
                 labels[c.i] = "dobj"                             # "What is Tom holding?"
-    try:
-        new = _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
+    new = _rebuilt(doc, None, heads, labels, tags, pos, lemmas)
+    if new is None:
         return doc
     if g.pos_ != "VERB":
-        if nlp is None:
+        if nlp is None or not nlp.has_pipe("lemmatizer"):
             return doc
-        try:
-            new[g.i].lemma_ = nlp.get_pipe("lemmatizer").rule_lemmatize(new[g.i])[0]
-        except Exception:  # noqa: BLE001
+        lemma = nlp.get_pipe("lemmatizer").rule_lemmatize(new[g.i])
+        if not lemma:
             return doc
+        new[g.i].lemma_ = lemma[0]
     if new[g.i].lemma_.lower() not in word_index("verb"):
         return doc
     return new
@@ -337,10 +396,7 @@ def _relabel_predicate_nouns(doc, lex: Lexicon):
     heads, labels, tags, pos, lemmas = _arrays(doc)
     for t in found:
         labels[t.i], tags[t.i], pos[t.i], lemmas[t.i] = "attr", "NN", "NOUN", t.lower_
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ lists and compounds
@@ -376,10 +432,7 @@ def _relabel_split_lists(doc):
     for t, obj, comma in found:
         heads[t.i], deps[t.i] = obj.i, "conj"
         heads[comma.i] = obj.i
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
 def _relabel_split_compounds(doc):
@@ -408,10 +461,90 @@ def _relabel_split_compounds(doc):
             plural = n.tag_ == "VBZ"
             tags[n.i], pos[n.i] = ("NNS" if plural else "NN"), "NOUN"
             lemmas[n.i] = (noun_singular(n.lower_) if plural else None) or n.lower_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+# ------------------------------------------------------------------ words of time, irregular pasts
+_TIME_ENTITIES = ("DATE", "TIME")
+
+
+def _split_time_compounds(doc):
+    """ "The courier will deliver the parcel tomorrow": spaCy makes the time word the head of a compound
+    noun ("the parcel tomorrow"). A date or a time (as the model's entity recogniser reads the sentence) is
+    an adverb of the verb, never part of a group: the noun before it heads the group again. Only a compound
+    head that English also uses as an adverb is asked about, so the recogniser runs on few sentences."""
+    found = [t for t in doc if t.pos_ == "NOUN" and t.i > 0 and t.head.i != t.i and t.head.pos_ in ("VERB", "AUX")
+             and t.dep_ in ("dobj", "attr", "oprd") and t.lower_ in word_index("adv")
+             and doc[t.i - 1].dep_ == "compound" and doc[t.i - 1].head.i == t.i
+             and doc[t.i - 1].pos_ in ("NOUN", "PROPN")]
+    if not found:
         return doc
+    load_entities()(doc)
+    times = {t.i for e in doc.ents if e.label_ in _TIME_ENTITIES for t in e}
+    found = [t for t in found if t.i in times and t.i - 1 not in times]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t in found:
+        noun = doc[t.i - 1]
+        heads[noun.i], deps[noun.i] = t.head.i, t.dep_
+        for c in t.children:
+            if c.i < noun.i:
+                heads[c.i] = noun.i          # "the" of "the parcel", the words of a longer compound
+        heads[t.i], deps[t.i] = t.head.i, "npadvmod"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _irregular_pasts(doc):
+    """ "The two alarms rang at the same moment": an irregular past tagged as a present (VBP) is its own
+    lemma; the lemmatizer's exception table knows its base ("ring"), and a form other than the base is a past."""
+    found = [t for t in doc if t.pos_ == "VERB" and t.tag_ == "VBP" and t.is_alpha and t.lemma_.lower() == t.lower_
+             and t.lower_ not in word_index("verb") and verb_bases(t.lower_)]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t in found:
+        tags[t.i], lemmas[t.i] = "VBD", verb_bases(t.lower_)[0]
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+# ------------------------------------------------------------------ states
+_STATE_DEPS = {"auxpass", "nsubjpass", "neg", "punct", "advmod", "cc", "conj"}
+
+
+def _adjectival_participles(doc):
+    """ "The calculator is broken", "is it broken?": present-tense "be" with a past participle that has no
+    agent and no complement says how the thing is, like "is blue": the participle is an adjective (as
+    typed, "broken"), the predicate of "be". "The cup was taken by Tom", "the box is moved to the kitchen"
+    and "it can be broken" stay passive verbs."""
+    found = []
+    predicates = []         # "are the windows locked?": spaCy already made the participle the predicate
+    for v in doc:
+        if v.tag_ != "VBN" or v.pos_ != "VERB":
+            continue
+        if v.dep_ == "acomp" and v.head.lemma_.lower() == "be" and v.head.tag_ in ("VBZ", "VBP"):
+            predicates.append(v)
+            continue
+        kids = list(v.children)
+        be = [c for c in kids if c.dep_ == "auxpass" and c.lemma_.lower() == "be" and c.tag_ in ("VBZ", "VBP")]
+        if len(be) != 1 or any(c.dep_ not in _STATE_DEPS or (c.dep_ == "advmod" and c.tag_ == "WRB") for c in kids) \
+                or any(c.dep_ == "conj" and (c.pos_ not in ("ADJ", "VERB") or any(
+                    k.dep_ not in ("cc", "advmod", "punct") for k in c.children)) for c in kids):
+            continue
+        found.append((v, be[0]))
+    if not found and not predicates:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for v in predicates:
+        tags[v.i], pos[v.i], lemmas[v.i] = "JJ", "ADJ", v.lower_
+    for v, be in found:
+        heads[be.i], deps[be.i] = (v.head.i, v.dep_) if v.head.i != v.i else (be.i, v.dep_)
+        heads[v.i], deps[v.i], tags[v.i], pos[v.i], lemmas[v.i] = be.i, "acomp", "JJ", "ADJ", v.lower_
+        for c in v.children:
+            if c.dep_ in ("nsubjpass", "neg", "punct"):
+                heads[c.i] = be.i
+                deps[c.i] = "nsubj" if c.dep_ == "nsubjpass" else c.dep_
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
 def noun_singular(word: str) -> Optional[str]:
@@ -426,9 +559,10 @@ def noun_singular(word: str) -> Optional[str]:
 def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
-        doc = _protect_names(doc, nlp, lex)
+        doc = _misread_names(_protect_names(doc, nlp, lex), nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
+    doc = _adjectival_participles(_irregular_pasts(doc))
     doc = _relabel_progressive_questions(doc, nlp, lex)
-    doc = _relabel_split_compounds(_relabel_split_lists(doc))
+    doc = _split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc)))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -461,10 +461,14 @@ class _Builder:
         last = [c for c in obj.conjuncts if c.i > obj.i]
         obj = last[-1] if last else obj          # "put a fork, a spoon and a knife on the tray"
         obj_preps = [c for c in obj.children if c.i not in self.skip and c.dep_ in ("prep", "advmod", "amod") and self.is_spatial(c)]
+        directional = [c for c in obj.children if c.i not in self.skip and c.dep_ == "prep"
+                       and c.lower_ in lex.directional_prepositions and c not in obj_preps]
         if lemma in lex.location_verbs and not verb_preps:
             # "move the shoe rack from the hallway to the attic": the source and the goal are the verb's
-            obj_preps += [c for c in obj.children if c.i not in self.skip and c.dep_ == "prep"
-                          and c.lower_ in lex.directional_prepositions and c not in obj_preps]
+            obj_preps += directional
+        elif not verb_preps and directional and any(c.dep_ == "prt" and c.lower_ in lex.particles for c in v.children):
+            for p in directional:       # "pick up the keys from the floor": a particle makes a verb of motion
+                self._move(p, v)
         if (lemma in lex.location_verbs or existential) and not verb_preps and obj_preps:
             for p in sorted(obj_preps, key=lambda t: t.i)[:1 if existential else None]:
                 self._move(p, v)
@@ -566,7 +570,10 @@ class _Builder:
         lemma = v.lemma_.lower() if v.lemma_ else v.lower_
         if v.lower_ in ("'s", "'re", "'m"):
             lemma = "be"
-        negative = any(c.dep_ == "neg" for c in children) or any(
+        # "is not jammed", "is the box not open?": spaCy may hang the "not" on the predicate; it negates the verb
+        predicate_neg = [n for c in children if c.dep_ == "acomp" for n in c.children if n.dep_ == "neg" and n.i < c.i]
+        self.skip.update(n.i for n in predicate_neg)
+        negative = bool(predicate_neg) or any(c.dep_ == "neg" for c in children) or any(
             c.dep_ == "neg" for a in auxes for c in a.children)
         # "I am going to take it" -> take, future
         going = [c for c in children if c.dep_ == "xcomp" and c.pos_ in VERB_POS and c.tag_ == "VB"]

@@ -21,6 +21,8 @@ from dialogs.parser.repair import kept_whole, noun_singular
 
 Reparse = Optional[Callable[[str], object]]
 _SOCIAL_RUN_WORDS = 8     # a turn of social phrases in a row is short ("yes, of course, no problem")
+# social kinds that a leading interjection makes a turn of its own ("yes give me ...", "oh no, ...")
+_LEADING_SOCIAL = ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation")
 
 
 def _alpha(tokens) -> list:
@@ -48,7 +50,17 @@ def social_type(tokens, lex: Lexicon) -> tuple[Optional[str], Optional[NominalGr
                 proper = tail[-1].lower_ not in lex.addressees
                 return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
                                           pronoun=tail[-1].lower_ == "you", text=noun)
+            if kind in lex.addressable_social and _adverbial_tail(words[:-k], tail):
+                return kind, None           # "see you tomorrow", "thanks again": the phrase with an adverb
     return None, None
+
+
+def _adverbial_tail(head, tail) -> bool:
+    """Do the ``tail`` words only modify the phrase of the ``head`` words, as an adverb or a time ("tomorrow")?"""
+    inside = {t.i for t in tail}
+    ids = {t.i for t in head}
+    tops = [t for t in tail if t.head.i not in inside]
+    return bool(tops) and all(t.dep_ in ("advmod", "npadvmod") and t.head.i in ids for t in tops)
 
 
 def _social_kind(words, lex: Lexicon) -> Optional[str]:
@@ -98,13 +110,28 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
         return [Sentence(text=text, type="unknown")]
     if _phrase(tokens) in lex.starts:
         return [Sentence(text=text, type="start")]
+    out, skip, started = _leading_turns(doc, lex)
+    rest = [t for t in doc if t.i not in skip and not t.is_punct and not t.is_space]
+    if not rest:
+        return out or [Sentence(text=text, type="unknown")]
+    if out:     # "Yes, give me the bottle": the clause's own text
+        text = doc[rest[0].i:].text
+    # "well, thanks": the start word dropped, a social turn; "good night, see you soon": two; but "no, not
+    # that one" points at something (a refusal and a negated group)
+    pointing = any(t.lower_ in lex.pronoun_nouns for t in rest)
+    kind, voc = social_type(rest, lex) if started or (out and not pointing) else (None, None)
+    if kind:
+        return out + [Sentence(text=text, type=kind, vocative=voc)]
+    return out + _clause_turn(doc, rest, skip, text, lex, reparse)
 
+
+def _leading_turns(doc, lex: Lexicon) -> tuple[list[Sentence], set[int], bool]:
+    """Leading social words and sentence starts ("yes, ...", "ok so ...", "well, ..."): the social turns they
+    make, the tokens they take, and whether a start word ("so", "well") was dropped."""
     out: list[Sentence] = []
     skip: set[int] = set()
-    started = False         # a sentence-start word ("so", "well") was dropped
-    i = 0
-    n = len(doc)
-    # leading social words or sentence starts: "yes, ...", "ok so ...", "well, ..."
+    started = False
+    i, n = 0, len(doc)
     while i < n:
         while i < n and (doc[i].is_punct or doc[i].is_space):
             skip.add(i)
@@ -128,21 +155,19 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
             skip.add(i)                           # "so I need to leave": one sentence
             i += 1
             continue
-        if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation") \
+        if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in _LEADING_SOCIAL \
                 and doc[i].lower_ not in lex.polite_words:
             out.append(Sentence(text=doc[i].text, type=lex.social[doc[i].lower_]))
             skip.add(i)
             i += 1
             continue
         break
-    rest = [t for t in doc if t.i not in skip and not t.is_punct and not t.is_space]
-    if not rest:
-        return out or [Sentence(text=text, type="unknown")]
-    if out:     # "Yes, give me the bottle": the clause's own text
-        text = doc[rest[0].i:].text
-    kind, voc = social_type(rest, lex) if started else (None, None)
-    if kind:    # "well, thanks": the start word dropped, a social turn
-        return out + [Sentence(text=text, type=kind, vocative=voc)]
+    return out, skip, started
+
+
+def _clause_turn(doc, rest, skip: set[int], text: str, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
+    """The sentences of the clause made of the ``rest`` tokens: its conjunction, tag question, vocative and
+    politeness words taken off, then its structure."""
     conjunction = None
     if rest[0].lower_ in lex.initial_conjunctions and len(rest) > 1:
         conjunction = rest[0].lower_
@@ -155,28 +180,51 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
     rest = [t for t in rest if t.i not in skip]
     vocative, voc_groups = _vocative(doc, rest, skip, lex)
     rest = [t for t in rest if t.i not in skip]
-    if not rest:
-        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
-    for t in rest:
-        if t.lower_ in lex.polite_words and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")):
-            skip.add(t.i)
+    skip.update(t.i for t in rest if t.lower_ in lex.polite_words
+                and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")))
     rest = [t for t in rest if t.i not in skip]
     if not rest:
-        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
-
-    # imperatives that spaCy read as nouns: reparse with "please" in front
+        return [Sentence(text=text, type="unknown", vocative=vocative)]
+    if vocative is None and reparse is not None and _addressed_order(rest, lex):
+        vocative = _addressee_group(rest[:1], lex)    # "Robot guide Lena to the yard": "robot guide" no noun
+        voc_groups = [vocative]
+        built = _reparsed_order(doc, rest[1:], text, lex, reparse, transitive=True)
+        if built is not None:
+            return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+        vocative, voc_groups = None, []
     if reparse is not None and _misread_imperative(rest, lex):
-        start = rest[0].idx
-        rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
-        new = reparse(rewritten)
-        first = next((t for t in new if t.i == 1), None)
-        if first is not None and first.pos_ == "VERB" and first.tag_ == "VB":
-            built = _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text, lex)
-            return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+        built = _reparsed_order(doc, rest, text, lex, reparse)
+        if built is not None:
+            return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
     built = _clause_sentences(doc, skip, rest, text, lex)
     if tag_question and built and built[0].type == "statement":
         built[0] = replace(built[0], type="yes_no_question")
-    return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+    return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+
+
+def _reparsed_order(doc, rest, text: str, lex: Lexicon, reparse, transitive: bool = False) -> Optional[list[Sentence]]:
+    """An order spaCy read as nouns ("Point at the box"), parsed again with "please" in front, from the
+    first ``rest`` word; None unless spaCy then reads that word as a base-form verb (``transitive``: with
+    an object)."""
+    start = rest[0].idx
+    rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
+    new = reparse(rewritten)
+    first = next((t for t in new if t.i == 1), None)
+    if first is None or first.pos_ != "VERB" or first.tag_ != "VB":
+        return None
+    if transitive and not any(c.dep_ in ("dobj", "dative") for c in first.children):
+        return None
+    return _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text, lex)
+
+
+def _addressed_order(rest, lex: Lexicon) -> bool:
+    """ "Robot guide Lena to the yard": an addressee word or a name, then a word English knows as a verb, in a
+    sentence that spaCy reads without any verb (it made "robot guide" one noun)."""
+    if len(rest) < 3 or any(t.pos_ in VERB_POS for t in rest):
+        return False
+    first, second = rest[0], rest[1]
+    addressee = first.lower_ in lex.addressees or first.pos_ == "PROPN"
+    return addressee and second.is_alpha and second.lower_ in word_index("verb") and second.tag_ in ("NN", "VB", "VBP")
 
 
 def _tag_question(doc, rest, skip: set[int], lex: Lexicon) -> bool:
@@ -320,6 +368,8 @@ def _leading_addressee(rest, lex: Lexicon) -> bool:
         return False                                # "Nuko bring me ...": spaCy may hang the name as "intj"
     if first.tag_ == "NNP":
         return verb.tag_ == "VB" or (verb.tag_ == "VBP" and verb.lower_ in lex.imperative_verbs)
+    if first.dep_ == "nsubj" and verb.tag_ == "VB" and _bare_singular(first) and first.lower_ not in lex.social:
+        return True         # "bolt bring me ...": a noun subject of a base form is read as a noun, never an adverb
     return _title([first], lex) and (verb.tag_ in ("VB", "VBP") if first.dep_ == "nsubj" else verb.tag_ == "VB")
 
 

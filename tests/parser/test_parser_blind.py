@@ -26,6 +26,11 @@ _PREPOSITIONAL_VERB = ("a prepositional verb ('look after', 'run into', 'fill in
                        "lexical knowledge that the spaCy model does not carry either: its lemmatizer "
                        "tables list no multi-word verb (lemma_index has none; lemma_exc only inflected "
                        "forms of 26 irregular ones, such as 'fill_up', none of these)")
+_NAME_OR_TITLE = ("a capitalised first word before a comma is a name ('Sofia', kept as typed) or a title "
+                  "('Doctor', 'Professor', lower-cased in blind2 and blind3): nothing in the sentence tells them "
+                  "apart, nor does the model: its WordNet lists are lower-cased and hold 'sofia' (the city) as a "
+                  "common noun, its entity recogniser finds no person there, and its tagger's NN/NNP on such "
+                  "words was no better than chance over 24 titles and 26 names in a few frames")
 NOT_YET = {
     ("blind", "phrasal", "Fill in the form."): _PREPOSITIONAL_VERB,
     ("blind", "phrasal", "My sister looks after the twins."): _PREPOSITIONAL_VERB,
@@ -34,6 +39,7 @@ NOT_YET = {
     ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
     ("blind3", "phrasal", "My neighbour looks after our cat."): _PREPOSITIONAL_VERB,
     ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
+    ("blind3", "vocatives", "Sofia, are you ready?"): _NAME_OR_TITLE,
 }
 AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 

@@ -268,3 +268,36 @@
    s: [{type: imperative, vocative: {noun: teacher, proper: false}, verbs: [{verb: help, direct_objects: ["me"]}]}]}
 - {text: "Today, bring me the paper.", why: "a word English also uses as an adverb is no addressee",
    s: [{type: imperative, vocative: null}]}
+# round 3: the third blind set and the parses the grounding stages need (other words than theirs)
+- {text: "The bells sang at noon.", why: "an irregular past tagged as a present: lemma from the lemmatizer's exceptions",
+   s: [{type: statement, verbs: [{verb: sing, tense: past simple, indirect: [{prep: at}]}]}]}
+- {text: "We will paint the fence tonight.", why: "a time word is an adverb, never the head of a compound object",
+   s: [{verbs: [{verb: paint, tense: future simple, direct_objects: ["the fence"], adverbs: [tonight]}]}]}
+- {text: "Put the bowl on the kitchen counter.", why: "a compound head English also uses as an adverb, but no time, stays",
+   s: [{verbs: [{verb: put, indirect: [{prep: on, groups: [{noun: kitchen counter}]}]}]}]}
+- {text: "He took out the bin from the garage.", why: "a particle makes a verb of motion: the source is the verb's",
+   s: [{verbs: [{verb: take out, direct_objects: [{noun: bin, relatives: []}], indirect: [{prep: from, groups: ["the garage"]}]}]}]}
+- {text: "Thanks again.", why: "a social phrase with an adverb is that social turn", s: [{type: gratitude}]}
+- {text: "Good night, see you soon.", why: "two social phrases of one kind", s: [{type: farewell}, {type: farewell}]}
+- {text: "Ravi will clean the garage.", why: "a capitalised name tagged as an adverb is the subject",
+   s: [{type: statement, subject: [{noun: Ravi, proper: true}], verbs: [{verb: clean, tense: future simple}]}]}
+- {text: "please call ravi", why: "a lower-case name tagged as an adverb is the object",
+   s: [{type: imperative, verbs: [{verb: call, direct_objects: [{noun: ravi}], adverbs: []}]}]}
+- {text: "hand it to dario", why: "a lower-case name read as an infinitive after 'to' keeps its complement",
+   s: [{type: imperative, verbs: [{verb: hand, direct_objects: ["it"], indirect: [{prep: to, groups: [{noun: dario}]}], subordinates: []}]}]}
+- {text: "Oskar stop the car", why: "a name tagged as a determiner, before an order",
+   s: [{type: imperative, vocative: {noun: Oskar, proper: true}, subject: [], verbs: [{verb: stop}]}]}
+- {text: "the mirror is cracked", why: "present be + participle, no agent, no complement: a state",
+   s: [{type: statement, subject: ["the mirror"], verbs: [{verb: be, passive: false, direct_objects: [{noun: null, adjectives: [[cracked, []]]}]}]}]}
+- {text: "are the windows locked?", why: "a participle spaCy makes the predicate is an adjective, not a noun",
+   s: [{type: yes_no_question, verbs: [{verb: be, direct_objects: [{noun: null, adjectives: [[locked, []]]}]}]}]}
+- {text: "The printer is not jammed.", why: "a state negated: the verb is negative",
+   s: [{verbs: [{verb: be, negative: true, direct_objects: [{noun: null, negative: null}]}]}]}
+- {text: "the vase was dropped by Ann", why: "a past passive with its agent stays passive",
+   s: [{verbs: [{verb: drop, passive: true, tense: past simple, indirect: [{prep: by}]}]}]}
+- {text: "the jar is stored in the cellar", why: "a passive with a complement stays passive",
+   s: [{verbs: [{verb: store, passive: true, indirect: [{prep: in}]}]}]}
+- {text: "Robot carry Ines to the car", why: "an addressee before an order that spaCy reads as a compound noun",
+   s: [{type: imperative, vocative: {noun: robot}, subject: [], verbs: [{verb: carry, direct_objects: ["Ines"], indirect: [{prep: to}]}]}]}
+- {text: "spark fetch me the pliers", why: "a bare noun subject of a base form is the addressee, even a word English uses as an adverb",
+   s: [{type: imperative, vocative: {noun: spark}, subject: [], verbs: [{verb: fetch}]}]}

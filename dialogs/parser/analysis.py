@@ -544,7 +544,6 @@ def _clause_structure(doc, skip: set[int], rest, text: str, lex: Lexicon, aim: O
     rest = [t for t in rest if t.i not in skip] or rest
     root = _content_root(doc, rest)
     b = _Builder(doc, lex, skip=skip)
-    first = rest[0]
     lone_noun = len(rest) == 1 and root.lower_ not in lex.imperative_verbs and root.lower_ in word_index("noun")
     if rest[-1].lower_ in lex.substitutes and len(rest) <= 4 and aim is None:
         one = _elliptic_one(b, rest)      # "left one": spaCy reads "left" as a verb
@@ -558,68 +557,80 @@ def _clause_structure(doc, skip: set[int], rest, text: str, lex: Lexicon, aim: O
     # a head with auxiliaries or a subject is a verb whatever its tag ("Do you like/IN tea?")
     verb_like = any(c.dep_ in ("aux", "auxpass", "nsubj", "nsubjpass") for c in root.children)
     if (root.pos_ in VERB_POS or verb_like) and not lone_noun:
-        subj_toks = [c for c in root.children if c.dep_ in SUBJECT_DEPS | {"expl"} and c.i not in skip]
-        first_tok = min([t.i for t in rest])
-        aux_first = doc[first_tok].pos_ == "AUX" or doc[first_tok].tag_ == "MD"
-        if aim is not None:
-            kind = "w_question"
-        elif aux_first and subj_toks and any(s.i > first_tok for s in subj_toks) and doc[first_tok].head.i in (root.i, first_tok):
-            kind = "yes_no_question"
-        elif not subj_toks and (root.tag_ == "VB" or (aux_first and doc[first_tok].lemma_ == "do")
-                                or (root.i == first_tok and root.tag_ in ("VBP", "VBD") and root.lower_ in lex.imperative_verbs)):
-            kind = "imperative"          # also "give me the bottle?"
-        elif question_mark:
-            kind = "yes_no_question"
-        else:
-            kind = "statement"
+        kind = _clause_type(doc, root, rest, skip, lex, aim, question_mark)
         sentences = b.clause(root, imperative=kind == "imperative")
-        main = sentences[0]
-        main = replace(main, text=text, type=kind, aim=aim)
-        if kind == "w_question" and main.verbs and main.verbs[0].verb == "be" and not main.subject \
-                and main.verbs[0].direct_objects:
-            vg = main.verbs[0]
-            main = replace(main, subject=vg.direct_objects, verbs=(replace(vg, direct_objects=()),) + main.verbs[1:])
-        # "What is the colour of the bottle?" -> aim color, subject "the bottle"
-        if kind == "w_question" and aim == "thing" and len(main.subject) == 1 and main.verbs \
-                and main.verbs[0].verb == "be":
-            g = main.subject[0]
-            attribute = lex.aim_attributes.get(g.noun or "")
-            if attribute and g.det == "the" and len(g.complements) == 1 and not g.adjectives:
-                owner = replace(g.complements[0], relatives=g.complements[0].relatives + g.relatives)
-                main = replace(main, aim=attribute, subject=(owner,))
-            elif attribute and g.det in lex.possessive_owners and not g.complements and not g.adjectives:
-                owner = NominalGroup(noun=lex.possessive_owners[g.det], pronoun=True)   # "what is its colour?"
-                main = replace(main, aim=attribute, subject=(owner,))
+        main = replace(sentences[0], text=text, type=kind, aim=aim)
+        if kind == "w_question":
+            main = _asked_be(main, lex)
         others = [_retype(s) for s in sentences[1:]]
         return b.before + [main] + others + b.after
-    # fragments
-    b.fragment_start = first.i
+    b.fragment_start = rest[0].i
     kind = "w_question" if aim else ("yes_no_question" if question_mark else "statement")
+    return [_fragment(b, root, rest, text, kind, aim)]
+
+
+def _clause_type(doc, root, rest, skip: set[int], lex: Lexicon, aim: Optional[str], question_mark: bool) -> str:
+    """The sentence type of a clause headed by the verb ``root``."""
+    subj_toks = [c for c in root.children if c.dep_ in SUBJECT_DEPS | {"expl"} and c.i not in skip]
+    first_tok = min(t.i for t in rest)
+    first = doc[first_tok]
+    aux_first = first.pos_ == "AUX" or first.tag_ == "MD"
+    if aim is not None:
+        return "w_question"
+    if aux_first and subj_toks and any(s.i > first_tok for s in subj_toks) and first.head.i in (root.i, first_tok):
+        return "yes_no_question"
+    if not subj_toks and (root.tag_ == "VB" or (aux_first and first.lemma_ == "do")
+                          or (root.i == first_tok and root.tag_ in ("VBP", "VBD") and root.lower_ in lex.imperative_verbs)):
+        return "imperative"          # also "give me the bottle?"
+    return "yes_no_question" if question_mark else "statement"
+
+
+def _asked_be(main: Sentence, lex: Lexicon) -> Sentence:
+    """A w-question with "be": "What is in the box?" has the object as subject; "What is the colour of the
+    bottle?", "what is its colour?" ask the attribute (aim ``color``) of the bottle, of "it"."""
+    if main.verbs and main.verbs[0].verb == "be" and not main.subject and main.verbs[0].direct_objects:
+        vg = main.verbs[0]
+        main = replace(main, subject=vg.direct_objects, verbs=(replace(vg, direct_objects=()),) + main.verbs[1:])
+    if main.aim != "thing" or len(main.subject) != 1 or not main.verbs or main.verbs[0].verb != "be":
+        return main
+    g = main.subject[0]
+    attribute = lex.aim_attributes.get(g.noun or "")
+    if attribute and g.det == "the" and len(g.complements) == 1 and not g.adjectives:
+        owner = replace(g.complements[0], relatives=g.complements[0].relatives + g.relatives)
+        return replace(main, aim=attribute, subject=(owner,))
+    if attribute and g.det in lex.possessive_owners and not g.complements and not g.adjectives:
+        owner = NominalGroup(noun=lex.possessive_owners[g.det], pronoun=True)   # "what is its colour?"
+        return replace(main, aim=attribute, subject=(owner,))
+    return main
+
+
+def _fragment(b: _Builder, root, rest, text: str, kind: str, aim: Optional[str]) -> Sentence:
+    """A verbless clause: prepositional ("on the table"), adjectival ("blue"), adverbial ("here") or
+    nominal ("the green one", "Which box, the toolbox or the cardboard box?")."""
     if root.pos_ == "ADP" or b.multiword(root):
         pp = b.prep_phrase(root) or (root.lower_, [])
         groups = tuple(g for o in pp[1] for g in b.ng_list(o))
         negative = any(c.dep_ == "neg" for c in root.children)       # "not on the table"
         vg = VerbalGroup(verb="be", negative=negative, indirect=(IndirectComplement(pp[0], groups),))
-        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")]
+        return Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")
     if (root.pos_ == "ADJ" or _bare_adjective(root, rest)) and not any(c.dep_ == "det" for c in root.children):
-        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")]
+        return Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")
     if root.pos_ == "ADV":
         vg = VerbalGroup(verb="be", adverbs=(root.lower_,))
-        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="adverbial")]
+        return Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="adverbial")
     if root.pos_ in NOMINAL_POS | {"ADJ", "X", "INTJ", "SYM"} or root.is_alpha:
         one = _elliptic_one(b, rest)
         if one is not None:
-            return [Sentence(text=text, type=kind, aim=aim, subject=(one,), fragment="nominal")]
+            return Sentence(text=text, type=kind, aim=aim, subject=(one,), fragment="nominal")
         groups = b.ng_list(root)
         # "Which box, the toolbox or the cardboard box?": the alternatives follow the group
         for a in root.children:
             if a.dep_ == "appos" and a.i not in b.skip:
-                alternatives = b.ng_list(a)
-                groups.extend(alternatives)
+                groups.extend(b.ng_list(a))
         if not root.is_alpha and not root.like_num and not kept_whole(root):
-            return [Sentence(text=text, type="unknown")]
-        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")]
-    return [Sentence(text=text, type="unknown")]
+            return Sentence(text=text, type="unknown")
+        return Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")
+    return Sentence(text=text, type="unknown")
 
 
 def _adjective_word(tok, lex: Lexicon) -> bool:

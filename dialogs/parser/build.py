@@ -18,7 +18,7 @@ Conventions beyond the spec (also in the module doc of ``dialogs.parser``):
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Optional
 
 from dialogs.language.lexicon import Lexicon
@@ -36,6 +36,35 @@ SUBJECT_DEPS = {"nsubj", "nsubjpass", "csubj", "csubjpass"}
 
 def _words(tokens: Iterable) -> str:
     return " ".join(t.lower_ for t in tokens if not t.is_punct)
+
+
+@dataclass
+class _Parts:
+    """What the words around a head noun give its group, gathered by ``_Builder._modifiers``."""
+
+    det: Optional[str] = None
+    predet: Optional[str] = None
+    number: Optional[int] = None
+    ordinal: Optional[int] = None
+    adjectives: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+    complements: list[NominalGroup] = field(default_factory=list)
+    relatives: list[Sentence] = field(default_factory=list)
+    compounds: list = field(default_factory=list)
+
+
+@dataclass
+class _Slots:
+    """The complements of one verb as ``_Builder.complements`` gathers them."""
+
+    direct: list[NominalGroup] = field(default_factory=list)
+    indirect: list[IndirectComplement] = field(default_factory=list)
+    secondary: list[VerbalGroup] = field(default_factory=list)
+    adverbs: list[str] = field(default_factory=list)
+    subordinates: list[Sentence] = field(default_factory=list)
+    extra: list[Sentence] = field(default_factory=list)          # run-on sentences found among them
+
+
+_NEGATIONS = frozenset({"not", "n't"})    # negate the verb (``_Builder.vg``), never an adverb
 
 
 class _Builder:
@@ -200,71 +229,88 @@ class _Builder:
         """One nominal group headed by token ``n`` (None if ``n`` is skipped)."""
         if n.i in self.skip:
             return None
-        lex = self.lex
         skipped = set(self.skip)       # before this group's relatives skip their relative pronouns
-        det: Optional[str] = None
-        predet: Optional[str] = None
-        number = ordinal = None
-        adjectives: list[tuple[str, tuple[str, ...]]] = []
-        complements: list[NominalGroup] = []
-        relatives: list[Sentence] = []
-        compounds = []
+        g = self._modifiers(n)
+        noun, proper, pronoun, quantifier = self._head(n, g)
+        if quantifier is None:
+            quantifier = self._quantifier(n, g, proper)
+        negative = any(c.dep_ == "neg" for c in self.kids(n))      # "not the bottle"
+        return NominalGroup(det=g.det, noun=noun, proper=proper, pronoun=pronoun,
+                            adjectives=tuple(g.adjectives), quantifier=quantifier, number=g.number,
+                            ordinal=g.ordinal, complements=tuple(g.complements), relatives=tuple(g.relatives),
+                            negative=negative, text=self.typed(n, skipped))
+
+    def _modifiers(self, n) -> "_Parts":
+        """The determiners, numbers, adjectives, complements, relatives and compound words of the group of ``n``."""
+        lex = self.lex
+        g = _Parts()
         for c in self.kids(n):
             dep = c.dep_
             if dep in ("det", "predet") or (dep == "poss" and (c.tag_ in ("PRP$", "WP$") or c.lower_ in lex.possessive_determiners)):
                 w = c.lower_
-                if dep == "predet" or (det and w in ("all", "both")):
-                    predet = w
-                elif det is None:
-                    det = w
+                if dep == "predet" or (g.det and w in ("all", "both")):
+                    g.predet = w
+                elif g.det is None:
+                    g.det = w
                 if w == "another":
-                    adjectives.insert(0, ("other", ()))
+                    g.adjectives.insert(0, ("other", ()))
             elif dep == "poss":
-                complements.extend(self.ng_list(c))
+                g.complements.extend(self.ng_list(c))
             elif dep == "nummod" or (dep in ("amod", "compound", "quantmod") and c.like_num and ordinal_value(c.text, self.lex) is None):
                 v = word_value(c.text, self.lex) if word_value(c.text, self.lex) is not None else _to_int(c.text)
                 if v is not None:
-                    number = v
-                    det = det or c.lower_
+                    g.number = v
+                    g.det = g.det or c.lower_
             elif dep in ("amod", "compound", "advmod", "npadvmod") and self.multiword(c):
-                rel = self.reduced_relative(c)
-                if rel:
-                    relatives.append(rel)
+                g.relatives.extend(r for r in [self.reduced_relative(c)] if r)
             elif dep == "amod" or (dep == "compound" and (c.pos_ == "ADJ" or c.lower_ in lex.compound_adjectives)
-                                   and not compounds) or (dep == "acomp"):
-                o = ordinal_value(c.text, self.lex)
-                if det is None and c.lower_ in lex.determiner_quantifiers and not list(c.children):
-                    det = c.lower_              # "more information", "many bottles"
-                elif o is not None:
-                    ordinal = o
-                else:
-                    adjectives.append(self.adjective(c))
-                    adjectives.extend(self.adjective(a) for a in c.conjuncts if a.i > c.i and a.i not in self.skip)
+                                   and not g.compounds) or (dep == "acomp"):
+                self._adjective_modifier(c, g)
             elif dep == "compound":
-                compounds.append(c)
-            elif dep == "prep":
-                if c.lower_ == "of" and not self.multiword(c):
-                    for o in self.kids(c, "pobj"):
-                        complements.extend(self.ng_list(o))
-                else:
-                    rel = self.reduced_relative(c)
-                    if rel:
-                        relatives.append(rel)
-            elif dep == "relcl":
-                if self._complete_clause(c):    # "give me the cup I am thirsty": a run-on, not a relative
-                    self.after.extend(self.run_on(c))
-                else:
-                    relatives.append(self.relative(c))
-            elif dep == "acl" and c.pos_ in VERB_POS:
-                relatives.append(self.participle(c))
-        # head noun
+                g.compounds.append(c)
+            elif dep in ("prep", "relcl", "acl"):
+                self._clause_modifier(c, g)
+        return g
+
+    def _adjective_modifier(self, c, g: "_Parts") -> None:
+        """An adjective before the noun, or a quantity word ("more information") or an ordinal read as one."""
+        o = ordinal_value(c.text, self.lex)
+        if g.det is None and c.lower_ in self.lex.determiner_quantifiers and not list(c.children):
+            g.det = c.lower_              # "more information", "many bottles"
+        elif o is not None:
+            g.ordinal = o
+        else:
+            g.adjectives.append(self.adjective(c))
+            g.adjectives.extend(self.adjective(a) for a in c.conjuncts if a.i > c.i and a.i not in self.skip)
+
+    def _clause_modifier(self, c, g: "_Parts") -> None:
+        """A complement ("of my brother"), a reduced relative ("on the table"), a relative or a participle."""
+        dep = c.dep_
+        if dep == "prep":
+            if c.lower_ == "of" and not self.multiword(c):
+                for o in self.kids(c, "pobj"):
+                    g.complements.extend(self.ng_list(o))
+            else:
+                g.relatives.extend(r for r in [self.reduced_relative(c)] if r)
+        elif dep == "relcl":
+            if self._complete_clause(c):    # "give me the cup I am thirsty": a run-on, not a relative
+                self.after.extend(self.run_on(c))
+            else:
+                g.relatives.append(self.relative(c))
+        elif dep == "acl" and c.pos_ in VERB_POS:
+            g.relatives.append(self.participle(c))
+
+    def _head(self, n, g: "_Parts") -> tuple[Optional[str], bool, bool, Optional[str]]:
+        """The head noun of the group of ``n`` (noun, proper, pronoun, and the quantifier a pronoun brings);
+        a number, an ordinal, an adjective or an article heading the group goes into ``g``."""
+        lex = self.lex
         proper = pronoun = False
         low = n.lower_
         quantifier = None
         if kept_whole(n):
             proper, noun = True, n.text          # an id or a name kept whole by repair.py ("bottle_2", "jido-e")
-        elif low in lex.articles and det is None:
-            noun, det = None, low                # "give me the 🍌": the emoji is dropped, the article stays a det
+        elif low in lex.articles and g.det is None:
+            noun, g.det = None, low                # "give me the 🍌": the emoji is dropped, the article stays a determiner
         elif n.pos_ == "PRON" or (n.pos_ == "DET" and n.tag_ != "PDT") or low in lex.indefinite_pronouns \
                 or low in lex.possessive_pronouns:
             noun = "I" if n.text == "I" else low
@@ -272,15 +318,15 @@ class _Builder:
             quantifier = lex.indefinite_pronouns.get(low)
         elif (n.pos_ == "PROPN" and n.text[:1].isupper() and not (n.tag_ != "NNP" and self._common_at_start(n))
               and not self._generic_plural_at_start(n)) \
-                or (n.pos_ == "NOUN" and n.text[:1].isupper() and not compounds
+                or (n.pos_ == "NOUN" and n.text[:1].isupper() and not g.compounds
                     and (not self._sentence_initial(n)
                          or (n.lower_ not in word_index("noun") and n.lemma_.lower() not in word_index("noun")))):
             proper = True            # "Jido", "Xavier Brossard", "Jido-E", "Toto" (tagged NN mid-sentence)
-            start = compounds[0].i if compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in compounds) else n.i
+            start = g.compounds[0].i if g.compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in g.compounds) else n.i
             if start != n.i:
                 noun = self.doc[start:n.i + 1].text
             else:
-                noun = " ".join([c.text for c in compounds] + [n.text])
+                noun = " ".join([c.text for c in g.compounds] + [n.text])
             if noun.endswith(".") and n.i == len(self.doc) - 1 and len(noun) > 2:
                 noun = noun[:-1]     # "Give me Jido-E.": the tokenizer kept the final dot
         elif n.pos_ == "NUM" or (n.like_num and n.pos_ != "NOUN"):
@@ -288,18 +334,18 @@ class _Builder:
             o = ordinal_value(n.text, self.lex)
             noun = None
             if o is not None and v is None:
-                ordinal = o
+                g.ordinal = o
             elif low == "one":
                 noun, pronoun = "one", True
             else:
-                number = v
-                det = det or low
+                g.number = v
+                g.det = g.det or low
         elif n.pos_ in VERB_POS:            # a lone word the tagger took for a verb ("Artifact")
             noun = low
-        elif n.pos_ == "NOUN" and det is not None and not compounds and low in lex.compound_adjectives \
+        elif n.pos_ == "NOUN" and g.det is not None and not g.compounds and low in lex.compound_adjectives \
                 and low not in lex.direction_words and n.tag_ == "NN":
             noun = None                         # "the red", "the yellow or the green": elliptic groups
-            adjectives.append(self.adjective(n))
+            g.adjectives.append(self.adjective(n))
         elif n.pos_ == "ADJ" and n.text[:1].isupper() and n.is_alpha and not self._sentence_initial(n) \
                 and self._nominal_slot(n):
             proper, noun = True, n.text         # "She speaks French, German and Italian": names, tagged JJ
@@ -307,41 +353,38 @@ class _Builder:
             o = ordinal_value(n.text, self.lex)
             noun = None
             if o is not None:
-                ordinal = o
-            elif det is not None and low in lex.direction_words:
+                g.ordinal = o
+            elif g.det is not None and low in lex.direction_words:
                 noun = low                      # "on the left"
             elif low in lex.pronoun_nouns:
                 noun, pronoun = low, True
             else:
-                adjectives.append(self.adjective(n))
-        elif n.text[:1].isupper() and n.i == self.fragment_start and not compounds and low not in word_index("noun"):
+                g.adjectives.append(self.adjective(n))
+        elif n.text[:1].isupper() and n.i == self.fragment_start and not g.compounds and low not in word_index("noun"):
             proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
         else:
             lemma = n.lemma_.lower() if n.pos_ != "PROPN" else (self._generic_plural_at_start(n) or low)
-            if compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
+            if g.compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
                 noun = "".join(t.text_with_ws if t.pos_ == "PROPN" else t.text_with_ws.lower()
-                               for t in self.doc[compounds[0].i:n.i]) + lemma
+                               for t in self.doc[g.compounds[0].i:n.i]) + lemma
             else:
                 noun = lemma
             pronoun = noun in lex.pronoun_nouns
-        plural = n.tag_ in ("NNS", "NNPS")
-        if quantifier is None:
-            if number is not None:
-                quantifier = "digit"
-            elif predet in ("all", "both", "every"):
-                quantifier = "all"
-            elif det in lex.determiner_quantifiers:
-                quantifier = lex.determiner_quantifiers[det]
-            elif plural and not proper and (det is None or det in ("the", "these", "those")
-                                            or det in lex.possessive_determiners):
-                quantifier = "all"      # generic "cats", or definite plural "the bottles", "my keys"
-            else:
-                quantifier = "one"
-        negative = any(c.dep_ == "neg" for c in self.kids(n))      # "not the bottle"
-        return NominalGroup(det=det, noun=noun, proper=proper, pronoun=pronoun,
-                            adjectives=tuple(adjectives), quantifier=quantifier, number=number,
-                            ordinal=ordinal, complements=tuple(complements), relatives=tuple(relatives),
-                            negative=negative, text=self.typed(n, skipped))
+        return noun, proper, pronoun, quantifier
+
+    def _quantifier(self, n, g: "_Parts", proper: bool) -> str:
+        """The quantifier of a group from its determiner, number and plural."""
+        lex = self.lex
+        if g.number is not None:
+            return "digit"
+        if g.predet in ("all", "both", "every"):
+            return "all"
+        if g.det in lex.determiner_quantifiers:
+            return lex.determiner_quantifiers[g.det]
+        if n.tag_ in ("NNS", "NNPS") and not proper and (g.det is None or g.det in ("the", "these", "those")
+                                                         or g.det in lex.possessive_determiners):
+            return "all"      # generic "cats", or definite plural "the bottles", "my keys"
+        return "one"
 
     def typed(self, n, skipped: set[int]) -> str:
         """The words of the group headed by ``n`` as typed: its subtree without its coordinated groups,
@@ -646,93 +689,121 @@ class _Builder:
 
     def complements(self, v, lemma: str, children: list, particle_objects: list) -> tuple[VerbalGroup, list[Sentence]]:
         """Objects, indirect complements, secondary verbs, adverbs and subordinates of verb ``v``."""
+        out = _Slots()
+        objects = self._dative_first(lemma, children, out) + particle_objects
+        for c in children:
+            if not (self._object(c, lemma, objects, out) or self._prepositional(c, out)
+                    or self._verbal(v, c, lemma, out)):
+                self._adverbial(v, c, out)
+        vg = VerbalGroup(verb=lemma, direct_objects=tuple(out.direct), indirect=tuple(out.indirect),
+                         secondary=tuple(out.secondary), adverbs=tuple(out.adverbs),
+                         subordinates=tuple(out.subordinates))
+        return vg, out.extra
+
+    def _dative_first(self, lemma: str, children: list, out: "_Slots") -> list:
+        """The direct objects of a verb; "pass me the salt", "tell me where...": an object pronoun first is a
+        bare dative, put in ``out``."""
         lex = self.lex
-        linking = lemma in lex.linking_verbs
-        direct: list[NominalGroup] = []
-        indirect: list[IndirectComplement] = []
-        secondary: list[VerbalGroup] = []
-        adverbs: list[str] = []
-        subordinates: list[Sentence] = []
-        extra: list[Sentence] = []
         dobjs = [c for c in children if c.dep_ == "dobj"]
-        # "pass me the salt", "tell me where...": an object pronoun first is a bare dative
         has_content = len(dobjs) > 1 or any(c.dep_ in ("ccomp", "xcomp") for c in children)
         if dobjs and dobjs[0].lower_ in lex.dative_pronouns and lemma in lex.dative_verbs and (
                 has_content or dobjs[0].lower_ in ("me", "us")) and not any(c.dep_ == "dative" for c in children):
-            indirect.append(IndirectComplement(None, tuple(self.ng_list(dobjs[0]))))
+            out.indirect.append(IndirectComplement(None, tuple(self.ng_list(dobjs[0]))))
             dobjs = dobjs[1:]
-        for c in children:
-            dep = c.dep_
-            if c in dobjs or c in particle_objects:
-                direct.extend(self.ng_list(c))
-            elif c.lower_ in lex.possessive_pronouns and dep in ("acomp", "attr", "oprd"):
-                direct.extend(self.ng_list(c))
-            elif dep == "dative":
-                if c.pos_ == "ADP":
-                    pp = self.prep_phrase(c)
-                    if pp:
-                        indirect.append(IndirectComplement(pp[0], tuple(g for o in pp[1] for g in self.ng_list(o))))
-                else:
-                    indirect.append(IndirectComplement(None, tuple(self.ng_list(c))))
-            elif dep in ("prep", "agent") or (dep in ("advmod", "npadvmod", "amod", "conj", "acomp", "attr") and self.multiword(c)):
-                pps = [c] + [x for x in c.conjuncts if x.i > c.i and (x.pos_ == "ADP" or self.multiword(x))]
-                for x in pps[1:]:
-                    self.skip.add(x.i)
-                for pc in pps:
-                    pp = self.prep_phrase(pc)
-                    if not pp:
-                        continue
-                    prep, objs = pp
-                    groups = tuple(g for o in objs for g in self.ng_list(o))
-                    pcomp = [x for x in pc.children if x.dep_ == "pcomp" and x.pos_ in VERB_POS]
-                    if pcomp and not groups:
-                        sub = self.clause(pcomp[0], sub=True)[0]
-                        subordinates.append(replace(sub, conjunction=prep))
-                    else:
-                        indirect.append(IndirectComplement(prep, groups))
-            elif dep in ("attr", "oprd") or (dep == "acomp" and c.pos_ != "ADJ"):
-                if c.pos_ == "ADJ":
-                    direct.extend(self.adjective_groups(c))
-                else:
-                    direct.extend(self.ng_list(c))
-            elif dep in ("acomp", "xcomp", "advmod", "npadvmod") and c.pos_ == "ADJ" and not self.multiword(c):
-                if c.lower_ in lex.direction_words and (not linking or lemma == "turn"):
-                    adverbs.append(c.lower_)
-                else:
-                    direct.extend(self.adjective_groups(c))
-            elif dep in ("xcomp", "ccomp") and c.pos_ in VERB_POS and c.tag_ == "VB" and self._is_secondary(c, lemma):
-                subj = [s for s in c.children if s.dep_ in SUBJECT_DEPS and s.i not in self.skip]
-                for s in subj:
-                    direct.extend(self.ng_list(s))
-                    self.skip.add(s.i)
-                sec, sec_extra = self.vg(c, infinitive=True)
-                secondary.append(sec)
-                secondary.extend(self._conj_vgs(c, infinitive=True))
-                extra.extend(sec_extra)
-            elif dep in ("ccomp", "advcl", "csubj") and c.pos_ in VERB_POS:
-                if self._separate(v, c):
-                    (self.before if c.i < v.i else extra).extend(self.run_on(c))
-                else:
-                    subordinates.append(self.subordinate(c))
-            elif dep in ("parataxis", "dep") and c.pos_ in VERB_POS:
-                extra.extend(self.run_on(c))
-            elif dep in ("advmod", "npadvmod", "prt") and c.lower_ not in ("please", "not", "n't"):
-                if c.tag_ in ("WRB",) and c.i in self.skip:
-                    continue
-                clauses = [x for x in c.children if x.dep_ in ("advcl", "ccomp") and x.pos_ in VERB_POS]
-                if clauses:     # "as soon as you see Tom": the adverb is part of the conjunction
-                    sub = self.subordinate(clauses[0])
-                    head = " ".join(self.words[c.left_edge.i:c.i + 1])
-                    subordinates.append(replace(sub, conjunction=f"{head} {sub.conjunction or ''}".strip()))
-                    continue
-                adverbs.append(self.time_phrase(c) or c.lower_)
-            elif dep == "advcl" and c.pos_ == "ADJ":
-                direct.extend(self.adjective_groups(c))
-            elif dep in ("punct", "dep") and c.pos_ in ("NOUN", "PROPN") and c.i > v.i and not direct:
-                direct.extend(self.ng_list(c))     # "I like tea/punct but...": a mislabelled object
-        vg = VerbalGroup(verb=lemma, direct_objects=tuple(direct), indirect=tuple(indirect),
-                         secondary=tuple(secondary), adverbs=tuple(adverbs), subordinates=tuple(subordinates))
-        return vg, extra
+        return dobjs
+
+    def _object(self, c, lemma: str, objects: list, out: "_Slots") -> bool:
+        """An object, a dative or a predicate ("is red", "is mine", "turn left"); False if ``c`` is none."""
+        lex = self.lex
+        dep = c.dep_
+        if c in objects or (c.lower_ in lex.possessive_pronouns and dep in ("acomp", "attr", "oprd")):
+            out.direct.extend(self.ng_list(c))
+        elif dep == "dative":
+            if c.pos_ == "ADP":
+                pp = self.prep_phrase(c)
+                if pp:
+                    out.indirect.append(IndirectComplement(pp[0], tuple(g for o in pp[1] for g in self.ng_list(o))))
+            else:
+                out.indirect.append(IndirectComplement(None, tuple(self.ng_list(c))))
+        elif self._prep_like(c):
+            return False
+        elif dep in ("attr", "oprd") or (dep == "acomp" and c.pos_ != "ADJ"):
+            out.direct.extend(self.adjective_groups(c) if c.pos_ == "ADJ" else self.ng_list(c))
+        elif dep in ("acomp", "xcomp", "advmod", "npadvmod") and c.pos_ == "ADJ" and not self.multiword(c):
+            if c.lower_ in lex.direction_words and (lemma not in lex.linking_verbs or lemma == "turn"):
+                out.adverbs.append(c.lower_)
+            else:
+                out.direct.extend(self.adjective_groups(c))
+        else:
+            return False
+        return True
+
+    def _prep_like(self, c) -> bool:
+        """Does ``c`` open a prepositional complement (a preposition, an agent, a multi-word preposition)?"""
+        return c.dep_ in ("prep", "agent") or (
+            c.dep_ in ("advmod", "npadvmod", "amod", "conj", "acomp", "attr") and bool(self.multiword(c)))
+
+    def _prepositional(self, c, out: "_Slots") -> bool:
+        """Prepositional complements, with their coordinated prepositions ("on or under the table"); a
+        preposition with a verb and no group opens a subordinate ("before leaving")."""
+        if not self._prep_like(c):
+            return False
+        pps = [c] + [x for x in c.conjuncts if x.i > c.i and (x.pos_ == "ADP" or self.multiword(x))]
+        for x in pps[1:]:
+            self.skip.add(x.i)
+        for pc in pps:
+            pp = self.prep_phrase(pc)
+            if not pp:
+                continue
+            prep, objs = pp
+            groups = tuple(g for o in objs for g in self.ng_list(o))
+            pcomp = [x for x in pc.children if x.dep_ == "pcomp" and x.pos_ in VERB_POS]
+            if pcomp and not groups:
+                sub = self.clause(pcomp[0], sub=True)[0]
+                out.subordinates.append(replace(sub, conjunction=prep))
+            else:
+                out.indirect.append(IndirectComplement(prep, groups))
+        return True
+
+    def _verbal(self, v, c, lemma: str, out: "_Slots") -> bool:
+        """Secondary verbs ("want you to give"), subordinate clauses, run-on clauses; an adjective clause."""
+        dep = c.dep_
+        if dep in ("xcomp", "ccomp") and c.pos_ in VERB_POS and c.tag_ == "VB" and self._is_secondary(c, lemma):
+            for s in [s for s in c.children if s.dep_ in SUBJECT_DEPS and s.i not in self.skip]:
+                out.direct.extend(self.ng_list(s))
+                self.skip.add(s.i)
+            sec, sec_extra = self.vg(c, infinitive=True)
+            out.secondary.append(sec)
+            out.secondary.extend(self._conj_vgs(c, infinitive=True))
+            out.extra.extend(sec_extra)
+        elif dep in ("ccomp", "advcl", "csubj") and c.pos_ in VERB_POS:
+            if self._separate(v, c):
+                (self.before if c.i < v.i else out.extra).extend(self.run_on(c))
+            else:
+                out.subordinates.append(self.subordinate(c))
+        elif dep in ("parataxis", "dep") and c.pos_ in VERB_POS:
+            out.extra.extend(self.run_on(c))
+        elif dep == "advcl" and c.pos_ == "ADJ":
+            out.direct.extend(self.adjective_groups(c))
+        else:
+            return False
+        return True
+
+    def _adverbial(self, v, c, out: "_Slots") -> None:
+        """Adverbs and time phrases ("as soon as you see Tom" opens a subordinate); a mislabelled object."""
+        dep = c.dep_
+        if dep in ("advmod", "npadvmod", "prt") and c.lower_ not in self.lex.polite_words | _NEGATIONS:
+            if c.tag_ == "WRB" and c.i in self.skip:
+                return
+            clauses = [x for x in c.children if x.dep_ in ("advcl", "ccomp") and x.pos_ in VERB_POS]
+            if clauses:     # "as soon as you see Tom": the adverb is part of the conjunction
+                sub = self.subordinate(clauses[0])
+                head = " ".join(self.words[c.left_edge.i:c.i + 1])
+                out.subordinates.append(replace(sub, conjunction=f"{head} {sub.conjunction or ''}".strip()))
+            else:
+                out.adverbs.append(self.time_phrase(c) or c.lower_)
+        elif dep in ("punct", "dep") and c.pos_ in ("NOUN", "PROPN") and c.i > v.i and not out.direct:
+            out.direct.extend(self.ng_list(c))     # "I like tea/punct but...": a mislabelled object
 
     def time_phrase(self, c) -> Optional[str]:
         """ "tomorrow evening", "last week", "ten days ago": a time phrase is one adverb, as typed."""

@@ -19,12 +19,7 @@ CODE = ("dialogs", "kb_client", "action_library", "bench")
 
 KNOWN_MODULE_CYCLES: set[frozenset[str]] = set()
 KNOWN_PART_CYCLES: set[frozenset[str]] = set()
-KNOWN_LONG_FUNCTIONS = {
-    "dialogs/parser/analysis.py::_analyse",
-    "dialogs/parser/analysis.py::_clause_structure",
-    "dialogs/parser/build.py::_Builder.complements",
-    "dialogs/parser/build.py::_Builder.ng",
-}
+KNOWN_LONG_FUNCTIONS: set[str] = set()
 
 
 def _shown(cycle: frozenset[str]) -> str:

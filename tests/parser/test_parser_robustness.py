@@ -80,3 +80,42 @@ def test_other_languages_and_gibberish_are_unknown(parse, text):
                                   "Xavier Brossard and Nicolas Darrot are here"])
 def test_unknown_words_in_english_are_parsed(parse, text):
     assert parse(text).sentences[0].type in ("imperative", "statement")
+
+
+# ------------------------------------------------------------------ errors are seen (issue 9, point 8)
+def test_a_rule_bug_keeps_the_input_and_is_logged_with_its_traceback(lexicon, caplog):
+    """A broken word list makes a rule raise on one sentence (the tag-question rule): that sentence is kept
+    (type unknown), the other sentence of the input is parsed, and the bug is logged at error level with
+    its traceback."""
+    import dataclasses
+    import logging
+
+    from dialogs.parser import parse
+
+    broken = dataclasses.replace(lexicon, tag_words=None)      # ``word in None`` raises TypeError
+    with caplog.at_level(logging.ERROR, logger="dialogs.parser"):
+        result = parse("The cup is red, right? Give me the cup.", broken)
+    assert [s.type for s in result.sentences] == ["unknown", "imperative"]
+    assert result.sentences[0].text == "The cup is red, right?"
+    errors = [r for r in caplog.records if r.levelno == logging.ERROR]
+    assert len(errors) == 1 and "The cup is red, right?" in errors[0].getMessage()
+    assert errors[0].exc_info and errors[0].exc_info[0] is TypeError
+
+
+def test_an_impossible_repaired_tree_keeps_the_old_one_and_is_logged(nlp, caplog):
+    """spaCy refuses a head out of range (ValueError) and accepts a cycle that no rule could walk: either way
+    the repair is dropped with a warning, and the doc keeps spaCy's own tree."""
+    import logging
+
+    from dialogs.parser.repair import _arrays, _rebuilt
+
+    doc = nlp("give me the red cup")
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    with caplog.at_level(logging.WARNING, logger="dialogs.parser"):
+        assert _rebuilt(doc, doc, [0, 0, 9, 4, 0], deps, tags, pos, lemmas) is doc
+        assert _rebuilt(doc, doc, [1, 0, 4, 4, 0], deps, tags, pos, lemmas) is doc
+        assert _rebuilt(doc, None, heads, deps, tags, ["VERB", "PRON", "DET", "NOPE", "NOUN"], lemmas) is None
+    warnings = [r for r in caplog.records if r.levelno == logging.WARNING]
+    assert len(warnings) == 3 and all("give me the red cup" in r.getMessage() for r in warnings)
+    rebuilt = _rebuilt(doc, None, heads, deps, tags, pos, lemmas)
+    assert [t.head.i for t in rebuilt] == heads

@@ -10,8 +10,12 @@
 2. spaCy (``dialogs.nlp.load_nlp``) parses each sentence; ``repair.py`` fixes
    its known misparses (copula questions, "like" read as a preposition, progressive
    questions, nouns tagged as adjectives, one-word fragments, list items and
-   compound nouns split from their list or head) and keeps ids and names
-   ("bottle_2", "jido-e", "Lord of the Robots") one proper noun.
+   compound nouns split from their list or head, names read as adverbs or verbs,
+   irregular pasts read as presents, a time word heading a compound, participles
+   of a state) and keeps ids and names ("bottle_2", "jido-e", "Lord of the
+   Robots") one proper noun. A repaired tree spaCy refuses is dropped with a
+   warning; any other error in a rule is logged with its traceback and the
+   sentence kept as ``unknown``.
 3. ``analysis.py``: sentence-level rules (social turns, "so"/"well" starts,
    vocatives, tag questions, sentence type, w-question aim, fragments);
    ``build.py``: nominal and verbal groups. Word lists live in ``data/*.yaml``.
@@ -48,20 +52,35 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   subject after the comma), "captain raise the sails", "waiter, bring me ...",
   "Please Mia, close ...", "Robot please fetch ..." and "Tell me a story, grandma"
   have a vocative; a capitalised word English does not know is a name ("Tiko bring
-  me ..."); a word English also uses as an adverb is none ("Today, bring me ...").
+  me ..."); a word English also uses as an adverb is none ("Today, bring me ..."),
+  unless spaCy reads it as the noun subject of a base form ("bolt bring me ...");
+  "Robot guide Lena to the yard" (spaCy: one noun "robot guide") is the vocative
+  and an order.
 - Coordination: an adjective list joined by "and" is one adjective-only group
   ("the mug is red, big and heavy"); "or" gives one group per adjective.
   Coordinated ordinals, numbers or "or"-adjectives before one noun give one group
   each, with that noun ("the second and fifth box", "three or four chairs", "the
   green or blue mug"); "a big and heavy box" stays one group.
 - Time phrases are one adverb as typed ("tomorrow evening", "two weeks ago"),
-  never a direct object; with a preposition they are an indirect complement of
-  the verb ("at 9 am", "at the same moment", "for a while").
+  never a direct object nor the head of a compound ("deliver the parcel tomorrow":
+  spaCy's entity recogniser tells the date); with a preposition they are an
+  indirect complement of the verb ("at 9 am", "at the same moment", "for a while").
+- A state is no passive: present-tense "be" + a participle with no "by" agent and
+  no complement is "be" with an adjective-only group, the participle as typed
+  ("the calculator is broken", "is it broken?", like "is blue"); "the cup was taken
+  by Tom", "the box is moved to the kitchen" stay passive verbs.
+- A word spaCy reads in a part of speech English does not have it in (an adverb
+  or a verb no word list knows, a pronoun that is no stop word) is a name when the
+  sentence parses with a name in its place ("Raj will wash the van", "pls follow
+  raj", "give it to marco", "Milo stop the music").
+- A social phrase followed only by adverbs of it is that social turn ("see you
+  tomorrow", "thanks again").
 - A place after the object describes the object when the robot has to find it:
   after a verb of giving, an order verb or in the speaker's present need ("give me
   the bottle on the table", "open the box on the table", "we need the glass in the
   kitchen": a relative of the object). It is the verb's after a verb of placing
-  ("put the bottle on the table"); after other verbs spaCy's attachment stands
+  ("put the bottle on the table"), and a source or goal is the verb's after a verb
+  with a particle ("pick up the keys from the floor"); after other verbs spaCy's attachment stands
   ("the students finished the exam at the same hour"). A group without determiner after
   the preposition is a time and stays the verb's ("call the plumber at noon").
 - A negated fragment ("not the bottle", "no, not that one", "not red") has the

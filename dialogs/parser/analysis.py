@@ -8,6 +8,7 @@ parse of an imperative is wrong ("Point at the box" tagged as a noun).
 
 from __future__ import annotations
 
+import logging
 from bisect import bisect_right
 from dataclasses import replace
 from typing import Callable, Optional
@@ -19,6 +20,7 @@ from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, Ver
 from dialogs.parser.numbers import ordinal_value
 from dialogs.parser.repair import kept_whole, noun_singular
 
+log = logging.getLogger(__name__)
 Reparse = Optional[Callable[[str], object]]
 _SOCIAL_RUN_WORDS = 8     # a turn of social phrases in a row is short ("yes, of course, no problem")
 # social kinds that a leading interjection makes a turn of its own ("yes give me ...", "oh no, ...")
@@ -91,10 +93,11 @@ def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:
 
 
 def analyse(doc, lex: Lexicon, reparse: Reparse = None) -> list[Sentence]:
-    """All sentences of one doc."""
+    """All sentences of one doc; a tree too deep for the recursive rules is an ``unknown`` sentence, logged."""
     try:
         return _analyse(doc, lex, reparse)
     except RecursionError:
+        log.warning("parse tree of %r too deep for the rules", doc.text[:80])
         return [Sentence(text=doc.text, type="unknown")]
 
 

@@ -6,13 +6,19 @@ Two kinds of repair:
 - re-labelling a known misparse in place ("Is the banana yellow?" where spaCy
   makes "yellow" the subject and "banana" a compound of it; "Are cats animals?"
   read as one compound; "What is Tom pointing at?" with "Tom" a compound of the
-  verb; "Mugs are tableware." with the noun tagged as an adjective);
+  verb; "Mugs are tableware." with the noun tagged as an adjective; "rang" tagged
+  as a present; "the parcel tomorrow" read as a compound; "is broken" read as a
+  passive where it says a state);
 - parsing a *surrogate* sentence where a word that confuses the small model is
   replaced by one it handles ("does Tom like Jerry?" with "like" read as a
   preposition is parsed as "does Tom enjoy Jerry?"; an id such as "bottle_2",
-  "OBJ002" or a name such as "jido-e", "Lord of the Robots" is parsed as the
-  name "Tom"; "Juice." is tagged without its final stop, which makes any
+  "OBJ002" or a name such as "jido-e", "Lord of the Robots", and a word read in a
+  part of speech English does not have it in ("Raj" as an adverb, "marco" as a
+  verb) is parsed as the name "Tom"; "Juice." is tagged without its final stop, which makes any
   capitalised word a name), then putting the original words back on the surrogate's tree.
+
+A repaired tree that spaCy refuses (``ValueError``) or that has a cycle is dropped with a warning
+(``_rebuilt``); any other error is a bug and reaches ``parse_many``, which logs its traceback.
 
 The surrogate words live in ``dialogs/language/data/parser.yaml`` (``surrogate_verbs``, ``surrogate_name``, ``name_links``).
 """

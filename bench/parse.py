@@ -1,7 +1,7 @@
 """Parser speed: sentences per second, and our total time against spaCy's own ``nlp()`` time.
 
 Inputs are the texts of the parser's test tables (tests/parser/cases/*.yaml and the blind cases of
-tests/parser/blind/ and blind2/). Goal (issue 4, kept by issue 11): our preprocessing and rules add no more than
+tests/parser/blind/, blind2/ and blind3/). Goal (issue 4, kept by issue 11): our preprocessing and rules add no more than
 30 % to spaCy's time on the same sentences.
 
 Run: ``.venv/bin/python bench/parse.py [--repeat N] [--against REV]``. With ``--against`` the same
@@ -30,7 +30,7 @@ def load_texts() -> list[str]:
     from dialogs.language import WordLoader   # "yes"/"no" stay words
 
     texts = []
-    for folder in ("cases", "blind", "blind2"):
+    for folder in ("cases", "blind", "blind2", "blind3"):
         for path in sorted((ROOT / "tests" / "parser" / folder).glob("*.yaml")):
             for case in yaml.load(path.read_text(encoding="utf-8"), Loader=WordLoader) or []:
                 texts.append(str(case["text"]))

@@ -189,12 +189,10 @@ def _clause_turn(doc, rest, skip: set[int], text: str, lex: Lexicon, reparse: Re
     if not rest:
         return [Sentence(text=text, type="unknown", vocative=vocative)]
     if vocative is None and reparse is not None and _addressed_order(rest, lex):
-        vocative = _addressee_group(rest[:1], lex)    # "Robot guide Lena to the yard": "robot guide" no noun
-        voc_groups = [vocative]
         built = _reparsed_order(doc, rest[1:], text, lex, reparse, transitive=True)
-        if built is not None:
-            return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
-        vocative, voc_groups = None, []
+        if built is not None:       # "Robot guide Lena to the yard": spaCy made "robot guide" one noun
+            addressee = _addressee_group(rest[:1], lex)
+            return [_decorate(s, addressee, [addressee], conjunction) for s in built]
     if reparse is not None and _misread_imperative(rest, lex):
         built = _reparsed_order(doc, rest, text, lex, reparse)
         if built is not None:

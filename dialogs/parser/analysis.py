@@ -8,6 +8,7 @@ parse of an imperative is wrong ("Point at the box" tagged as a noun).
 
 from __future__ import annotations
 
+import logging
 from bisect import bisect_right
 from dataclasses import replace
 from typing import Callable, Optional
@@ -19,8 +20,11 @@ from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, Ver
 from dialogs.parser.numbers import ordinal_value
 from dialogs.parser.repair import kept_whole, noun_singular
 
+log = logging.getLogger(__name__)
 Reparse = Optional[Callable[[str], object]]
 _SOCIAL_RUN_WORDS = 8     # a turn of social phrases in a row is short ("yes, of course, no problem")
+# social kinds that a leading interjection makes a turn of its own ("yes give me ...", "oh no, ...")
+_LEADING_SOCIAL = ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation")
 
 
 def _alpha(tokens) -> list:
@@ -48,7 +52,17 @@ def social_type(tokens, lex: Lexicon) -> tuple[Optional[str], Optional[NominalGr
                 proper = tail[-1].lower_ not in lex.addressees
                 return kind, NominalGroup(noun=noun if proper else tail[-1].lower_, proper=proper,
                                           pronoun=tail[-1].lower_ == "you", text=noun)
+            if kind in lex.addressable_social and _adverbial_tail(words[:-k], tail):
+                return kind, None           # "see you tomorrow", "thanks again": the phrase with an adverb
     return None, None
+
+
+def _adverbial_tail(head, tail) -> bool:
+    """Do the ``tail`` words only modify the phrase of the ``head`` words, as an adverb or a time ("tomorrow")?"""
+    inside = {t.i for t in tail}
+    ids = {t.i for t in head}
+    tops = [t for t in tail if t.head.i not in inside]
+    return bool(tops) and all(t.dep_ in ("advmod", "npadvmod") and t.head.i in ids for t in tops)
 
 
 def _social_kind(words, lex: Lexicon) -> Optional[str]:
@@ -79,10 +93,11 @@ def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:
 
 
 def analyse(doc, lex: Lexicon, reparse: Reparse = None) -> list[Sentence]:
-    """All sentences of one doc."""
+    """All sentences of one doc; a tree too deep for the recursive rules is an ``unknown`` sentence, logged."""
     try:
         return _analyse(doc, lex, reparse)
     except RecursionError:
+        log.warning("parse tree of %r too deep for the rules", doc.text[:80])
         return [Sentence(text=doc.text, type="unknown")]
 
 
@@ -98,13 +113,28 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
         return [Sentence(text=text, type="unknown")]
     if _phrase(tokens) in lex.starts:
         return [Sentence(text=text, type="start")]
+    out, skip, started = _leading_turns(doc, lex)
+    rest = [t for t in doc if t.i not in skip and not t.is_punct and not t.is_space]
+    if not rest:
+        return out or [Sentence(text=text, type="unknown")]
+    if out:     # "Yes, give me the bottle": the clause's own text
+        text = doc[rest[0].i:].text
+    # "well, thanks": the start word dropped, a social turn; "good night, see you soon": two; but "no, not
+    # that one" points at something (a refusal and a negated group)
+    pointing = any(t.lower_ in lex.pronoun_nouns for t in rest)
+    kind, voc = social_type(rest, lex) if started or (out and not pointing) else (None, None)
+    if kind:
+        return out + [Sentence(text=text, type=kind, vocative=voc)]
+    return out + _clause_turn(doc, rest, skip, text, lex, reparse)
 
+
+def _leading_turns(doc, lex: Lexicon) -> tuple[list[Sentence], set[int], bool]:
+    """Leading social words and sentence starts ("yes, ...", "ok so ...", "well, ..."): the social turns they
+    make, the tokens they take, and whether a start word ("so", "well") was dropped."""
     out: list[Sentence] = []
     skip: set[int] = set()
-    started = False         # a sentence-start word ("so", "well") was dropped
-    i = 0
-    n = len(doc)
-    # leading social words or sentence starts: "yes, ...", "ok so ...", "well, ..."
+    started = False
+    i, n = 0, len(doc)
     while i < n:
         while i < n and (doc[i].is_punct or doc[i].is_space):
             skip.add(i)
@@ -128,21 +158,19 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
             skip.add(i)                           # "so I need to leave": one sentence
             i += 1
             continue
-        if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in ("agreement", "disagreement", "gratitude", "greeting", "apology", "exclamation") \
+        if i < n - 1 and doc[i].pos_ == "INTJ" and lex.social.get(doc[i].lower_) in _LEADING_SOCIAL \
                 and doc[i].lower_ not in lex.polite_words:
             out.append(Sentence(text=doc[i].text, type=lex.social[doc[i].lower_]))
             skip.add(i)
             i += 1
             continue
         break
-    rest = [t for t in doc if t.i not in skip and not t.is_punct and not t.is_space]
-    if not rest:
-        return out or [Sentence(text=text, type="unknown")]
-    if out:     # "Yes, give me the bottle": the clause's own text
-        text = doc[rest[0].i:].text
-    kind, voc = social_type(rest, lex) if started else (None, None)
-    if kind:    # "well, thanks": the start word dropped, a social turn
-        return out + [Sentence(text=text, type=kind, vocative=voc)]
+    return out, skip, started
+
+
+def _clause_turn(doc, rest, skip: set[int], text: str, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
+    """The sentences of the clause made of the ``rest`` tokens: its conjunction, tag question, vocative and
+    politeness words taken off, then its structure."""
     conjunction = None
     if rest[0].lower_ in lex.initial_conjunctions and len(rest) > 1:
         conjunction = rest[0].lower_
@@ -155,28 +183,49 @@ def _analyse(doc, lex: Lexicon, reparse: Reparse) -> list[Sentence]:
     rest = [t for t in rest if t.i not in skip]
     vocative, voc_groups = _vocative(doc, rest, skip, lex)
     rest = [t for t in rest if t.i not in skip]
-    if not rest:
-        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
-    for t in rest:
-        if t.lower_ in lex.polite_words and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")):
-            skip.add(t.i)
+    skip.update(t.i for t in rest if t.lower_ in lex.polite_words
+                and (t.pos_ == "INTJ" or t.dep_ in ("intj", "advmod", "discourse")))
     rest = [t for t in rest if t.i not in skip]
     if not rest:
-        return out + [Sentence(text=text, type="unknown", vocative=vocative)]
-
-    # imperatives that spaCy read as nouns: reparse with "please" in front
+        return [Sentence(text=text, type="unknown", vocative=vocative)]
+    if vocative is None and reparse is not None and _addressed_order(rest, lex):
+        built = _reparsed_order(doc, rest[1:], text, lex, reparse, transitive=True)
+        if built is not None:       # "Robot guide Lena to the yard": spaCy made "robot guide" one noun
+            addressee = _addressee_group(rest[:1], lex)
+            return [_decorate(s, addressee, [addressee], conjunction) for s in built]
     if reparse is not None and _misread_imperative(rest, lex):
-        start = rest[0].idx
-        rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
-        new = reparse(rewritten)
-        first = next((t for t in new if t.i == 1), None)
-        if first is not None and first.pos_ == "VERB" and first.tag_ == "VB":
-            built = _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text, lex)
-            return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+        built = _reparsed_order(doc, rest, text, lex, reparse)
+        if built is not None:
+            return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
     built = _clause_sentences(doc, skip, rest, text, lex)
     if tag_question and built and built[0].type == "statement":
         built[0] = replace(built[0], type="yes_no_question")
-    return out + [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+    return [_decorate(s, vocative, voc_groups, conjunction) for s in built]
+
+
+def _reparsed_order(doc, rest, text: str, lex: Lexicon, reparse, transitive: bool = False) -> Optional[list[Sentence]]:
+    """An order spaCy read as nouns ("Point at the box"), parsed again with "please" in front, from the
+    first ``rest`` word; None unless spaCy then reads that word as a base-form verb (``transitive``: with
+    an object)."""
+    start = rest[0].idx
+    rewritten = "please " + doc.text[start:start + 1].lower() + doc.text[start + 1:]
+    new = reparse(rewritten)
+    first = next((t for t in new if t.i == 1), None)
+    if first is None or first.pos_ != "VERB" or first.tag_ != "VB":
+        return None
+    if transitive and not any(c.dep_ in ("dobj", "dative") for c in first.children):
+        return None
+    return _clause_sentences(new, {0}, [t for t in new if t.i > 0 and not t.is_punct], text, lex)
+
+
+def _addressed_order(rest, lex: Lexicon) -> bool:
+    """ "Robot guide Lena to the yard": an addressee word or a name, then a word English knows as a verb, in a
+    sentence that spaCy reads without any verb (it made "robot guide" one noun)."""
+    if len(rest) < 3 or any(t.pos_ in VERB_POS for t in rest):
+        return False
+    first, second = rest[0], rest[1]
+    addressee = first.lower_ in lex.addressees or first.pos_ == "PROPN"
+    return addressee and second.is_alpha and second.lower_ in word_index("verb") and second.tag_ in ("NN", "VB", "VBP")
 
 
 def _tag_question(doc, rest, skip: set[int], lex: Lexicon) -> bool:
@@ -320,6 +369,8 @@ def _leading_addressee(rest, lex: Lexicon) -> bool:
         return False                                # "Nuko bring me ...": spaCy may hang the name as "intj"
     if first.tag_ == "NNP":
         return verb.tag_ == "VB" or (verb.tag_ == "VBP" and verb.lower_ in lex.imperative_verbs)
+    if first.dep_ == "nsubj" and verb.tag_ == "VB" and _bare_singular(first) and first.lower_ not in lex.social:
+        return True         # "bolt bring me ...": a noun subject of a base form is read as a noun, never an adverb
     return _title([first], lex) and (verb.tag_ in ("VB", "VBP") if first.dep_ == "nsubj" else verb.tag_ == "VB")
 
 
@@ -494,7 +545,6 @@ def _clause_structure(doc, skip: set[int], rest, text: str, lex: Lexicon, aim: O
     rest = [t for t in rest if t.i not in skip] or rest
     root = _content_root(doc, rest)
     b = _Builder(doc, lex, skip=skip)
-    first = rest[0]
     lone_noun = len(rest) == 1 and root.lower_ not in lex.imperative_verbs and root.lower_ in word_index("noun")
     if rest[-1].lower_ in lex.substitutes and len(rest) <= 4 and aim is None:
         one = _elliptic_one(b, rest)      # "left one": spaCy reads "left" as a verb
@@ -508,68 +558,80 @@ def _clause_structure(doc, skip: set[int], rest, text: str, lex: Lexicon, aim: O
     # a head with auxiliaries or a subject is a verb whatever its tag ("Do you like/IN tea?")
     verb_like = any(c.dep_ in ("aux", "auxpass", "nsubj", "nsubjpass") for c in root.children)
     if (root.pos_ in VERB_POS or verb_like) and not lone_noun:
-        subj_toks = [c for c in root.children if c.dep_ in SUBJECT_DEPS | {"expl"} and c.i not in skip]
-        first_tok = min([t.i for t in rest])
-        aux_first = doc[first_tok].pos_ == "AUX" or doc[first_tok].tag_ == "MD"
-        if aim is not None:
-            kind = "w_question"
-        elif aux_first and subj_toks and any(s.i > first_tok for s in subj_toks) and doc[first_tok].head.i in (root.i, first_tok):
-            kind = "yes_no_question"
-        elif not subj_toks and (root.tag_ == "VB" or (aux_first and doc[first_tok].lemma_ == "do")
-                                or (root.i == first_tok and root.tag_ in ("VBP", "VBD") and root.lower_ in lex.imperative_verbs)):
-            kind = "imperative"          # also "give me the bottle?"
-        elif question_mark:
-            kind = "yes_no_question"
-        else:
-            kind = "statement"
+        kind = _clause_type(doc, root, rest, skip, lex, aim, question_mark)
         sentences = b.clause(root, imperative=kind == "imperative")
-        main = sentences[0]
-        main = replace(main, text=text, type=kind, aim=aim)
-        if kind == "w_question" and main.verbs and main.verbs[0].verb == "be" and not main.subject \
-                and main.verbs[0].direct_objects:
-            vg = main.verbs[0]
-            main = replace(main, subject=vg.direct_objects, verbs=(replace(vg, direct_objects=()),) + main.verbs[1:])
-        # "What is the colour of the bottle?" -> aim color, subject "the bottle"
-        if kind == "w_question" and aim == "thing" and len(main.subject) == 1 and main.verbs \
-                and main.verbs[0].verb == "be":
-            g = main.subject[0]
-            attribute = lex.aim_attributes.get(g.noun or "")
-            if attribute and g.det == "the" and len(g.complements) == 1 and not g.adjectives:
-                owner = replace(g.complements[0], relatives=g.complements[0].relatives + g.relatives)
-                main = replace(main, aim=attribute, subject=(owner,))
-            elif attribute and g.det in lex.possessive_owners and not g.complements and not g.adjectives:
-                owner = NominalGroup(noun=lex.possessive_owners[g.det], pronoun=True)   # "what is its colour?"
-                main = replace(main, aim=attribute, subject=(owner,))
+        main = replace(sentences[0], text=text, type=kind, aim=aim)
+        if kind == "w_question":
+            main = _asked_be(main, lex)
         others = [_retype(s) for s in sentences[1:]]
         return b.before + [main] + others + b.after
-    # fragments
-    b.fragment_start = first.i
+    b.fragment_start = rest[0].i
     kind = "w_question" if aim else ("yes_no_question" if question_mark else "statement")
+    return [_fragment(b, root, rest, text, kind, aim)]
+
+
+def _clause_type(doc, root, rest, skip: set[int], lex: Lexicon, aim: Optional[str], question_mark: bool) -> str:
+    """The sentence type of a clause headed by the verb ``root``."""
+    subj_toks = [c for c in root.children if c.dep_ in SUBJECT_DEPS | {"expl"} and c.i not in skip]
+    first_tok = min(t.i for t in rest)
+    first = doc[first_tok]
+    aux_first = first.pos_ == "AUX" or first.tag_ == "MD"
+    if aim is not None:
+        return "w_question"
+    if aux_first and subj_toks and any(s.i > first_tok for s in subj_toks) and first.head.i in (root.i, first_tok):
+        return "yes_no_question"
+    if not subj_toks and (root.tag_ == "VB" or (aux_first and first.lemma_ == "do")
+                          or (root.i == first_tok and root.tag_ in ("VBP", "VBD") and root.lower_ in lex.imperative_verbs)):
+        return "imperative"          # also "give me the bottle?"
+    return "yes_no_question" if question_mark else "statement"
+
+
+def _asked_be(main: Sentence, lex: Lexicon) -> Sentence:
+    """A w-question with "be": "What is in the box?" has the object as subject; "What is the colour of the
+    bottle?", "what is its colour?" ask the attribute (aim ``color``) of the bottle, of "it"."""
+    if main.verbs and main.verbs[0].verb == "be" and not main.subject and main.verbs[0].direct_objects:
+        vg = main.verbs[0]
+        main = replace(main, subject=vg.direct_objects, verbs=(replace(vg, direct_objects=()),) + main.verbs[1:])
+    if main.aim != "thing" or len(main.subject) != 1 or not main.verbs or main.verbs[0].verb != "be":
+        return main
+    g = main.subject[0]
+    attribute = lex.aim_attributes.get(g.noun or "")
+    if attribute and g.det == "the" and len(g.complements) == 1 and not g.adjectives:
+        owner = replace(g.complements[0], relatives=g.complements[0].relatives + g.relatives)
+        return replace(main, aim=attribute, subject=(owner,))
+    if attribute and g.det in lex.possessive_owners and not g.complements and not g.adjectives:
+        owner = NominalGroup(noun=lex.possessive_owners[g.det], pronoun=True)   # "what is its colour?"
+        return replace(main, aim=attribute, subject=(owner,))
+    return main
+
+
+def _fragment(b: _Builder, root, rest, text: str, kind: str, aim: Optional[str]) -> Sentence:
+    """A verbless clause: prepositional ("on the table"), adjectival ("blue"), adverbial ("here") or
+    nominal ("the green one", "Which box, the toolbox or the cardboard box?")."""
     if root.pos_ == "ADP" or b.multiword(root):
         pp = b.prep_phrase(root) or (root.lower_, [])
         groups = tuple(g for o in pp[1] for g in b.ng_list(o))
         negative = any(c.dep_ == "neg" for c in root.children)       # "not on the table"
         vg = VerbalGroup(verb="be", negative=negative, indirect=(IndirectComplement(pp[0], groups),))
-        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")]
+        return Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="prepositional")
     if (root.pos_ == "ADJ" or _bare_adjective(root, rest)) and not any(c.dep_ == "det" for c in root.children):
-        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")]
+        return Sentence(text=text, type=kind, aim=aim, subject=tuple(b.adjective_groups(root)), fragment="adjectival")
     if root.pos_ == "ADV":
         vg = VerbalGroup(verb="be", adverbs=(root.lower_,))
-        return [Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="adverbial")]
+        return Sentence(text=text, type=kind, aim=aim, verbs=(vg,), fragment="adverbial")
     if root.pos_ in NOMINAL_POS | {"ADJ", "X", "INTJ", "SYM"} or root.is_alpha:
         one = _elliptic_one(b, rest)
         if one is not None:
-            return [Sentence(text=text, type=kind, aim=aim, subject=(one,), fragment="nominal")]
+            return Sentence(text=text, type=kind, aim=aim, subject=(one,), fragment="nominal")
         groups = b.ng_list(root)
         # "Which box, the toolbox or the cardboard box?": the alternatives follow the group
         for a in root.children:
             if a.dep_ == "appos" and a.i not in b.skip:
-                alternatives = b.ng_list(a)
-                groups.extend(alternatives)
+                groups.extend(b.ng_list(a))
         if not root.is_alpha and not root.like_num and not kept_whole(root):
-            return [Sentence(text=text, type="unknown")]
-        return [Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")]
-    return [Sentence(text=text, type="unknown")]
+            return Sentence(text=text, type="unknown")
+        return Sentence(text=text, type=kind, aim=aim, subject=tuple(groups), fragment="nominal")
+    return Sentence(text=text, type="unknown")
 
 
 def _adjective_word(tok, lex: Lexicon) -> bool:

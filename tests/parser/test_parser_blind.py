@@ -1,5 +1,6 @@
 """Blind parser cases, written from the parse format alone (issue 11) and kept unchanged: ``blind/*.yaml``
-(round 1, 200 cases) and ``blind2/*.yaml`` (round 2, 84 cases, written by someone else).
+(round 1, 200 cases), ``blind2/*.yaml`` (round 2, 84 cases, written by someone else) and ``blind3/*.yaml``
+(round 3, 84 cases, by a third writer).
 
 Same format and matching as ``cases/`` (``parser_matcher.py``). A case is never edited to make it
 pass. Those the parser does not pass are marked ``xfail`` (strict, so a fix shows) with the reason:
@@ -16,7 +17,7 @@ import pytest
 from parser_matcher import check_case, load_cases
 
 HERE = Path(__file__).parent
-SETS = {"blind": 200, "blind2": 84}           # folder -> number of cases
+SETS = {"blind": 200, "blind2": 84, "blind3": 84}           # folder -> number of cases
 GROUPS = {"complements", "coordination", "modality", "phrasal", "questions", "short", "vocatives"}
 CASES = [(s, f.stem, c) for s in SETS for f in sorted((HERE / s).glob("*.yaml")) for c in load_cases(f)]
 
@@ -25,12 +26,20 @@ _PREPOSITIONAL_VERB = ("a prepositional verb ('look after', 'run into', 'fill in
                        "lexical knowledge that the spaCy model does not carry either: its lemmatizer "
                        "tables list no multi-word verb (lemma_index has none; lemma_exc only inflected "
                        "forms of 26 irregular ones, such as 'fill_up', none of these)")
+_NAME_OR_TITLE = ("a capitalised first word before a comma is a name ('Sofia', kept as typed) or a title "
+                  "('Doctor', 'Professor', lower-cased in blind2 and blind3): nothing in the sentence tells them "
+                  "apart, nor does the model: its WordNet lists are lower-cased and hold 'sofia' (the city) as a "
+                  "common noun, its entity recogniser finds no person there, and its tagger's NN/NNP on such "
+                  "words was no better than chance over 24 titles and 26 names in a few frames")
 NOT_YET = {
     ("blind", "phrasal", "Fill in the form."): _PREPOSITIONAL_VERB,
     ("blind", "phrasal", "My sister looks after the twins."): _PREPOSITIONAL_VERB,
     ("blind", "phrasal", "I ran into Paolo at the bakery."): _PREPOSITIONAL_VERB,
     ("blind2", "phrasal", "Who will look after the baby?"): _PREPOSITIONAL_VERB,
     ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
+    ("blind3", "phrasal", "My neighbour looks after our cat."): _PREPOSITIONAL_VERB,
+    ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
+    ("blind3", "vocatives", "Sofia, are you ready?"): _NAME_OR_TITLE,
 }
 AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 

@@ -8,6 +8,11 @@ uncommitted, for the answer; the answer settles that group, and the sentence
 goes on from resolution (what was grounded before it is kept). The session is
 transport-agnostic (REPL, REST, XMPP and the evaluation harness drive it), and
 ``handle`` never raises.
+
+A session may be in a dialogue mode (``mode``: Point & Learn, Odd One Out, the
+Spy game; see ``dialogs.modes``): an object consulted before the pipeline for
+each input, and after each sentence is interpreted, whose own questions and
+answers are outcomes committed and said here like any other.
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from dialogs.gateway import Gateway, KbUnavailable
 from dialogs.interpretation import Interpreter, interpret
 from dialogs.language import Language, load_language
 from dialogs.parser import parse
-from dialogs.parser.model import NominalGroup
+from dialogs.parser.model import NominalGroup, Sentence
 from dialogs.resolution import DialogueContext, resolve, widen
 from dialogs.resolution.nominal import Choice
 from dialogs.statements import Statement, kb_name
@@ -87,6 +92,8 @@ class Session:
         self.interpreter = Interpreter(self.k, self.language, trusted=trusted)
         self.chooser = Chooser(self.k, self.state.context, vocab)
         self.last_doc: Optional[TurnDoc] = None     # the last turn document, for --debug views
+        self.mode: Any = None                       # the dialogue mode (dialogs.modes), None: the plain dialogue
+        self._mode_question: Optional[str] = None   # the question of the mode the robot waits an answer to
         self._ensure_model()
 
     def _ensure_model(self) -> None:
@@ -104,9 +111,41 @@ class Session:
 
     @property
     def pending(self) -> Optional[Clarification]:
-        """The open clarification question (the next ``handle`` is its answer), or None."""
+        """The open clarification question, or the mode's (the next ``handle`` is its answer), or None."""
         p = self.state.pending
+        if p is None and self._mode_question:
+            return Clarification(question=self._mode_question)
         return self._clarification(p.question) if p else None
+
+    @property
+    def mode_name(self) -> str:
+        """The name of the dialogue mode (``chat``: the plain dialogue)."""
+        return getattr(self.mode, "name", "chat")
+
+    def start_mode(self, mode: Any) -> Optional[Reply]:
+        """Enter a dialogue mode (a ``dialogs.modes.Mode``; None: the plain dialogue) and return what the
+        robot says to open it, or None. Never raises."""
+        self.mode, self.state.pending, self._mode_question = mode, None, None
+        if mode is None:
+            return None
+        try:
+            self.k.new_turn()
+            said = mode.opening(self)
+            reply = self._asked(self._say(said)) if said else None
+        except Exception:  # the contract: never raise
+            log.exception("failed to open the mode %r", getattr(mode, "name", mode))
+            self.mode = None
+            reply = Reply(self.language.phrases.internal_error, kind=ReplyKind.FAILURE)
+        if reply is not None:
+            self.state.history.append(("", reply.text))
+        return reply
+
+    def understand(self, unit: Unit) -> Unit:
+        """Resolve and interpret one sentence without saying or writing anything (the modes read inputs so)."""
+        resolve(unit, self.k, self.state.context, self.language)
+        if unit.pending is None:
+            unit.outcome = interpret(unit, self.interpreter)
+        return unit
 
     def handle(self, text: Any) -> Reply:
         """Process one input (one or several sentences, or the answer to a pending question)."""
@@ -138,14 +177,25 @@ class Session:
                          kind=ReplyKind.FAILURE)
         self.k.new_turn()
         if self.state.pending is not None:
-            return self._answer(text)
-        return self._start(text)
+            return self._asked(self._answer(text))
+        parsed = parse(text, self.language.lexicon)
+        before = getattr(self.mode, "asked", None)
+        if self.mode is not None:
+            said = self.mode.consult(text, list(parsed.sentences), self)
+            if said is not None:
+                return self._asked(self._say(said, text))
+        reply = self._start(text, parsed)
+        if self.mode is not None and self.state.pending is None:
+            more = self.mode.follow_up(self, before)
+            if more and self.last_doc is not None:
+                reply = _joined(reply, self._say(more, doc=self.last_doc))
+        return self._asked(reply)
 
     # ------------------------------------------------------------ running the stages
-    def _start(self, text: str) -> Reply:
+    def _start(self, text: str, parsed: Any = None) -> Reply:
         """A new turn: parse it, then run its sentences (or correct the last turn with it)."""
         doc = TurnDoc(text=text, speaker=self.speaker)
-        doc.parse = parse(text, self.language.lexicon)
+        doc.parse = parsed or parse(text, self.language.lexicon)
         correction = correction_group(list(doc.parse.sentences), self.language.vocab) if self.state.last else None
         if correction is not None:
             reply = self._correct(correction)
@@ -203,6 +253,8 @@ class Session:
         resolve(unit, self.k, self.state.context, self.language, said=said, resuming=resuming)
         if unit.pending is None:
             unit.outcome = interpret(unit, self.interpreter)
+            if self.mode is not None:
+                unit.outcome = self.mode.review(unit, self) or unit.outcome
         verbalise(unit, self.describer, self._pronoun)
         if unit.pending is not None or unit.outcome.kind == "failure":
             return
@@ -278,6 +330,43 @@ class Session:
         verbalise(unit, self.describer, self._pronoun)
         return self._reply(p.doc, p.index, Changes(), stop=p.index + 1)
 
+    # ------------------------------------------------------------ what a mode says
+    def _say(self, outcomes, text: str = "", doc: Optional[TurnDoc] = None) -> Reply:
+        """Say and commit outcomes a mode made (its questions, answers, lessons) as the pipeline's are;
+        ``doc``: the turn document they go on (a new one by default). An item may be a function of the
+        session giving more outcomes once the ones before it are in the KB (what the mode does next)."""
+        doc = doc if doc is not None else TurnDoc(text=text, speaker=self.speaker)
+        start = len(doc.units)
+        changes = Changes()
+        todo = list(outcomes)
+        while todo:
+            outcome = todo.pop(0)
+            if callable(outcome):
+                todo[:0] = list(outcome(self) or ())
+                continue
+            unit = Unit(Sentence(text=text), outcome=outcome)
+            doc.units.append(unit)
+            verbalise(unit, self.describer, self._pronoun)
+            if outcome.kind == "failure":
+                continue
+            refused = commit(unit, self.k, self.state.context, changes, self._topic(unit))
+            if refused is not None:
+                unit.outcome = failed(refused)
+                verbalise(unit, self.describer, self._pronoun)
+        self.last_doc = doc
+        return self._reply(doc, start, changes)
+
+    def _asked(self, reply: Reply) -> Reply:
+        """A reply ending with the mode's question is a clarification (the next input answers it)."""
+        self._mode_question = None
+        asked = getattr(self.mode, "asked", None)
+        if asked is None or self.state.pending is not None or reply.kind == ReplyKind.CLARIFICATION:
+            return reply
+        units = self.last_doc.units if self.last_doc is not None else []
+        question = next((u.text for u in units if u.outcome is asked and u.text), None) or reply.text
+        self._mode_question = question
+        return replace(reply, kind=ReplyKind.CLARIFICATION, clarification=Clarification(question=question))
+
     # ------------------------------------------------------------ the reply
     def _reply(self, doc: TurnDoc, start: int, changes: Changes, question: Optional[Question] = None,
                said_before: bool = False, stop: Optional[int] = None) -> Reply:
@@ -301,6 +390,15 @@ class Session:
             texts = texts or [self.language.phrases.answer_not_understood]
         return Reply(text=" ".join(t for t in texts if t) or "Alright.", kind=kind, added=changes.added,
                      removed=changes.removed, answer=answer, closing=closing)
+
+
+def _joined(first: Reply, then: Reply) -> Reply:
+    """One reply saying ``first`` then ``then`` (a mode's question asked again after the pipeline's reply)."""
+    added = {m: list(dict.fromkeys(first.added.get(m, []) + then.added.get(m, []))) for m in {**first.added, **then.added}}
+    removed = {m: list(dict.fromkeys(first.removed.get(m, []) + then.removed.get(m, [])))
+               for m in {**first.removed, **then.removed}}
+    return replace(first, text=f"{first.text} {then.text}".strip(), added=added, removed=removed,
+                   closing=first.closing or then.closing)
 
 
 __all__ = ["Session", "Reply", "ReplyKind", "Clarification", "Candidate", "Ambiguity", "answer_group"]

@@ -260,6 +260,19 @@ class Gateway:
         return list(self._call("discriminate", list(individuals), models=self.kb_models(self.speaker_model),
                                exclude=list(exclude)))
 
+    def _listed(self, method: str, *args: Any, models: Models = None, **kwargs: Any) -> list:
+        """A KB request answering a list, in a model (speaker's by default), cached; nothing for terms it refuses."""
+        def ask() -> list:
+            try:
+                return list(self._call(method, *args, models=self.kb_models(self._models(models)), **kwargs))
+            except KbError:
+                return []
+        return self._cached((method, args, tuple(sorted(kwargs.items())), tuple(self._models(models))), ask)
+
+    def common_ancestors(self, a: str, b: str, models: Models = None) -> list[str]:
+        """The most specific classes two concepts share (algorithm 3.2.1; speaker's model by default)."""
+        return self._listed("common_ancestors", a, b, models=models)
+
     def about(self, term: str, models: Models = None) -> list[Statement]:
         """Every statement about a term (as subject or object) in a model, one request."""
         def ask() -> list:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional, Type, TypeVar, Union
+from typing import Any, Optional, Type, TypeVar, Union
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -24,8 +24,8 @@ from action_library import DEFAULT_FILE as DEFAULT_ACTIONS
 from action_library import ActionLibrary
 from action_library import load as load_actions
 from dialogs.language.lexicon import Lexicon, build_lexicon
-from dialogs.language.schema import (GroundingFile, NumbersFile, ParserFile, PhrasesFile, PreprocessFile,
-                                     WordsFile)
+from dialogs.language.schema import (GroundingFile, ModesFile, NumbersFile, ParserFile, PhrasesFile,
+                                     PreprocessFile, WordsFile)
 from dialogs.language.vocabulary import Vocabulary, build_vocabulary
 
 DATA_DIR = Path(__file__).parent / "data"
@@ -66,6 +66,7 @@ class Phrases:
     internal_error: str
     social_replies: dict
     neutral_determiners: frozenset      # "this bowl" is repeated "the bowl"
+    modes: Any = None                   # the dialogue modes' lines (``modes.yaml``: a ModePhrases)
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,7 @@ class Language:
     vocab: Vocabulary
     phrases: Phrases
     actions: ActionLibrary
+    modes: Any = None                   # the dialogue modes' data (``modes.yaml``: a ModesFile)
 
 
 def read(path: Path, model: Type[M]) -> M:
@@ -105,6 +107,7 @@ def load_language(data_dir: Union[str, Path, None] = None,
                             read(folder / "numbers.yaml", NumbersFile))
     vocab = build_vocabulary(words, read(folder / "grounding.yaml", GroundingFile), parser)
     p = read(folder / "phrases.yaml", PhrasesFile)
+    modes = read(folder / "modes.yaml", ModesFile)
     neutral = frozenset(words.demonstratives) | frozenset(words.wh_words) | \
         frozenset(d for d, q in words.determiner_quantifiers.items() if q == "some")
     phrases = Phrases(locations=dict(p.locations), relations=dict(p.relations), features=dict(p.features),
@@ -112,13 +115,14 @@ def load_language(data_dir: Union[str, Path, None] = None,
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,
                       truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
-                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral)
+                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral,
+                      modes=modes.phrases)
     if not isinstance(actions, ActionLibrary):
         try:
             actions = load_actions(actions or DEFAULT_ACTIONS)
         except ValueError as exc:
             raise LanguageDataError(str(exc)) from None
-    return Language(lexicon=lexicon, vocab=vocab, phrases=phrases, actions=actions)
+    return Language(lexicon=lexicon, vocab=vocab, phrases=phrases, actions=actions, modes=modes)
 
 
 def check_language(data_dir: Optional[Union[str, Path]] = None) -> None:

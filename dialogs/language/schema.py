@@ -167,3 +167,58 @@ class PhrasesFile(_Strict):
     answer_not_understood: str
     internal_error: str
     social_replies: dict[SentenceType, str]
+
+
+class ModePhrases(_Strict):
+    """The robot's lines in the dialogue modes (templates, see ``modes.yaml``)."""
+
+    learn_opening: str
+    ask_concept: str
+    ask_object: str
+    learnt_kind: str
+    learnt_object: str
+    never_mind: str
+    odd_ask_object: str
+    odd_ask_kind: str
+    odd_it: str
+    odd_none_unknown: str
+    odd_all_known: str
+    odd_one: str
+    odd_several: str
+    odd_nothing: str
+    guess_opening: str
+    guess_kind: str
+    guess_kind_open: str
+    guess_feature: str
+    guess_feature_open: str
+    guess_place: str
+    guess_yes_no: str
+    guess_found: str
+    guess_lost: str
+    guess_tie: str
+    guess_wrong: str
+    think_opening: str
+    think_nothing: str
+    think_yes: str
+    think_no: str
+    think_unknown: str
+    think_told: str
+    think_secret: str
+    think_which: str
+    think_found: str
+    think_reveal: str
+    think_again: str
+
+
+class ModesFile(_Strict):
+    """``modes.yaml``: the dialogue modes' lines, the words they read, what they take from the ontology."""
+
+    phrases: ModePhrases
+    dont_know: Words
+    give_up: Words
+    kind_nouns: Words
+    unclassifying_classes: Words
+    not_objects: Words
+    setting_predicates: Words
+    max_options: int = Field(gt=1)
+    max_questions: int = Field(gt=0)

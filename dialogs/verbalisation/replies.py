@@ -13,6 +13,7 @@ from typing import Callable, Optional
 from dialogs import document as d
 from dialogs.verbalisation.describer import Describer
 from dialogs.verbalisation.english import capitalise, indefinite, inner, join
+from dialogs.verbalisation.modes import ACTS as MODE_ACTS
 
 
 def say(outcome: d.Outcome, describer: Describer) -> str:
@@ -407,6 +408,7 @@ ACTS: dict[str, Callable[[d.Speech, Describer], str]] = {
     "relation_to": _relation_to, "relation_to_none": _relation_to_none,
     "identity": _identity, "kind": _kind, "count": _count, "capability": _capability, "polar": _polar,
     "social": _social, "silent": _silent, "failure": _failure,
+    **MODE_ACTS,                # the dialogue modes' acts (verbalisation/modes.py)
 }
 
 

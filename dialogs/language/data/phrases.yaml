@@ -46,6 +46,9 @@ plurals:
   mouse: mice
   tomato: tomatoes
   potato: potatoes
+  tableware: tableware      # uncountable: "the others are tableware"
+  furniture: furniture
+  food: food
 
 numbers: [zero, one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve]
 

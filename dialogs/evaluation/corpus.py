@@ -70,6 +70,9 @@ class Case:
     description: str = ""
     source: str = ""
     agents: tuple[str, ...] = ()     # every agent model of the case (kb keys and speakers), robot excluded
+    speaker: str = "human"           # the case's default speaker (the one a ``mode`` applies to)
+    mode: Any = None                 # dialogs.modes.ModeSpec of the case's speaker, None: the plain dialogue
+    opening: Optional[str] = None    # regex the robot's opening line of the mode must match
 
 
 @dataclass(frozen=True)
@@ -104,6 +107,17 @@ def _regex(text: str) -> str:
     except re.error as exc:
         raise ValueError(f"invalid regular expression {text!r}: {exc}") from None
     return text
+
+
+def _mode(value: Any) -> Any:
+    """A dialogue mode: its name, or a mapping with its options (``dialogs.modes``)."""
+    from dialogs.modes import ModeError, mode_spec
+    if isinstance(value, dict):
+        value = {k: tuple(v) if isinstance(v, list) else v for k, v in value.items()}
+    try:
+        return mode_spec(value)
+    except (ModeError, TypeError) as exc:
+        raise ValueError(str(exc)) from None
 
 
 def _answer(value: Any) -> Union[frozenset[str], str]:
@@ -169,6 +183,8 @@ class CaseSpec(Schema):
     source: FreeText = ""
     speaker: Optional[Id] = None
     kb: KbSpec = None
+    mode: Annotated[Any, AfterValidator(_mode)] = None
+    opening: Optional[Regex] = None
     turns: Annotated[list[TurnSpec], Field(min_length=1)]
 
 
@@ -205,8 +221,9 @@ def _case(spec: CaseSpec, suite: Scenario) -> Case:
     turns = tuple(_turn(t, speaker) for t in spec.turns)
     mappings = [suite.kb, kb] + [m for t in turns for m in t.before.values()] + [t.expect.holds for t in turns]
     agents = agents_of(mappings, [suite.speaker, speaker] + [t.speaker for t in turns], suite.robot)
+    mode = spec.mode if "mode" in spec.model_fields_set else None
     return Case(id=spec.id, turns=turns, kb=kb, description=spec.description, source=spec.source,
-                agents=tuple(agents))
+                agents=tuple(agents), speaker=speaker, mode=mode, opening=spec.opening)
 
 
 def suite_from_document(doc: Document) -> Suite:

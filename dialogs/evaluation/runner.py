@@ -56,14 +56,18 @@ class CaseResult:
     failures: tuple[str, ...]
     turns: tuple[TurnResult, ...]
     ms: float
+    opening: str = ""           # what the robot said to open the case's dialogue mode
 
     @property
     def passed(self) -> bool:
         return not self.failures
 
     def to_json(self) -> dict[str, Any]:
-        return {"id": self.id, "passed": self.passed, "failures": list(self.failures),
-                "turns": [t.to_json() for t in self.turns]}
+        out = {"id": self.id, "passed": self.passed, "failures": list(self.failures),
+               "turns": [t.to_json() for t in self.turns]}
+        if self.opening:
+            out["opening"] = self.opening
+        return out
 
 
 def _quote(text: str, limit: int = 160) -> str:
@@ -120,6 +124,19 @@ class Player:
         if speaker not in self._sessions:
             self._sessions[speaker] = self._new_session(self.kb, speaker, self.robot)
         return self._sessions[speaker]
+
+    def open_mode(self) -> tuple[str, list[str]]:
+        """Put the case's speaker in the case's dialogue mode: the robot's opening line, and the failures
+        (an opening that does not match ``opening``, or a mode the session does not take)."""
+        from dialogs.modes import enter
+        case = self.case
+        if case.mode is None:
+            return "", []
+        reply = enter(self.session(case.speaker), case.mode)
+        text = reply.text if reply is not None else ""
+        if case.opening is not None and not re.search(case.opening, text, re.IGNORECASE):
+            return text, [f"opening of the mode {case.mode.name!r}: {_quote(text)} does not match /{case.opening}/"]
+        return text, []
 
     def play(self, index: int, turn: Turn) -> TurnResult:
         """Apply the turn's ``before`` changes, say it, answer the expected questions, check its expectations."""
@@ -324,8 +341,15 @@ class Harness:
             prepare(kb, [suite.scenario.kb, case.kb], suite.scenario.robot, case.agents)
         except Exception as exc:
             failures.append(f"setting up the KB failed: {type(exc).__name__}: {exc}")
+        opening = ""
         if not failures:
             player = Player(suite, case, kb, self._session_factory)
+            try:
+                opening, problems = player.open_mode()
+            except Exception as exc:   # the harness must report, not crash
+                problems = [f"opening the mode failed: {type(exc).__name__}: {exc}"]
+            failures.extend(problems)
+        if not failures:
             for i, turn in enumerate(case.turns):
                 try:
                     result = player.play(i, turn)
@@ -342,7 +366,7 @@ class Harness:
             except Exception:
                 pass
         return CaseResult(suite.name, str(suite.file), case.id, tuple(failures), tuple(turns),
-                          (time.perf_counter() - start) * 1000)
+                          (time.perf_counter() - start) * 1000, opening)
 
     def close(self) -> None:
         """Close the connection to a remote KB, if any."""

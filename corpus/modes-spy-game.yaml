@@ -154,6 +154,9 @@ cases:
       - say: Is it a bottle?
         expect:
           answer: "yes"
+      - say: Is it a cup?
+        expect:
+          answer: "no"
       - say: Is it next to the cup?
         expect:
           answer: unknown

@@ -202,6 +202,9 @@ class Session:
             if reply is not None:
                 return reply
         doc.units = [Unit(s) for s in doc.parse.sentences]
+        if self.mode is not None:
+            for unit in doc.units:       # what the mode says some groups stand for ("it": the thing thought of)
+                unit.choices.update(self.mode.settle(unit.sentence, self))
         if doc.parse.truncated:
             doc.notes.append(self.language.phrases.truncated_input)
         self.last_doc = doc

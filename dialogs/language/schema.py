@@ -193,6 +193,7 @@ class ModePhrases(_Strict):
     guess_feature_open: str
     guess_place: str
     guess_yes_no: str
+    guess_is: str
     guess_found: str
     guess_lost: str
     guess_tie: str

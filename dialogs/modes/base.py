@@ -10,6 +10,8 @@ nor produces English itself. The hooks, called by ``dialogs.dialogue.session``:
 
 - ``opening``: what the robot says when the mode starts (the robot-initiated dialogues);
 - ``consult``: before the pipeline, for each input: outcomes to say instead, or None (the pipeline handles it);
+- ``settle``: before each sentence is resolved: what some of its groups stand for (in the Spy game, "it"
+  is the thing the robot thinks of);
 - ``review``: after each sentence the pipeline interpreted: another outcome for it, or None;
 - ``follow_up``: after the pipeline handled an input: outcomes to add to its reply (a question asked again);
 - ``asking``: the robot waits for the answer to a question of the mode (the reply is then a clarification).
@@ -68,6 +70,10 @@ class Mode:
 
     def consult(self, text: str, sentences: Sequence[Sentence], session: "Session") -> Optional[Outcomes]:
         return None
+
+    def settle(self, sentence: Sentence, session: "Session") -> dict:
+        """Groups of the sentence → the ``Choice`` they stand for (as a clarification answer would settle them)."""
+        return {}
 
     def review(self, unit: Unit, session: "Session") -> Optional[Outcome]:
         return None

@@ -22,6 +22,7 @@ from typing import Callable, Optional, Sequence
 TYPE = "rdf:type"
 LOCATION = "location"          # every location predicate as one question ("Where is it: on the table or ...?")
 OTHER = "other"                # an answer naming none of the values offered ("I don't know", "neither")
+IDENTITY = "identity"          # "Is it the table?": a candidate by its name, when nothing else tells them apart
 
 Values = dict[str, tuple]      # candidate -> its values for one property
 
@@ -83,13 +84,21 @@ def probes(table: Sequence[tuple[str, Values]], candidates: Sequence[str], max_o
         branches[OTHER] = unknown | frozenset(c for c in values if not any(c in fit[v] for v in offered))
         answer = {c: min((v for v in offered if c in fit[v]), key=lambda v: len(branches[v]), default=OTHER)
                   for c in cands}
-        out.append(Probe(prop, offered, open=len(offered) > max_options, branches=tuple(branches.items()),
-                         cost=_cost({c: branches[answer[c]] for c in cands}), rank=rank, unknown=unknown))
+        if len(offered) > 1:        # one value: only "Is it ...?" makes sense
+            out.append(Probe(prop, offered, open=len(offered) > max_options, branches=tuple(branches.items()),
+                             cost=_cost({c: branches[answer[c]] for c in cands}), rank=rank, unknown=unknown))
         for v in offered:
             yes, no = fit[v] | unknown, cands - fit[v]
             out.append(Probe(prop, (v,), polar=True, branches=(("yes", yes), ("no", no)),
                              cost=_cost({c: yes if c in fit[v] else no for c in cands}), rank=rank, unknown=unknown))
     return out
+
+
+def identity(candidate: str, candidates: Sequence[str]) -> Probe:
+    """"Is it the table?" about one candidate."""
+    rest = frozenset(candidates) - {candidate}
+    return Probe(IDENTITY, (candidate,), polar=True, branches=(("yes", frozenset([candidate])), ("no", rest)),
+                 cost=(math.log2(max(len(rest), 1)) * len(rest)) / max(len(candidates), 1))
 
 
 def _cost(left: dict) -> float:

@@ -40,7 +40,12 @@ def objects(s: Any, agent: str, model: Optional[str] = None) -> list[str]:
         excluded.update(s.k.find([Statement("?x", "rdf:type", cls)], "?x", models=[model]))
     agents = (s.speaker, s.robot, agent)
     return sorted(x for x in seen if isinstance(x, str) and is_name(x) and ":" not in x and x not in excluded
-                  and x not in agents and not is_class(s, x, model))
+                  and x not in agents and not is_class(s, x, model) and is_thing(s, x, model))
+
+
+def is_thing(s: Any, term: str, model: str) -> bool:
+    """Does the term have a class of the domain (not only owl:/rdf: ones: a property is no thing)?"""
+    return any(":" not in c for c in s.k.classes_of(term, models=[model]))
 
 
 def things(s: Any, perceived: Sequence[str], model: str) -> list[str]:

@@ -76,7 +76,7 @@ def _odd_several(s: Speech, w: Describer) -> str:
     return _p(w).odd_several.format(things=w.names(list(s.ids)))
 
 
-def _option(w: Describer, prop: str, value) -> str:
+def option(w: Describer, prop: str, value) -> str:
     """How a value is offered: "a bottle", "blue", "on the table"."""
     if prop == TYPE:
         return _a(w, value)
@@ -90,7 +90,7 @@ def _guess_ask(s: Speech, w: Describer) -> str:
     """"What kind of thing is it: a bottle or a cup?", "What colour is it?", "Where is it: on the table or
     in the box?" (``count`` 1: an open question, the values not listed)."""
     p = _p(w)
-    options = join([_option(w, s.predicate, v) for v in s.values], "or")
+    options = join([option(w, s.predicate, v) for v in s.values], "or")
     if s.predicate == TYPE:
         return p.guess_kind_open if s.count else p.guess_kind.format(options=options)
     if s.predicate == LOCATION:
@@ -101,7 +101,11 @@ def _guess_ask(s: Speech, w: Describer) -> str:
 
 
 def _guess_yes_no(s: Speech, w: Describer) -> str:
-    return _p(w).guess_yes_no.format(value=_option(w, s.predicate, s.values[0]))
+    return _p(w).guess_yes_no.format(value=option(w, s.predicate, s.values[0]))
+
+
+def _guess_is(s: Speech, w: Describer) -> str:
+    return _p(w).guess_is.format(thing=w.distinguished(s.ids[0], list(s.each) or list(s.ids)))
 
 
 def _guess_found(s: Speech, w: Describer) -> str:
@@ -119,7 +123,7 @@ def _think_reply(s: Speech, w: Describer) -> str:
 
 def _think_told(s: Speech, w: Describer) -> str:
     """"It is yellow." / "It is on the table." (about the secret object, never naming it)."""
-    said = [_option(w, LOCATION if isinstance(v, tuple) else s.predicate, v) for v in s.values]
+    said = [option(w, LOCATION if isinstance(v, tuple) else s.predicate, v) for v in s.values]
     return capitalise(_p(w).think_told.format(value=join(said)))
 
 
@@ -140,7 +144,7 @@ ACTS: dict[str, Callable[[Speech, Describer], str]] = {
     "ask_concept": _ask_concept, "learnt_kind": _learnt_kind, "learnt_object": _learnt_object,
     "odd_ask_object": _odd_ask_object, "odd_ask_kind": _odd_ask_kind, "odd_one": _odd_one,
     "odd_several": _odd_several,
-    "guess_ask": _guess_ask, "guess_yes_no": _guess_yes_no, "guess_found": _guess_found, "guess_tie": _guess_tie,
+    "guess_ask": _guess_ask, "guess_yes_no": _guess_yes_no, "guess_is": _guess_is, "guess_found": _guess_found, "guess_tie": _guess_tie,
     "think_reply": _think_reply, "think_told": _think_told, "think_found": _think_found,
     "think_reveal": _think_reveal,
 }

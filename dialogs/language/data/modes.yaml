@@ -32,6 +32,7 @@ phrases:
   guess_feature_open: "What {feature} is it?"
   guess_place: "Where is it: {options}?"
   guess_yes_no: "Is it {value}?"
+  guess_is: "Is it {thing}?"
   guess_found: "The object is {thing}!"
   guess_lost: "I don't know anything like that that you can see. I give up!"
   guess_tie: "I can't tell {things} apart. You win!"

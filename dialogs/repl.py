@@ -7,6 +7,9 @@ no banner), one line per reply, so the REPL can be scripted. Lines starting with
 ``:`` (and ``help`` / ``?``) are commands of the REPL, never said to the robot:
 see ``HELP``. ``--debug`` also shows the parse, the KB calls the pipeline made,
 and the statements it changed. A farewell ("bye") is answered, then the chat ends.
+``--mode`` (or ``:mode NAME`` in the chat) starts a dialogue mode of the thesis
+(Point & Learn, Odd One Out, the Spy game: ``dialogs.modes``); the robot's
+opening line is printed like a reply.
 """
 
 from __future__ import annotations
@@ -19,6 +22,8 @@ import re
 import sys
 from pathlib import Path
 from typing import Any, Optional, TextIO
+
+from dialogs.modes import MODE_NAMES
 
 QUIT_WORDS = frozenset({"quit", "exit", ":q", ":quit", "/quit", "/exit"})
 HELP_WORDS = frozenset({"help", "?", ":help", ":h"})
@@ -37,6 +42,9 @@ Commands (not said to the robot):
   :debug         show / stop showing the parse, the KB calls and the statements of each turn
   :kb PATTERN    statements of the robot's and your model matching PATTERN (e.g. :kb ?x isIn cardBoardBox,
                  :kb * isOn table); * is anything, ?x a variable
+  :mode [NAME]   show the dialogue mode, or start one: chat (the plain dialogue), point-and-learn,
+                 odd-one-out, spy-guess (you think of something, the robot guesses), spy-answer (the robot
+                 thinks of something, you ask "is it red?")
   :quit          leave (also quit, exit, Ctrl-D)"""
 
 
@@ -49,6 +57,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="scenario YAML (docs/spec/scenario-format.md); default: the built-in living room")
     parser.add_argument("--debug", action="store_true",
                         help="show the parse, the KB calls and the statements added/removed for each input")
+    parser.add_argument("--mode", default="chat", choices=MODE_NAMES,
+                        help="the dialogue mode (default chat, the plain dialogue): point-and-learn, odd-one-out, "
+                             "spy-guess (the robot guesses what you think of), spy-answer (the robot thinks of "
+                             "something, you ask)")
     parser.epilog = "In the chat, type help for what you can say and the commands. Exit status: 0, or 2 when the " \
                     "scene cannot be set up (bad --speaker, --scenario or action library)."
 
@@ -88,6 +100,8 @@ class Chat:
             _print(self.out, f"(debug {'on' if self.debug else 'off'})")
         elif command == ":kb":
             self.show_kb(rest)
+        elif command == ":mode":
+            self.mode(rest.strip())
         elif text.startswith(":"):
             _print(self.out, f"(unknown command {command!r}: type help for the commands)")
         else:
@@ -107,6 +121,21 @@ class Chat:
             self._show_turn(reply)
         _print(self.out, reply.text)
         self.closed = bool(getattr(reply, "closing", False))
+
+    def mode(self, name: str) -> None:
+        """``:mode``: say the mode; ``:mode NAME``: start it and print the robot's opening line."""
+        from dialogs.modes import ModeError, enter
+        if not name:
+            _print(self.out, f"(mode {self.session.mode_name})")
+            return
+        try:
+            opening = enter(self.session, name)
+        except ModeError as exc:
+            _print(self.out, f"({exc})")
+            return
+        _print(self.out, f"(mode {self.session.mode_name})")
+        if opening is not None:
+            _print(self.out, opening.text)
 
     def _show_turn(self, reply: Any) -> None:
         """The KB calls of the turn, the statements it changed, and the reply's kind."""
@@ -253,9 +282,15 @@ def run(args: argparse.Namespace, stdin: Optional[TextIO] = None, out: Optional[
     if interactive:
         _setup_readline()
         where = scene.scenario.path.name if scene.scenario.path else "scenario"
-        _print(out, f"Dialogs chat — scene {where}, you are {speaker!r}, the robot is {scene.robot!r}.")
-        hint = 'Try "what is in the box?". ' if scene.scenario.path == BUILTIN_SCENARIO else ""
+        mode = f", mode {args.mode}" if args.mode != "chat" else ""
+        _print(out, f"Dialogs chat — scene {where}{mode}, you are {speaker!r}, the robot is {scene.robot!r}.")
+        hint = 'Try "what is in the box?". ' if scene.scenario.path == BUILTIN_SCENARIO and not mode else ""
         _print(out, f'{hint}Type "help" for more, "quit" or Ctrl-D to leave.')
+    if args.mode != "chat":
+        from dialogs.modes import enter
+        opening = enter(chat.session, args.mode)
+        if opening is not None:
+            _print(out, opening.text)
     try:
         _loop(chat, stdin, interactive, f"{speaker}> ")
     finally:

@@ -82,17 +82,30 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
     @api.post("/v1/sessions", status_code=201, response_model=m.SessionCreated, tags=["sessions"],
               responses={422: {"model": m.Error}, 503: {"model": m.Error}})
     def create_session(body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
-        """Open a dialogue session for a speaker (one the scene does not know gets a warning)."""
+        """Open a dialogue session for a speaker (one the scene does not know gets a warning), in a dialogue
+        mode if asked (``opening`` is then what the robot says first)."""
+        from dialogs.modes import PLAIN, ModeError, enter, mode_spec
+
         speaker = (body.speaker if body else None) or scene.speaker
         problem = speaker_problem(speaker, scene.robot)
         if problem:
             raise HTTPException(422, f"speaker: {problem}")
+        asked = body.mode if body else None
+        try:
+            mode = mode_spec(asked.model_dump(exclude_none=True) if isinstance(asked, m.ModeIn) else asked)
+        except ModeError as exc:
+            raise HTTPException(422, f"mode: {exc}") from None
         warning = scene.ensure_agent(speaker)
         try:
             entry = store.create(speaker)
         except StoreFull as exc:
             raise HTTPException(503, str(exc)) from None
-        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning)
+        opening = None
+        if mode.name != PLAIN:
+            with entry.lock:
+                opening = enter(entry.session, mode)
+        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning, mode=mode.name,
+                                opening=m.ReplyOut(**opening.to_json()) if opening is not None else None)
 
     @api.post("/v1/sessions/{session_id}/messages", response_model=m.ReplyOut, tags=["sessions"],
               responses={404: {"model": m.Error}, 409: {"model": m.Error}})
@@ -122,6 +135,7 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore) -> None:
         history = [m.Exchange(utterance=u, reply=r) for u, r in list(entry.session.history)]
         pending = entry.session.pending
         return m.SessionInfo(session_id=entry.id, speaker=entry.speaker, history=history,
+                             mode=getattr(entry.session, "mode_name", "chat"),
                              pending=pending.to_json() if pending is not None else None)
 
     @api.delete("/v1/sessions/{session_id}", status_code=204, tags=["sessions"],

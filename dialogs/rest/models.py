@@ -11,6 +11,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 
 from dialogs.dialogue.reply import ReplyKind
+from dialogs.modes import MODE_NAMES
 from dialogs.scene import ID_PATTERN
 
 MAX_STATEMENTS = 1000        # per request
@@ -28,20 +29,42 @@ class Request(BaseModel):
 
 # ---------------------------------------------------------------- sessions
 
+ModeName = Literal[MODE_NAMES]
+
+
+class ModeIn(Request):
+    """A dialogue mode with its options (each mode takes only its own)."""
+
+    name: ModeName
+    secret: Optional[str] = Field(default=None, pattern=ID_PATTERN, max_length=64,
+                                  description="spy-answer: the object the robot thinks of (default: a random one)")
+    seed: Optional[int] = Field(default=None, description="spy-answer: seed of the robot's random choices")
+    expected: Optional[list[ModelId]] = Field(default=None, max_length=20, description="odd-one-out: classes every "
+                                              "object should belong to (thesis: Tableware, Food)")
+
+
 class SessionCreate(Request):
     """Open a dialogue; ``speaker`` is the id of the person talking (default: the scenario's speaker)."""
 
     speaker: Optional[str] = Field(default=None, pattern=ID_PATTERN, max_length=64,
                                    examples=["ACHILLE"])
+    mode: Union[ModeName, ModeIn, None] = Field(
+        default=None, examples=["spy-guess"],
+        description="the dialogue mode: chat (the plain dialogue, default), point-and-learn, odd-one-out, spy-guess "
+                    "(the robot guesses what the speaker thinks of), spy-answer (the robot thinks of something and "
+                    "answers the speaker's questions); a name, or an object with the mode's options")
 
 
 class SessionCreated(BaseModel):
-    """The new session's id (use it in the other session routes) and its speaker."""
+    """The new session's id (use it in the other session routes), its speaker and mode."""
 
     session_id: str
     speaker: str
     warning: Optional[str] = Field(default=None, description="set when the scene does not know the speaker: "
                                    "a model was made for them from what everybody knows")
+    mode: str = Field("chat", description="the session's dialogue mode")
+    opening: Optional["ReplyOut"] = Field(default=None, description="what the robot says to open the mode (a "
+                                          "clarification when it asks: the next message answers it)")
 
 
 class MessageIn(Request):
@@ -89,6 +112,7 @@ class SessionInfo(BaseModel):
 
     session_id: str
     speaker: str
+    mode: str = Field("chat", description="the session's dialogue mode")
     pending: Optional[Clarification] = Field(description="the open clarification question, if any")
     history: list[Exchange]
 
@@ -141,3 +165,6 @@ class Error(BaseModel):
     """Every 4xx/5xx body: the reason in words (or, for 422, the list of invalid fields)."""
 
     detail: Any
+
+
+SessionCreated.model_rebuild()   # its ``opening`` is a ReplyOut, defined after it

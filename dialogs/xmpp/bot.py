@@ -1,7 +1,10 @@
 """The XMPP bot: chat messages from allowed JIDs go to that JID's Session; replies go back as chat.
 
 Clarification questions and their answers are ordinary messages (the session
-knows that the next message answers its open question). Turns run in a worker
+knows that the next message answers its open question). With a dialogue mode
+(``mode``: Point & Learn, Odd One Out, the Spy game), a person's first message
+gets the robot's opening line first, then its reply; ``/mode NAME`` switches
+the mode of that person's dialogue. Turns run in a worker
 thread so the XMPP connection keeps being served while the pipeline works;
 one turn at a time per JID. The bot reconnects whenever the connection drops.
 """
@@ -25,9 +28,10 @@ class DialogsBot(slixmpp.ClientXMPP):
     """The robot as a chat contact; ``allowed`` maps bare JIDs to speaker ids."""
 
     def __init__(self, jid: str, password: str, new_session: Callable[[str], Any], allowed: dict[str, str],
-                 address: Optional[tuple[str, int]] = None, ca_file: Optional[str] = None):
+                 address: Optional[tuple[str, int]] = None, ca_file: Optional[str] = None, mode: Any = None):
         super().__init__(jid, password)
         self.new_session = new_session
+        self.mode = mode                 # the dialogue mode of every new session (dialogs.modes), None: plain
         self.allowed = dict(allowed)
         self.address = address
         if ca_file:
@@ -114,18 +118,39 @@ class DialogsBot(slixmpp.ClientXMPP):
             return
         lock = self.turn_locks.setdefault(sender, asyncio.Lock())
         async with lock:   # one turn at a time per person; other people are served in parallel
-            text = await self.loop.run_in_executor(None, self._turn, sender, speaker, body)
-        self.send_message(mto=msg["from"], mbody=text, mtype="chat")
+            texts = await self.loop.run_in_executor(None, self._turn, sender, speaker, body)
+        for text in texts:
+            self.send_message(mto=msg["from"], mbody=text, mtype="chat")
 
-    def _turn(self, sender: str, speaker: str, body: str) -> str:
-        """Run one turn of ``sender``'s session (in a worker thread) and return the reply text."""
+    def _turn(self, sender: str, speaker: str, body: str) -> list[str]:
+        """Run one turn of ``sender``'s session (in a worker thread) and return the texts to send: the mode's
+        opening line first for a new session, then the reply."""
+        from dialogs.modes import ModeError, enter
         try:
+            texts = []
             session = self.sessions.get(sender)
             if session is None:
                 session = self.sessions[sender] = self.new_session(speaker)
+                if self.mode is not None:
+                    texts += self._opened(speaker, enter(session, self.mode))
+            command, _, name = body.strip().partition(" ")
+            if command == "/mode":
+                try:
+                    opened = self._opened(speaker, enter(session, name.strip() or "chat"))
+                except ModeError as exc:
+                    opened = [f"({exc})"]
+                return texts + (opened or [f"(mode {session.mode_name})"])
             reply = session.handle(body)
             log.info("%s: %r -> %s %r", speaker, body[:200], reply.kind, reply.text[:200])
-            return reply.text or "…"
+            return texts + [reply.text or "…"]
         except Exception:   # Session.handle never raises; this guards the bot against a broken scene
             log.exception("turn of %s failed", sender)
-            return "Sorry, something went wrong on my side."
+            return ["Sorry, something went wrong on my side."]
+
+    @staticmethod
+    def _opened(speaker: str, opening: Any) -> list[str]:
+        """The opening line of a mode, to send (none when the mode opens silently)."""
+        if opening is None:
+            return []
+        log.info("%s: mode opened -> %r", speaker, opening.text[:200])
+        return [opening.text]

@@ -11,6 +11,8 @@ import os
 import sys
 from typing import Optional
 
+from dialogs.modes import MODE_NAMES
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Declare the options of ``dialogs xmpp``."""
@@ -29,6 +31,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the embedded KB (default) or a KB-API server (reset to the scenario)")
     parser.add_argument("--scenario", metavar="FILE",
                         help="scenario YAML (docs/spec/scenario-format.md); default: the built-in living room")
+    parser.add_argument("--mode", default="chat", choices=MODE_NAMES,
+                        help="the dialogue mode of every person's session (default chat, the plain dialogue); a "
+                             "message /mode NAME switches the mode of that person's dialogue")
     parser.epilog = ("Exit status: 0 stopped by SIGINT/SIGTERM, 2 bad options, unreadable password file or a scene "
                      "that cannot be set up (the reason in one line on stderr).")
 
@@ -134,7 +139,8 @@ def run(args: argparse.Namespace) -> int:
     stop = asyncio.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         loop.add_signal_handler(sig, stop.set)
-    bot = DialogsBot(str(jid), password, scene.new_session, allowed, address=address, ca_file=ca_file)
+    bot = DialogsBot(str(jid), password, scene.new_session, allowed, address=address, ca_file=ca_file,
+                     mode=None if args.mode == "chat" else args.mode)
     bot.start()
     try:
         loop.run_until_complete(stop.wait())

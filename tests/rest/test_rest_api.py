@@ -133,7 +133,7 @@ def test_session_lifecycle(client):
     assert response.status_code == 201 and response.json()["speaker"] == "tom", response.text
     sid = response.json()["session_id"]
     assert client.get(f"/v1/sessions/{sid}").json() == {
-        "session_id": sid, "speaker": "tom", "pending": None, "history": []}
+        "session_id": sid, "speaker": "tom", "mode": "chat", "pending": None, "history": []}
     assert client.delete(f"/v1/sessions/{sid}").status_code == 204
     for response in (client.get(f"/v1/sessions/{sid}"), client.delete(f"/v1/sessions/{sid}"),
                      client.post(f"/v1/sessions/{sid}/messages", json={"text": "hello"}),

@@ -33,7 +33,8 @@ def prosody(tmp_path_factory):
 class Bot:
     """``dialogs xmpp`` as a child process, its log in a file; always stopped."""
 
-    def __init__(self, tmp: Path, prosody, jid: str, password: str, allow: list[str]):
+    def __init__(self, tmp: Path, prosody, jid: str, password: str, allow: list[str], scenario: Path = SCENARIO,
+                 extra: tuple[str, ...] = ()):
         password_file = tmp / "robot.password"
         password_file.write_text(password + "\n")   # the trailing newline must be ignored
         self.log_path = tmp / "bot.log"
@@ -42,7 +43,7 @@ class Bot:
             self.process = subprocess.Popen(
                 [str(DIALOGS), "xmpp", "--jid", jid, "--password-file", str(password_file),
                  "--server", f"127.0.0.1:{prosody.port}", "--ca-file", str(prosody.ca_file),
-                 "--allow", *allow, "--scenario", str(SCENARIO)],
+                 "--allow", *allow, "--scenario", str(scenario), *extra],
                 stdin=subprocess.DEVNULL, stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
 
     def log(self) -> str:

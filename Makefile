@@ -31,6 +31,7 @@ bench: venv
 	$(BIN)/python bench/parse.py
 	$(BIN)/python bench/dialogue.py
 	$(BIN)/python bench/rest.py
+	$(BIN)/python bench/spy.py
 
 # Everything the build and the tests create (what .gitignore lists; tests/test_packaging.py checks it).
 clean:

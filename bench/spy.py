@@ -66,8 +66,8 @@ def play(session, secret: str) -> tuple[int, bool, bool]:
         reply = session.handle(truthful(mode, session, secret))
         turns += 1
     found = reply.answer == [secret]
-    tie = not found and mode.games and not mode.games[-1][2] and mode.probe is None and mode.left is None
-    return mode.questions, found, bool(tie and "apart" in reply.text)
+    last = session.last_doc.units[-1].outcome.speech.act if session.last_doc and session.last_doc.units else None
+    return mode.questions, found, last == "guess_tie"
 
 
 def scenes(paths):
@@ -109,12 +109,11 @@ def main() -> int:
                 ties += tie
                 if questions > bound(len(things)):
                     over.append((name, secret, questions))
-            rows.append((name, len(things), len(asked), max(asked), sum(asked) / len(asked), bound(len(things)),
-                         sum(1 for _ in asked)))
+            rows.append((name, len(things), len(asked), max(asked), sum(asked) / len(asked), bound(len(things))))
         finally:
             kb.close()
     print(f"{'scene':28} {'candidates':>10} {'games':>6} {'max q':>6} {'mean q':>7} {'bound':>6}")
-    for name, n, g, most, mean, b, _ in rows:
+    for name, n, g, most, mean, b in rows:
         print(f"{name:28} {n:10d} {g:6d} {most:6d} {mean:7.2f} {b:6d}")
     print(f"spy-guess: {games} games over {len(rows)} scenes in {time.perf_counter() - started:.1f} s; "
           f"found {found_all}, ties {ties} (candidates nothing tells apart)")

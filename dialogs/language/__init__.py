@@ -1,12 +1,13 @@
 """Everything Dialogs knows about English, loaded once and passed to every stage.
 
 The data files of ``data/`` (closed-class words, the parser's word lists,
-preprocessing, number words, the grounding vocabulary, the robot's phrases) and
-the action library are validated by the schemas of ``schema.py`` when loaded:
+preprocessing, number words, the grounding vocabulary, the robot's phrases, the
+dialogue modes' lines and words) and the action library are validated by the schemas of ``schema.py`` when loaded:
 an unknown key, a wrong type or a bad slot is a :class:`LanguageDataError`
 naming the file and the key. ``Language`` holds the views the stages read
 (``lexicon`` for the parser, ``vocab`` for resolution and interpretation,
-``phrases`` for verbalisation, ``actions`` for the verbs). Nothing reads these
+``phrases`` for verbalisation, ``actions`` for the verbs, ``modes`` for the
+dialogue modes). Nothing reads these
 files anywhere else, and no module keeps a global copy: front ends load a
 ``Language`` (``load_language()``) and hand it down.
 """

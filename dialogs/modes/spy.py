@@ -75,11 +75,12 @@ class SpyGuess(Mode):
                 return (line("mode_line", words=("guess_wrong",)),)
             if reading.agrees(sentences, text, vocab):
                 return (Outcome("social", Speech("social", words=("agreement",))),)
+        asks = bool(sentences) and sentences[0].type in ("w_question", "yes_no_question")
         if self.left is None or self.probe is None:
             if sentences and all(x.type in vocab.social_types for x in sentences):
                 return (line("mode_line", words=("guess_opening",)),)     # "hello": no hint yet
-            return self._start(s, sentences)
-        if sentences and sentences[0].type in ("w_question", "yes_no_question"):
+            return None if asks else self._start(s, sentences)
+        if asks:
             return None                            # a question of the speaker's: answered, then asked again
         left = self._read(s, text, sentences)
         if left is None:

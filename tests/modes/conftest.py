@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-HERE = Path(__file__).parent
-BREAKFAST = HERE / "breakfast.yaml"     # Odd One Out / Point & Learn: known cup and plate, two unknown clusters
-SPY = HERE / "spy.yaml"                 # the Spy game of figure 6.9
+DATA = Path(__file__).resolve().parents[2] / "dialogs" / "data"       # the modes' demo scenes
+BREAKFAST = DATA / "breakfast.yaml"     # Odd One Out / Point & Learn: known cup and plate, two unknown clusters
+SPY = DATA / "spy_game.yaml"            # the Spy game of figure 6.9
 
 
 @pytest.fixture(scope="session")

@@ -11,7 +11,7 @@ import pytest
 from test_xmpp_bot import Bot
 from xmpp_harness import ChatClient, Prosody
 
-SCENE = Path(__file__).parents[1] / "modes" / "breakfast.yaml"   # a cup and a plate, two unknown clusters
+SCENE = Path(__file__).parents[2] / "dialogs" / "data" / "breakfast.yaml"   # a cup, a plate, two unknown clusters
 
 pytestmark = [pytest.mark.needs("prosody", "prosodyctl", "openssl"), pytest.mark.slow]
 

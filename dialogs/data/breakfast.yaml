@@ -1,5 +1,6 @@
-# Odd One Out and Point & Learn (thesis figures 6.4-6.6): a breakfast table with a cup and a plate the robot
-# knows, and two clusters perception only gives as objects with a colour.
+# The demo scene of the Odd One Out and Point & Learn modes (thesis figures 6.4-6.6): a breakfast table
+# with a cup and a plate the robot knows, and two clusters perception only gives as objects with a colour.
+# `dialogs chat --scenario dialogs/data/breakfast.yaml --mode odd-one-out`
 speaker: human
 kb:
   all:

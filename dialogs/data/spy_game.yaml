@@ -1,4 +1,5 @@
-# The Spy game (thesis figures 6.8-6.9): what the human can see, and one bottle hidden from them.
+# The demo scene of the Spy game modes (thesis figures 6.8-6.9): what the human can see, and one bottle
+# hidden from them. `dialogs chat --scenario dialogs/data/spy_game.yaml --mode spy-guess` (or spy-answer)
 speaker: human
 kb:
   all:

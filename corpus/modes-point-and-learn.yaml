@@ -161,3 +161,26 @@ cases:
       - say: a samovar is a container
         expect:
           statements: [Samovar rdfs:subClassOf Container]
+
+  - id: learn-that-asks-too
+    source: "thesis 5.3.3 ('Learn that...' creates a concept) within Point & Learn: the new class is asked about"
+    mode: point-and-learn
+    turns:
+      - before:
+          add:
+            all: [obj_12 rdf:type Object]
+            tom: [tom pointsAt obj_12]
+        say: learn that this is a samovar
+        clarify:
+          - question: ^what is a samovar\?$
+            answer: a kind of container
+        expect:
+          statements: [obj_12 rdf:type Samovar, Samovar rdfs:subClassOf Container]
+
+  - id: a-placed-class-is-not-asked-about
+    source: "Point & Learn: 'a samovar is a container' says what it is already"
+    mode: point-and-learn
+    turns:
+      - say: a samovar is a container
+        expect:
+          statements: [Samovar rdfs:subClassOf Container]

@@ -26,12 +26,10 @@ CLASS = Statement("?c", "rdf:type", "owl:Class")
 
 
 def created_class(outcome: Outcome) -> Optional[str]:
-    """The class an outcome declares (``X rdf:type owl:Class``), if any."""
-    for _, stmts in outcome.add + outcome.safe_add:
-        for st in stmts:
-            if st.p == CLASS.p and st.o == CLASS.o:
-                return st.s
-    return None
+    """The class an outcome declares (``X rdf:type owl:Class``) without placing it (no ``X rdfs:subClassOf``)."""
+    stmts = [st for _, part in outcome.add + outcome.safe_add for st in part]
+    placed = {st.s for st in stmts if st.p == "rdfs:subClassOf"}
+    return next((st.s for st in stmts if st.p == CLASS.p and st.o == CLASS.o and st.s not in placed), None)
 
 
 def lesson(s: Any, stmts: list[Statement], speech: Speech, mentions: tuple = ()) -> Outcome:
@@ -59,11 +57,11 @@ class PointAndLearn(Mode):
         """An unknown class in "this is a X": learn the object as a new X, ask what X is. "what is this?"
         about an object the robot cannot classify: ask what it is."""
         out = unit.outcome
+        learnt = out if out.kind == "ack" else None         # "learn that this is a samovar": a new class
         if unit.intent == "information" and out.kind == "failure" and isinstance(out.speech.cause, UnknownConcept):
             learnt = s.understand(Unit(unit.sentence, learn=True)).outcome
-            cls = created_class(learnt) if learnt is not None and learnt.kind == "ack" else None
-            if cls is None:
-                return None
+        cls = created_class(learnt) if learnt is not None and learnt.kind == "ack" else None
+        if cls is not None:
             self.concept, self.object, self.rounds = cls, None, 1
             return self.ask(replace(learnt, speech=Speech("ask_concept", values=(cls,))))[0]
         subject = unit.groundings.get("subject.0")

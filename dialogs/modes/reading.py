@@ -85,7 +85,7 @@ def class_named(group: NominalGroup, k: Any, vocab: Any) -> tuple[Optional[str],
         cls = k.find_class(text)
         if cls:
             return cls, None
-    new = camel_case(singular(words.lower()))
+    new = camel_case(singular(noun.lower()))          # "a red zorglub": the class is Zorglub, red a feature
     return None, (new if is_word_name(new) else None)
 
 

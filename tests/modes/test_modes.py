@@ -80,6 +80,15 @@ def test_point_and_learn_asks_what_an_unknown_object_is(scene_session):
     assert reply.text == "Alright, it is a laptop." and "OBJ002 rdf:type Laptop" in reply.added["myself"]
 
 
+def test_a_new_class_is_named_after_the_noun_not_its_adjectives(scene_session):
+    session = scene_session(BREAKFAST)
+    enter(session, "point-and-learn")
+    session.kb.add(["human pointsAt OBJ002"], models=["human"])
+    session.handle("what is this?")
+    reply = session.handle("a black samovar")
+    assert reply.text == "What is a samovar?" and "OBJ002 rdf:type Samovar" in reply.added["myself"]
+
+
 # ------------------------------------------------------------------ Odd One Out
 def test_odd_one_out_learns_each_unknown_object_then_tells_the_odd_one(scene_session):
     session = scene_session(BREAKFAST)

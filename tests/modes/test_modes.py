@@ -28,6 +28,15 @@ def test_mode_specs_are_checked():
 
 
 # ------------------------------------------------------------------ Point & Learn
+def pointing_at(scene_session, obj: str, mode: str = "point-and-learn"):
+    """A session of the breakfast scene in ``mode`` (None: the plain dialogue), the speaker pointing at ``obj``."""
+    session = scene_session(BREAKFAST)
+    if mode:
+        enter(session, mode)
+    session.kb.add([f"human pointsAt {obj}"], models=["human"])              # perception: the gesture
+    return session
+
+
 def test_point_and_learn_asks_what_an_unknown_class_is_and_learns_class_and_instance(scene_session):
     session = scene_session(BREAKFAST)
     opening = enter(session, "point-and-learn")
@@ -51,17 +60,14 @@ def test_point_and_learn_asks_what_an_unknown_class_is_and_learns_class_and_inst
 
 def test_without_the_mode_the_unknown_class_is_only_refused(scene_session):
     """What the mode adds: the plain dialogue says it does not know and learns nothing."""
-    session = scene_session(BREAKFAST)
-    session.kb.add(["human pointsAt OBJ001"], models=["human"])
+    session = pointing_at(scene_session, "OBJ001", mode=None)
     reply = session.handle("this is a samovar")
     assert str(reply.kind) == "failure" and reply.text == "I don't know what a samovar is." and not reply.added
     assert session.pending is None
 
 
 def test_point_and_learn_asks_again_an_answer_it_cannot_read(scene_session):
-    session = scene_session(BREAKFAST)
-    enter(session, "point-and-learn")
-    session.kb.add(["human pointsAt OBJ001"], models=["human"])
+    session = pointing_at(scene_session, "OBJ001")
     session.handle("this is a samovar")
     reply = session.handle("hmm")
     assert reply.text == "Sorry, I didn't understand. What is a samovar?" and str(reply.kind) == "clarification"
@@ -71,9 +77,7 @@ def test_point_and_learn_asks_again_an_answer_it_cannot_read(scene_session):
 
 
 def test_point_and_learn_asks_what_an_unknown_object_is(scene_session):
-    session = scene_session(BREAKFAST)
-    enter(session, "point-and-learn")
-    session.kb.add(["human pointsAt OBJ002"], models=["human"])
+    session = pointing_at(scene_session, "OBJ002")
     reply = session.handle("what is this?")
     assert reply.text == "I don't know. What is it?" and str(reply.kind) == "clarification"
     reply = session.handle("my laptop")
@@ -81,9 +85,7 @@ def test_point_and_learn_asks_what_an_unknown_object_is(scene_session):
 
 
 def test_a_new_class_is_named_after_the_noun_not_its_adjectives(scene_session):
-    session = scene_session(BREAKFAST)
-    enter(session, "point-and-learn")
-    session.kb.add(["human pointsAt OBJ002"], models=["human"])
+    session = pointing_at(scene_session, "OBJ002")
     session.handle("what is this?")
     reply = session.handle("a black samovar")
     assert reply.text == "What is a samovar?" and "OBJ002 rdf:type Samovar" in reply.added["myself"]

@@ -91,7 +91,7 @@ def main() -> int:
 
     language = load_language()
     started = time.perf_counter()
-    rows, over, ties, games, found_all = [], [], 0, 0, 0
+    rows, over, ties, games, found_all, every = [], [], 0, 0, 0, []
     for name, scenario in scenes(args.paths):
         kb = build_kb(scenario)
         try:
@@ -104,6 +104,7 @@ def main() -> int:
                 session = Session(kb, scenario.speaker, scenario.robot, language=language)
                 questions, found, tie = play(session, secret)
                 asked.append(questions)
+                every.append(questions)
                 games += 1
                 found_all += found
                 ties += tie
@@ -116,7 +117,8 @@ def main() -> int:
     for name, n, g, most, mean, b in rows:
         print(f"{name:28} {n:10d} {g:6d} {most:6d} {mean:7.2f} {b:6d}")
     print(f"spy-guess: {games} games over {len(rows)} scenes in {time.perf_counter() - started:.1f} s; "
-          f"found {found_all}, ties {ties} (candidates nothing tells apart)")
+          f"found {found_all}, ties {ties} (candidates nothing tells apart); questions per game: max "
+          f"{max(every, default=0)}, mean {sum(every) / max(len(every), 1):.2f}")
     print(f"questions per game within ⌈log2(candidates)⌉ + 1: {games - len(over)} of {games}"
           + ("" if not over else " — over: " + ", ".join(f"{n}/{s} ({q})" for n, s, q in over)))
     return 0

@@ -20,5 +20,6 @@ def test_spy_bench_finds_every_object_within_the_bound():
     assert result.returncode == 0, result.stderr
     rows = {line.split()[0]: line.split()[1:] for line in result.stdout.splitlines()[1:-2]}
     assert rows == {"modes-spy-game": ["3", "3", "2", "1.67", "3"]}, result.stdout
-    assert "spy-guess: 3 games over 1 scenes" in result.stdout and "found 3, ties 0" in result.stdout
+    assert "spy-guess: 3 games over 1 scenes" in result.stdout and "found 3, ties 0" in result.stdout \
+        and "questions per game: max 2, mean 1.67" in result.stdout
     assert result.stdout.rstrip().endswith("questions per game within ⌈log2(candidates)⌉ + 1: 3 of 3")

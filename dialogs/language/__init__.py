@@ -1,12 +1,13 @@
 """Everything Dialogs knows about English, loaded once and passed to every stage.
 
 The data files of ``data/`` (closed-class words, the parser's word lists,
-preprocessing, number words, the grounding vocabulary, the robot's phrases) and
-the action library are validated by the schemas of ``schema.py`` when loaded:
+preprocessing, number words, the grounding vocabulary, the robot's phrases, the
+dialogue modes' lines and words) and the action library are validated by the schemas of ``schema.py`` when loaded:
 an unknown key, a wrong type or a bad slot is a :class:`LanguageDataError`
 naming the file and the key. ``Language`` holds the views the stages read
 (``lexicon`` for the parser, ``vocab`` for resolution and interpretation,
-``phrases`` for verbalisation, ``actions`` for the verbs). Nothing reads these
+``phrases`` for verbalisation, ``actions`` for the verbs, ``modes`` for the
+dialogue modes). Nothing reads these
 files anywhere else, and no module keeps a global copy: front ends load a
 ``Language`` (``load_language()``) and hand it down.
 """
@@ -16,7 +17,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional, Type, TypeVar, Union
+from typing import Any, Optional, Type, TypeVar, Union
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -29,6 +30,7 @@ from dialogs.datafiles import DataFileError
 from dialogs.language.lexicon import Lexicon, build_lexicon
 from dialogs.language.schema import (
     GroundingFile,
+    ModesFile,
     NumbersFile,
     ParserFile,
     PhrasesFile,
@@ -77,6 +79,7 @@ class Phrases:
     internal_error: str
     social_replies: dict
     neutral_determiners: frozenset      # "this bowl" is repeated "the bowl"
+    modes: Any = None                   # the dialogue modes' lines (``modes.yaml``: a ModePhrases)
 
 
 @dataclass(frozen=True)
@@ -87,6 +90,7 @@ class Language:
     vocab: Vocabulary
     phrases: Phrases
     actions: ActionLibrary
+    modes: Any = None                   # the dialogue modes' data (``modes.yaml``: a ModesFile)
 
 
 def read(path: Path, model: Type[M]) -> M:
@@ -110,6 +114,7 @@ def load_language(data_dir: Union[str, Path, None] = None,
                             read(folder / "numbers.yaml", NumbersFile))
     vocab = build_vocabulary(words, read(folder / "grounding.yaml", GroundingFile), parser)
     p = read(folder / "phrases.yaml", PhrasesFile)
+    modes = read(folder / "modes.yaml", ModesFile)
     neutral = frozenset(words.demonstratives) | frozenset(words.wh_words) | \
         frozenset(d for d, q in words.determiner_quantifiers.items() if q == "some")
     phrases = Phrases(locations=dict(p.locations), places=dict(p.places),
@@ -119,11 +124,12 @@ def load_language(data_dir: Union[str, Path, None] = None,
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,
                       truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
-                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral)
+                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral,
+                      modes=modes.phrases)
     if not isinstance(actions, ActionLibrary):
         # a DataFileError when malformed; $DIALOGS_ACTIONS names another library for every command
         actions = load_actions(actions or os.environ.get("DIALOGS_ACTIONS") or DEFAULT_ACTIONS)
-    return Language(lexicon=lexicon, vocab=vocab, phrases=phrases, actions=actions)
+    return Language(lexicon=lexicon, vocab=vocab, phrases=phrases, actions=actions, modes=modes)
 
 
 def check_language(data_dir: Optional[Union[str, Path]] = None) -> None:

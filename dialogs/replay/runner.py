@@ -326,7 +326,8 @@ class Replayer:
             scene = self.scene(target)
             scene.ensure_agent(line["speaker"])
             if line.get("session") and not line.get("refused"):
-                self.sessions[line["session"]] = scene.new_session(line["speaker"])
+                session = self.sessions[line["session"]] = scene.new_session(line["speaker"])
+                self._enter_mode(session, number, line.get("mode"))
             self.say(f"line {number}: session {line['n']} opened for {line['speaker']}")
             return None
         session = self.sessions.get(line["session"])
@@ -336,6 +337,16 @@ class Replayer:
         reply = jsonable(session.handle(line["text"]).to_json())
         self.say(f"line {number}: turn {line['n']} {line.get('speaker', '?')}: {line['text']!r} -> {reply['text']!r}")
         return reply
+
+    def _enter_mode(self, session: Any, number: int, recorded: Any) -> None:
+        """Put a replayed session in its recorded dialogue mode (an unseeded spy-answer may pick another secret)."""
+        from dialogs.modes import PLAIN, ModeError, enter, mode_spec
+        try:
+            spec = mode_spec(recorded)
+        except ModeError as exc:
+            raise ReplayError(f"{self.path}:{number}: mode: {exc}") from None
+        if spec.name != PLAIN:
+            enter(session, spec)
 
     def scene(self, target: Target) -> Any:
         """The scene of the replayed sessions: the recorded robot, speaker and shared statements, the fresh KB."""

@@ -20,6 +20,7 @@ from fastapi.responses import FileResponse, JSONResponse, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 from swagger_ui_bundle import swagger_ui_path
 
+from dialogs.modes import PLAIN, ModeError, enter, mode_spec
 from dialogs.rest import models as m
 from dialogs.scene import speaker_problem
 from dialogs.rest.guards import MAX_BODY, BearerAuth, BodyLimit
@@ -92,6 +93,15 @@ def _step(recorder: Any, kind: str) -> Any:
     return recorder.step(kind) if recorder is not None else contextlib.nullcontext({})
 
 
+def _requested_mode(body: Optional[m.SessionCreate]) -> Any:
+    """The dialogue mode a session creation asks for (the plain chat by default); 422 when unknown."""
+    asked = body.mode if body else None
+    try:
+        return mode_spec(asked.model_dump(exclude_none=True) if isinstance(asked, m.ModeIn) else asked)
+    except ModeError as exc:
+        raise HTTPException(422, f"mode: {exc}") from None
+
+
 def _session_routes(api: FastAPI, scene: Any, store: SessionStore, view: KbView, recorder: Any) -> None:
     """``/v1/sessions``: open a dialogue, post messages, read its state, end it."""
 
@@ -104,13 +114,15 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore, view: KbView,
     @api.post("/v1/sessions", status_code=201, response_model=m.SessionCreated, tags=["sessions"],
               responses={422: {"model": m.Error}, 429: {"model": m.Error}, 503: {"model": m.Error}})
     def create_session(request: Request, body: Optional[m.SessionCreate] = None) -> m.SessionCreated:
-        """Open a dialogue session for a speaker (one the scene does not know gets a warning)."""
+        """Open a dialogue session for a speaker (one the scene does not know gets a warning), in a dialogue
+        mode if asked (``opening`` is then what the robot says first)."""
         speaker = (body.speaker if body else None) or scene.speaker
         problem = speaker_problem(speaker, scene.robot)
         if problem:
             raise HTTPException(422, f"speaker: {problem}")
+        mode, opening = _requested_mode(body), None
         with _step(recorder, "session") as line:
-            line.update(speaker=speaker)
+            line.update(speaker=speaker, mode=mode.to_json())
             warning = scene.ensure_agent(speaker)
             try:
                 entry = store.create(speaker, client=request.client.host if request.client else "")
@@ -121,7 +133,12 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore, view: KbView,
                 line.update(refused=str(exc))
                 raise HTTPException(503, str(exc)) from None
             line.update(session=entry.id)
-        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning)
+            if mode.name != PLAIN:
+                with entry.lock:
+                    opening = enter(entry.session, mode)
+                line.update(opening=opening.text)
+        return m.SessionCreated(session_id=entry.id, speaker=entry.speaker, warning=warning, mode=mode.name,
+                                opening=m.ReplyOut(**opening.to_json()) if opening is not None else None)
 
     @api.post("/v1/sessions/{session_id}/messages", response_model=m.ReplyOut, tags=["sessions"],
               responses={404: {"model": m.Error}, 409: {"model": m.Error}})
@@ -154,6 +171,7 @@ def _session_routes(api: FastAPI, scene: Any, store: SessionStore, view: KbView,
         history = [m.Exchange(utterance=u, reply=r) for u, r in list(entry.session.history)]
         pending = entry.session.pending
         return m.SessionInfo(session_id=entry.id, speaker=entry.speaker, history=history,
+                             mode=getattr(entry.session, "mode_name", "chat"),
                              pending=pending.to_json() if pending is not None else None)
 
     @api.delete("/v1/sessions/{session_id}", status_code=204, tags=["sessions"],

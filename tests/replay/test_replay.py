@@ -245,3 +245,26 @@ def test_a_record_file_that_cannot_be_written_stops_both_servers_at_once(tmp_pat
         done = subprocess.run(argv, capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
         assert done.returncode == 2, done
         assert f"cannot write --record {nowhere}" in done.stderr and "Traceback" not in done.stderr, done.stderr
+
+
+def test_a_session_in_a_dialogue_mode_replays_in_that_mode(tmp_path):
+    """The session line carries its mode (with options); replay enters it, so the turns answer alike."""
+    path = tmp_path / "spy.jsonl"
+    with ServerProcess(scenario=ROOT / "dialogs" / "data" / "spy_game.yaml", extra=["--record", str(path)]) as server:
+        with httpx.Client(base_url=server.url, timeout=120) as client:
+            created = client.post("/v1/sessions", json={"mode": {"name": "spy-answer", "secret": "blue_bottle"}})
+            assert created.status_code == 201, created.text
+            session = created.json()["session_id"]
+            answers = [say(client, session, q)["text"] for q in ("Is it blue?", "Is it on the table?")]
+    assert answers[0].lower().startswith("yes"), answers
+    opened = next(r for r in lines(path) if r.get("kind") == "session")
+    assert opened["mode"] == {"name": "spy-answer", "secret": "blue_bottle"}
+    done = replay(str(path), "--fast")
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "no divergence" in done.stdout
+    records = lines(path)
+    for r in records:
+        if r.get("kind") == "session":
+            r["mode"] = {"name": "spy-answer", "secret": "yellow_bottle"}
+    changed = replay(str(write(tmp_path / "other-secret.jsonl", records)), "--fast")
+    assert changed.returncode == 1 and "yellow_bottle hasColor blue" in changed.stdout, changed.stdout + changed.stderr

@@ -45,10 +45,13 @@ def _substitute(group: NominalGroup, vocab: Vocabulary) -> bool:
 def corrected(original: NominalGroup, correction: NominalGroup, vocab: Vocabulary) -> NominalGroup:
     """The original group with the correction's words instead of its own ("the black stapler" + "the red
     one" → "the red stapler"; "the book" + "the cookbook" → "the cookbook")."""
-    noun, proper = original.noun, original.proper
-    if correction.noun and not _substitute(correction, vocab) and not correction.pronoun:
-        noun, proper = correction.noun, correction.proper
-    return replace(original, noun=noun, proper=proper, adjectives=correction.adjectives or original.adjectives,
+    noun, proper, pronoun = original.noun, original.proper, original.pronoun
+    substitute = _substitute(correction, vocab)
+    if correction.noun and ((original.pronoun and substitute) or (not substitute and not correction.pronoun)):
+        # a pronoun ("it") is corrected as a whole: "the grey one" then stands for a thing said before
+        noun, proper, pronoun = correction.noun, correction.proper, correction.pronoun
+    return replace(original, noun=noun, proper=proper, pronoun=pronoun, det=correction.det or original.det,
+                   adjectives=correction.adjectives or original.adjectives,
                    ordinal=correction.ordinal, relatives=correction.relatives or original.relatives,
                    text=None)
 

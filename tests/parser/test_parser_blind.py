@@ -21,23 +21,19 @@ SETS = {"blind": 200, "blind2": 84, "blind3": 84}           # folder -> number o
 GROUPS = {"complements", "coordination", "modality", "phrasal", "questions", "short", "vocatives"}
 CASES = [(s, f.stem, c) for s in SETS for f in sorted((HERE / s).glob("*.yaml")) for c in load_cases(f)]
 
-_PREPOSITIONAL_VERB = ("a prepositional verb ('look after', 'run into', 'fill in') is read by spaCy as "
-                       "verb + preposition + object, like 'sit in the chair'; telling them apart needs "
-                       "lexical knowledge that the spaCy model does not carry either: its lemmatizer "
-                       "tables list no multi-word verb (lemma_index has none; lemma_exc only inflected "
-                       "forms of 26 irregular ones, such as 'fill_up', none of these)")
+_PREPOSITIONAL_VERB = ("'run into' (meet by chance) is read as verb + preposition + object, like 'sit in the "
+                       "chair': the language data's phrasal_verbs list, which makes 'look after' and 'fill in' "
+                       "keep their particle, leaves it out on purpose, because for a robot 'run into the "
+                       "kitchen' is a motion to a place; nothing in the sentence tells the two apart, and "
+                       "the spaCy model carries no multi-word verb either")
 _NAME_OR_TITLE = ("a capitalised first word before a comma is a name ('Sofia', kept as typed) or a title "
                   "('Doctor', 'Professor', lower-cased in blind2 and blind3): nothing in the sentence tells them "
                   "apart, nor does the model: its WordNet lists are lower-cased and hold 'sofia' (the city) as a "
                   "common noun, its entity recogniser finds no person there, and its tagger's NN/NNP on such "
                   "words was no better than chance over 24 titles and 26 names in a few frames")
 NOT_YET = {
-    ("blind", "phrasal", "Fill in the form."): _PREPOSITIONAL_VERB,
-    ("blind", "phrasal", "My sister looks after the twins."): _PREPOSITIONAL_VERB,
     ("blind", "phrasal", "I ran into Paolo at the bakery."): _PREPOSITIONAL_VERB,
-    ("blind2", "phrasal", "Who will look after the baby?"): _PREPOSITIONAL_VERB,
     ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
-    ("blind3", "phrasal", "My neighbour looks after our cat."): _PREPOSITIONAL_VERB,
     ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
     ("blind3", "vocatives", "Sofia, are you ready?"): _NAME_OR_TITLE,
 }

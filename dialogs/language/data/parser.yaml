@@ -174,9 +174,33 @@ direction_words: [left, right, up, down, back, forward, forwards, backward, back
 
 # A phrasal verb keeps its particle (parse format): "pick up", "turn the music down". spaCy labels most
 # particles `prt`; these verb + particle pairs are those it may read as a preposition with an object
-# ("switch on the light").
-phrasal_verbs: [switch on, switch off, turn on, turn off, pick up, put down, take off, put away,
-                throw away, clean up, give back, bring back, look up]
+# ("switch on the light", "plug in the kettle"): right after such a verb, the word is its particle and
+# the noun after it the verb's object. Common English separable phrasal verbs and idiomatic prepositional
+# verbs. Left out on purpose: pairs that also read as a motion or placement along a path ("run into
+# the kitchen", "go over the bridge", "put on the table", "look into the box"), where the preposition
+# and its object are a place.
+phrasal_verbs: [
+  # in
+  plug in, fill in, hand in, let in, bring in, log in, check in, sign in, key in, type in, tuck in,
+  # on
+  switch on, turn on, try on, log on, pass on,
+  # off
+  switch off, turn off, take off, cut off, wipe off, log off, shut off, drop off, call off, tear off,
+  peel off, brush off, dust off, knock off, scrape off, rinse off,
+  # over
+  hand over, turn over, knock over, tip over, think over, look over,
+  # up
+  pick up, put up, clean up, fill up, set up, give up, look up, hang up, wake up, tidy up, sweep up,
+  wash up, wrap up, fold up, roll up, pack up, back up, warm up, heat up, mop up, stack up, line up,
+  # down
+  put down, write down, turn down, shut down, note down, take down, knock down, set down, wipe down,
+  # out
+  fill out, take out, throw out, find out, point out, try out, sort out, print out, check out, carry out,
+  # away, back
+  put away, throw away, give away, take away, give back, bring back, put back, take back,
+  # prepositional verbs, whose object follows the preposition
+  look after, take after, look for,
+]
 # Adverbial particles: one of these that spaCy reads as an adverb right after the verb (or its object)
 # is the verb's particle ("come back", "put the bottle back").
 particles: [up, down, off, out, away, back, over, around, about, along, apart, aside]

@@ -258,7 +258,7 @@ class _Builder:
             elif dep == "acl" and c.pos_ in VERB_POS:
                 relatives.append(self.participle(c))
         # head noun
-        proper = pronoun = False
+        proper = pronoun = singular_form = False
         low = n.lower_
         quantifier = None
         if kept_whole(n):
@@ -318,13 +318,16 @@ class _Builder:
             proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
         else:
             lemma = n.lemma_.lower() if n.pos_ != "PROPN" else (self._generic_plural_at_start(n) or low)
+            nouns = word_index("noun")
+            if lemma != low and lemma not in nouns and low in nouns:
+                lemma, singular_form = low, True     # "atlas" is no plural of "atla": the word as typed
             if compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
                 noun = "".join(t.text_with_ws if t.pos_ == "PROPN" else t.text_with_ws.lower()
                                for t in self.doc[compounds[0].i:n.i]) + lemma
             else:
                 noun = lemma
             pronoun = noun in lex.pronoun_nouns
-        plural = n.tag_ in ("NNS", "NNPS")
+        plural = n.tag_ in ("NNS", "NNPS") and not singular_form
         if quantifier is None:
             if number is not None:
                 quantifier = "digit"

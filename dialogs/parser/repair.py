@@ -170,6 +170,40 @@ def _surrogate_verbs(doc, nlp, lex: Lexicon):
         return doc
 
 
+# ------------------------------------------------------------------ lower-case names
+def _bare_word_subject(doc, nlp, lex: Lexicon):
+    """ "is marco a librarian", "is lena a student": a lower-case name after the opening "is" and before a
+    determiner is the subject, but spaCy reads it as a verb or an attribute; parse the sentence with the
+    surrogate name there, then put the word back (a common noun when English knows it as one, else a name)."""
+    words = [t for t in doc if not t.is_punct]
+    if nlp is None or len(words) < 4:
+        return doc
+    be, x, det = words[0], words[1], words[2]
+    if be.lemma_.lower() != "be" or be.tag_ not in ("VBZ", "VBP", "VBD") or be.i != 0:
+        return doc
+    closed = lex.wh_words | lex.articles | lex.possessive_determiners | lex.pronoun_nouns | \
+        frozenset(lex.indefinite_pronouns) | lex.possessive_pronouns
+    if not x.is_alpha or not x.is_lower or x.lower_ in closed or x.pos_ in ("PRON", "DET", "PART", "ADP") \
+            or x.lower_ == "there":
+        return doc
+    if det.lower_ not in lex.articles and det.lower_ not in lex.possessive_determiners:
+        return doc
+    if x.dep_ == "nsubj" and x.head.i == be.i:
+        return doc
+    name = lex.surrogate_name
+    masked = doc[:x.i].text_with_ws + name + x.whitespace_ + doc[x.i + 1:].text_with_ws
+    new = nlp(masked)
+    if len(new) != len(doc) or new[x.i].dep_ != "nsubj" or new[x.i].head.i != be.i:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(new)
+    known = x.lower_ in word_index("noun")
+    tags[x.i], pos[x.i], lemmas[x.i] = ("NN", "NOUN", x.lower_) if known else ("NNP", "PROPN", x.text)
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
 # ------------------------------------------------------------------ one-word fragments
 def _retag_one_word(doc, nlp):
     """ "Juice." (also "Juice please.", whose "please" preprocess drops): with the final stop the tagger
@@ -238,8 +272,14 @@ def _relabel_copula_questions(doc, lex: Lexicon):
             changed = True
         elif subj:
             appos = [c for c in s.children if c.dep_ == "appos" and c.i > s.i and c.pos_ in ("NOUN", "PROPN")]
+            late = [c for c in s.children if c.dep_ == "amod" and c.i > s.i]
             if appos:           # "is Jerry a human?": the apposition is the predicate
                 heads[appos[0].i], labels[appos[0].i] = root.i, "attr"
+                changed = True
+            elif late and late[-1].i == words[-1].i:
+                # "is the box heavy?": an adjective after its noun is the copula's predicate
+                for c in late:
+                    heads[c.i], labels[c.i] = root.i, "acomp"
                 changed = True
     if not changed and not subj and len(attrs) == 1 and not any(t.tag_ in ("WP", "WDT", "WRB") for t in words):
         # "Is the blue bottle on the table?": spaCy gives no subject, only an attribute
@@ -429,6 +469,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
+        doc = _bare_word_subject(doc, nlp, lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -131,3 +131,32 @@ def test_repair_keeps_words_and_text(parse):
     s = r.sentences[0]
     assert s.text == "does Tom like bottle_2?"
     assert s.verbs[0].verb == "like" and s.verbs[0].direct_objects[0].noun == "bottle_2"
+
+
+def test_noun_lemma_unknown_to_english_keeps_the_word_as_typed(nlp, parse):
+    # spaCy: "atlas" tagged NNS with the lemma "atla", which English does not know
+    assert nlp("Is the atlas on the shelf?")[2].lemma_ == "atla"
+    g = parse("Is the atlas on the shelf?").sentences[0].subject[0]
+    assert g.noun == "atlas" and g.quantifier == "one"
+    assert parse("give me the atlases").sentences[0].verbs[0].direct_objects[0].noun == "atlas"
+
+
+@pytest.mark.parametrize("text,subject,obj", [("is marco a librarian", "marco", "librarian"),
+                                              ("is lena a student", "lena", "student"),
+                                              ("is priya a human", "priya", "human")])
+def test_lower_case_name_after_the_opening_copula_is_the_subject(nlp, parse, text, subject, obj):
+    # spaCy: the name is a verb ("marco/VB ROOT"), an attribute or an adjective
+    assert nlp(text)[1].dep_ != "nsubj"
+    s = parse(text).sentences[0]
+    assert s.type == "yes_no_question" and s.subject[0].noun == subject
+    assert s.verbs[0].verb == "be" and s.verbs[0].direct_objects[0].noun == obj
+
+
+@pytest.mark.parametrize("text,noun,adjective", [("is the box heavy?", "box", "heavy"),
+                                                 ("is the cardboard box heavy?", "cardboard box", "heavy")])
+def test_adjective_after_its_noun_in_a_copula_question_is_the_predicate(nlp, parse, text, noun, adjective):
+    # spaCy: "heavy/amod" of the subject noun, so the question would have no predicate
+    assert any(t.dep_ == "amod" and t.i > t.head.i for t in nlp(text))
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == noun and not s.subject[0].adjectives
+    assert s.verbs[0].direct_objects[0].adjectives[0][0] == adjective

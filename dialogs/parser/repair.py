@@ -295,6 +295,28 @@ def _relabel_copula_questions(doc, lex: Lexicon):
         return doc
 
 
+def _relabel_wh_determiners(doc, lex: Lexicon):
+    """ "which humans do you know?": spaCy makes "which" the object and "humans" a second subject of the verb;
+    the wh-word is the noun's determiner and the noun the questioned object."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 4:
+        return doc
+    wh, noun = words[0], words[1]
+    if wh.lower_ not in lex.wh_words or wh.tag_ != "WDT" or wh.dep_ == "det" or noun.pos_ not in ("NOUN", "PROPN"):
+        return doc
+    verb = noun.head
+    if noun.dep_ != "nsubj" or wh.head.i != verb.i or \
+            not any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
+    labels[noun.i] = wh.dep_
+    try:
+        return _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
 
 
@@ -472,4 +494,5 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _bare_word_subject(doc, nlp, lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
+    doc = _relabel_wh_determiners(doc, lex)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

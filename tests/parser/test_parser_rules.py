@@ -160,3 +160,13 @@ def test_adjective_after_its_noun_in_a_copula_question_is_the_predicate(nlp, par
     s = parse(text).sentences[0]
     assert s.subject[0].noun == noun and not s.subject[0].adjectives
     assert s.verbs[0].direct_objects[0].adjectives[0][0] == adjective
+
+
+def test_lower_case_which_is_the_determiner_of_the_asked_noun(nlp, parse):
+    # spaCy: "which/dobj" and "humans/nsubj", a second subject beside "you"
+    raw = _raw(nlp, "which humans do you know?")
+    assert raw["which"][1] == "dobj" and raw["humans"][1] == "nsubj"
+    s = parse("which humans do you know?").sentences[0]
+    assert s.subject[0].noun == "you"
+    g = s.verbs[0].direct_objects[0]
+    assert g.det == "which" and g.noun == "human"

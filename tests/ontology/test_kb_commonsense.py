@@ -127,3 +127,15 @@ def test_a_box_holding_two_things_with_oro_owl(kb_with_oro):
     kb_with_oro.add(["book1 rdf:type Book", "book1 isIn cardBoardBox"])
     result = kb_with_oro.check_consistency()
     assert result["consistent"], result["explanation"]
+
+
+@pytest.mark.parametrize("said,spark", [("isLeftOf", "leftOf"), ("isRightOf", "rightOf"),
+                                        ("isFrontOf", "inFrontOf"), ("isBehind", "behind")])
+def test_relative_position_names_are_the_spark_relations(kb, said, spark):
+    """Issue 10 names the agent-dependent relations isLeftOf...; the ontology makes them the SPARK ones."""
+    kb.add([f"lamp_9 {said} laptop_9"])
+    assert kb.exist(f"lamp_9 {spark} laptop_9") and kb.exist("lamp_9 hasRelativePosition laptop_9")
+    kb.remove([f"lamp_9 {said} laptop_9"])
+    kb.add([f"globe_9 {spark} desk_9"])
+    assert kb.exist(f"globe_9 {said} desk_9")
+    kb.remove([f"globe_9 {spark} desk_9"])

@@ -52,9 +52,11 @@ class Phrases:
     """How the robot says things (``phrases.yaml``), plus the determiners it replaces by "the"."""
 
     locations: dict
+    sides: dict
     relations: dict
     features: dict
     plurals: dict
+    past_tense: dict
     numbers: tuple
     perspective_swap: dict
     unspeakable_classes: tuple
@@ -64,6 +66,7 @@ class Phrases:
     truncated_input: str
     answer_not_understood: str
     internal_error: str
+    help_reply: str
     social_replies: dict
     neutral_determiners: frozenset      # "this bowl" is repeated "the bowl"
 
@@ -107,12 +110,13 @@ def load_language(data_dir: Union[str, Path, None] = None,
     p = read(folder / "phrases.yaml", PhrasesFile)
     neutral = frozenset(words.demonstratives) | frozenset(words.wh_words) | \
         frozenset(d for d, q in words.determiner_quantifiers.items() if q == "some")
-    phrases = Phrases(locations=dict(p.locations), relations=dict(p.relations), features=dict(p.features),
-                      plurals=dict(p.plurals), numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
+    phrases = Phrases(locations=dict(p.locations), sides=dict(p.sides), relations=dict(p.relations), features=dict(p.features),
+                      plurals=dict(p.plurals), past_tense=dict(p.past_tense), numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,
                       truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
-                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral)
+                      internal_error=p.internal_error, help_reply=" ".join(p.help_reply.split()),
+                      social_replies=dict(p.social_replies), neutral_determiners=neutral)
     if not isinstance(actions, ActionLibrary):
         try:
             actions = load_actions(actions or DEFAULT_ACTIONS)

@@ -136,6 +136,12 @@ class GroundingFile(_Strict):
     location_root: str
     capability_verbs: Words
     relation_verbs: dict[str, str]
+    knowing_predicate: str
+    about_prepositions: Words
+    relational_nouns: dict[str, str]
+    help_verbs: Words
+    situation_class: str
+    any_action_verbs: Words
     goal_verbs: dict[str, Literal["any", "conditional"]]
     goal_object_action: str
     request_modals: Words
@@ -148,9 +154,11 @@ class PhrasesFile(_Strict):
     """``phrases.yaml``: how the robot says things."""
 
     locations: dict[str, str]
+    sides: dict[str, str]
     relations: dict[str, tuple[str, str]]
     features: dict[str, str]
     plurals: dict[str, str]
+    past_tense: dict[str, str]
     numbers: Words
     perspective_swap: dict[str, str]
     unspeakable_classes: Words
@@ -160,4 +168,5 @@ class PhrasesFile(_Strict):
     truncated_input: str
     answer_not_understood: str
     internal_error: str
+    help_reply: str
     social_replies: dict[SentenceType, str]

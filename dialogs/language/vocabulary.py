@@ -42,6 +42,12 @@ class Vocabulary:
     location_root: str
     directions: frozenset
     relation_verbs: dict
+    knowing_predicate: str
+    about_prepositions: frozenset
+    relational_nouns: dict
+    help_verbs: frozenset
+    situation_class: str
+    any_action_verbs: frozenset
     goal_verbs: dict
     goal_object_action: str
     capability_verbs: frozenset
@@ -112,6 +118,12 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         location_root=g.location_root,
         directions=lower(g.directions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
+        knowing_predicate=g.knowing_predicate,
+        about_prepositions=lower(g.about_prepositions),
+        relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
+        help_verbs=lower(g.help_verbs),
+        situation_class=g.situation_class,
+        any_action_verbs=lower(g.any_action_verbs),
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,
         capability_verbs=lower(g.capability_verbs),

@@ -44,6 +44,22 @@ def inner(phrase: str) -> str:
     return phrase[:1].lower() + phrase[1:] if first in ("The", "A", "An", "It", "You", "Your", "My") else phrase
 
 
+# Regular inflections: (pattern of the word's end, letters cut, ending), the first match applies
+PLURAL = ((r"(s|x|z|ch|sh)$", 0, "es"), (r"[^aeiou]y$", 1, "ies"), (r"$", 0, "s"))
+PAST = ((r"e$", 0, "d"), (r"[^aeiou]y$", 1, "ied"), (r"$", 0, "ed"))
+THIRD = ((r"(s|x|z|ch|sh|o)$", 0, "es"), (r"[^aeiou]y$", 1, "ies"), (r"$", 0, "s"))
+
+
+def inflect(word: str, irregular: dict, rules) -> str:
+    """A form of a word: from the table of irregular forms, else by the first regular rule that matches."""
+    if word in irregular:
+        return irregular[word]
+    for pattern, cut, ending in rules:
+        if re.search(pattern, word):
+            return word[:len(word) - cut] + ending
+    return word
+
+
 class English:
     """Word forms and phrase choices, from the language's ``phrases`` data."""
 
@@ -53,15 +69,19 @@ class English:
     def plural(self, noun: str) -> str:
         """Plural of a noun phrase's head (last word)."""
         head, _, last = noun.rpartition(" ")
-        if last in self.phrases.plurals:
-            p = self.phrases.plurals[last]
-        elif re.search(r"(s|x|z|ch|sh)$", last):
-            p = last + "es"
-        elif re.search(r"[^aeiou]y$", last):
-            p = last[:-1] + "ies"
-        else:
-            p = last + "s"
-        return f"{head} {p}".strip()
+        return f"{head} {inflect(last, self.phrases.plurals, PLURAL)}".strip()
+
+    def past(self, verb: str) -> str:
+        """The past tense of a verb ("give" → "gave", "pick up" → "picked up", "carry" → "carried")."""
+        head, _, rest = verb.partition(" ")
+        return f"{inflect(head, self.phrases.past_tense, PAST)} {rest}".strip()
+
+    def present(self, verb: str, third_person: bool) -> str:
+        """The present tense of a verb ("gives" for Tom, "give" for you)."""
+        head, _, rest = verb.partition(" ")
+        if third_person:
+            head = inflect(head, {"have": "has", "be": "is"}, THIRD)
+        return f"{head} {rest}".strip()
 
     def number(self, n: int) -> str:
         """"two" for 2 (digits above the words the data has)."""

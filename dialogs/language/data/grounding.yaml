@@ -124,6 +124,29 @@ relation_verbs:
   know: knows
   belong: belongsTo                   # "the book belongs to me", "who does the book belong to?"
 
+# Knowing (thesis 3.2, one model per agent): an agent knows what its model holds, so "do you know Lena?",
+# "what books do you know?" and "what do you know about the box?" are answered from the knower's model,
+# not only from statements with this predicate. `about_prepositions` introduce what the question is about.
+knowing_predicate: knows
+about_prepositions: [about, of]
+
+# Relational nouns of place in questions ("which binder is at the left?", "what is on your right?"): the
+# relation to the anchor (the possessor; without one, the thing at that end among those asked about)
+relational_nouns:
+  left: leftOf
+  right: rightOf
+  front: inFrontOf
+  back: behind
+
+# "help" alone (no object, no complement): a request for the short help reply; "help me" stays an order
+help_verbs: [help, assist]
+
+# What an order creates and an action is (thesis figure 5.5): a situation is never a candidate, an answer or a
+# word of a reply; it is said as the action it is ("you asked me to bring you the drill").
+situation_class: Situation
+# "what did you do?", "what is Tom doing?": a verb standing for any action of its subject
+any_action_verbs: [do]
+
 # Verbs expressing a desire of the subject: their secondary verb (or object) is what is desired.
 # The value says in which tense the verb is a desire ("I'd like" but not "I like").
 goal_verbs:

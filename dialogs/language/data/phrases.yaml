@@ -13,6 +13,13 @@ locations:
   rightOf: on the right of
   isAt: at
 
+# side relations -> the relational noun naming the side ("the cup is at your left")
+sides:
+  leftOf: left
+  rightOf: right
+  inFrontOf: front
+  behind: back
+
 # relation predicate -> verb (third person singular, base form)
 relations:
   sees: [sees, see]
@@ -47,6 +54,70 @@ plurals:
   tomato: tomatoes
   potato: potatoes
 
+# irregular past tenses (others take -ed), for actions the robot reports ("I brought you the drill"),
+# and the verbs that double their last consonant
+past_tense:
+  drag: dragged
+  drop: dropped
+  grab: grabbed
+  hug: hugged
+  mop: mopped
+  plug: plugged
+  shop: shopped
+  stop: stopped
+  tap: tapped
+  wrap: wrapped
+  be: was
+  bring: brought
+  buy: bought
+  catch: caught
+  come: came
+  do: did
+  drink: drank
+  drive: drove
+  eat: ate
+  fall: fell
+  feel: felt
+  find: found
+  fly: flew
+  get: got
+  give: gave
+  go: went
+  hang: hung
+  have: had
+  hide: hid
+  hold: held
+  keep: kept
+  lay: laid
+  leave: left
+  lend: lent
+  let: let
+  make: made
+  meet: met
+  put: put
+  read: read
+  ride: rode
+  run: ran
+  say: said
+  see: saw
+  sell: sold
+  send: sent
+  set: set
+  show: showed
+  sit: sat
+  speak: spoke
+  stand: stood
+  steal: stole
+  sweep: swept
+  swim: swam
+  take: took
+  teach: taught
+  tell: told
+  think: thought
+  throw: threw
+  wear: wore
+  write: wrote
+
 numbers: [zero, one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve]
 
 # Repeating the speaker's words from the robot's side ("my bottle" -> "your bottle")
@@ -71,6 +142,12 @@ truncated_input: "(Your message was long: I only read its beginning.)"
 answer_not_understood: "Sorry, I didn't understand."
 # When something went wrong inside the robot (a bug, or the KB cannot be reached); nothing was written
 internal_error: "Sorry, something went wrong while I was processing that. Could you say it differently?"
+
+# "help": what the robot can be told and asked, in a few words
+help_reply: >-
+  You can tell me facts ("the box is red"), ask me questions ("where is the box?", "what do you see?",
+  "is the cup on the table?") or give me orders ("give me the box", "put the cup on the table").
+  Say "bye" when you are done.
 
 # Social turns (by parser sentence type) -> the robot's reply
 social_replies:

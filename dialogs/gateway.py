@@ -14,7 +14,7 @@ from __future__ import annotations
 import logging
 from typing import Any, Iterable, Optional, Sequence
 
-from dialogs.statements import Statement, camel_case, is_name, strings
+from dialogs.statements import Statement, camel_case, is_generated, is_name, strings
 from kb_client.api import KbError
 
 log = logging.getLogger(__name__)
@@ -108,6 +108,24 @@ class Gateway:
                           constraints=list(constraints) if constraints else None)
         name = var.lstrip("?")
         return tuple(dict.fromkeys(r[name] for r in rows if r.get(name) is not None))
+
+    def rows(self, patterns: Sequence[Statement], variables: Sequence[str], models: Models = None) -> list[dict]:
+        """Solutions of the patterns for several variables (``["?act", "?x"]``), as dicts without the "?"."""
+        if not patterns:
+            return []
+        key = ("rows", tuple(patterns), tuple(variables), tuple(self._models(models)))
+        return list(self._cached(key, lambda: tuple(self._call(
+            "find", strings(patterns), vars=list(variables), models=self.kb_models(self._models(models))))))
+
+    def situations(self, ids: Iterable[Any], cls: str) -> set:
+        """Which of these ids are situations the dialogue made (generated ids of class ``cls``, in the speaker's
+        or the robot's model): asked only when one of them is a generated id."""
+        generated = {i for i in ids if isinstance(i, str) and is_generated(i)}
+        if not generated:
+            return set()
+        known = set(self.find([Statement("?s", "rdf:type", cls)], "?s")) | \
+            set(self.find([Statement("?s", "rdf:type", cls)], "?s", models=[self.robot]))
+        return generated & known
 
     def exist(self, stmts: Sequence[Statement], models: Models = None) -> bool:
         """Do the statements hold (speaker's model by default)?"""

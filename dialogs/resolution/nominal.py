@@ -383,9 +383,11 @@ class Resolver:
 
     # ---------------------------------------------------------- finding and narrowing
     def _find(self, desc: _Desc) -> list[str]:
-        """Candidates of a description in the speaker's model, sorted (deterministic)."""
+        """Candidates of a description in the speaker's model, sorted (deterministic); never a situation an order
+        made (``give_39e68b``, this session's or another's)."""
         found = self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None)
-        return sorted(self.keep_individuals(desc, found), key=str)
+        gone = self.k.situations(found, self.vocab.situation_class)
+        return sorted((f for f in self.keep_individuals(desc, found) if f not in gone), key=str)
 
     def _restrict_to_choices(self, group: NominalGroup, candidates: list[str]) -> list[str]:
         """Keep the candidates a clarification already settled for this group."""
@@ -408,6 +410,8 @@ class Resolver:
         """What the speaker focuses on / points at / looks at, among the candidates."""
         for pred in self.vocab.focus_predicates:
             found = self.k.values(self.k.speaker, pred)
+            gone = self.k.situations(found, self.vocab.situation_class)
+            found = [f for f in found if f not in gone]
             if candidates is not None:
                 found = [f for f in found if f in candidates]
             if found:

@@ -25,7 +25,7 @@ Ground = Callable[[str, NominalGroup, tuple], Grounding]
 Complement = tuple[str, Optional[str], NominalGroup, str]
 
 
-def _role(action, slot: str, prep: Optional[str]) -> Optional[LibraryRole]:
+def role_of(action, slot: str, prep: Optional[str]) -> Optional[LibraryRole]:
     """The role a complement fills; a bare dative falls back on the "to" role ("give me" = "give to me")."""
     role = action.role_for(slot, prep)
     if role is None and slot == "bare_indirect":
@@ -58,7 +58,7 @@ def ground_action(vg: VerbalGroup, key: str, performer: str, ground: Ground, k: 
     if missing and not vg.direct_objects and not any(r.accepts(s, p) and r.predicate == missing.predicate
                                                      for r in action.roles for s, p, _, _ in found):
         raise Ungrounded(MissingObject(vg.verb))
-    roles = [(c, _role(action, c[0], c[1])) for c in found]
+    roles = [(c, role_of(action, c[0], c[1])) for c in found]
     # where the theme is ("from the box") is grounded first: it narrows down the theme
     roles.sort(key=lambda r: not (r[1] and r[1].locates))
     near: list[str] = []

@@ -157,8 +157,8 @@ cases:
     turns:
       - say: Who is Tom?
         expect:
-          answer: [Human]
-          reply: human
+          answer: [tom]
+          reply: Tom is a human
 
   - id: what-colour
     turns:

@@ -102,6 +102,15 @@ def is_goal(vg: VerbalGroup, vocab: Vocabulary) -> bool:
     return when == "any" or (when == "conditional" and (vg.tense == "conditional" or vg.modal in ("would", "should")))
 
 
+def is_help_request(sentence: Sentence, vocab: Vocabulary) -> bool:
+    """"help", "help!", "help please": the short help reply; "help me" (with someone to help) stays an order."""
+    if sentence.type != "imperative" or len(sentence.verbs) != 1:
+        return False
+    vg = sentence.verbs[0]
+    return (vg.verb or "").lower() in vocab.help_verbs and not vg.negative and not vg.secondary \
+        and not vg.direct_objects and not vg.indirect and not vg.subordinates
+
+
 def addressed_to_robot(sentence: Sentence, vocab: Vocabulary) -> bool:
     """Is the robot the subject ("can *you* ...")?"""
     return any(vocab.pronoun_class(g.noun) == "robot" for g in sentence.subject)
@@ -135,7 +144,7 @@ def _request_modal(sentence: Sentence, vg: VerbalGroup, vocab: Vocabulary) -> bo
 
 
 def intent(sentence: Sentence, vocab: Vocabulary, said: str = "") -> str:
-    """``social``, ``question``, ``polar``, ``desire``, ``learn``, ``information`` or ``unknown``.
+    """``social``, ``question``, ``polar``, ``desire``, ``learn``, ``information``, ``help`` or ``unknown``.
 
     ``said`` is the input as typed (the parser drops words such as "please")."""
     t = sentence.type
@@ -159,6 +168,8 @@ def intent(sentence: Sentence, vocab: Vocabulary, said: str = "") -> str:
     if t == "imperative":
         if (vg.verb or "").lower() in vocab.learning_verbs and vg.subordinates:
             return "learn"
+        if is_help_request(sentence, vocab):
+            return "help"
         return "desire"
     if t == "statement":
         if is_goal(vg, vocab) and not vg.negative:
@@ -173,8 +184,10 @@ def intent(sentence: Sentence, vocab: Vocabulary, said: str = "") -> str:
 def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
     """Which kind of w-question: ``where``, ``feature``, ``count``, ``owner``, ``stranded`` ("what is it on?"),
     ``located`` ("what is the thing on the table?"), ``there`` ("what is in the box?"), ``which``
-    ("which bottle is blue?"), ``identity`` ("what is this?"), ``relation`` ("what do you see?"),
-    ``capability`` ("what can you do?") or ``other``."""
+    ("which bottle is blue?"), ``featured`` ("what is orange?": the things with a feature), ``scene``
+    ("what is here?"), ``identity`` ("what is this?"), ``relation`` ("what do you see?"),
+    ``capability`` ("what can you do?"), ``doings`` ("what did you do?"), ``action`` ("who gave the atlas to
+    Lena?": over the actions the KB holds) or ``other``."""
     aim = (sentence.aim or "thing").lower()
     vg = sentence.verbs[0] if sentence.verbs else VerbalGroup(verb=COPULA)
     if aim == "place":
@@ -197,12 +210,27 @@ def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
             return "there"
         if described is not None and vg.direct_objects:
             return "which"
+        if target is not None and not target.noun and target.adjectives and not vg.direct_objects:
+            return "featured"
+        if target is None and not vg.direct_objects and not vg.indirect and names_place(sentence, vocab):
+            return "scene"
         return "identity"
     if vocab.relation_verbs.get(verb):
         return "relation"
-    if verb == "do" and vg.modal in ("can", "could") and addressed_to_robot(sentence, vocab):
+    if verb in vocab.any_action_verbs and vg.modal in ("can", "could") and addressed_to_robot(sentence, vocab):
         return "capability"
-    return "other"
+    if aim not in ("thing", "person", "choice"):
+        return "other"
+    if verb in vocab.any_action_verbs and not vg.direct_objects:
+        return "doings"
+    return "action"
+
+
+def names_place(sentence: Sentence, vocab: Vocabulary) -> bool:
+    """Does the sentence say "here" or "there" ("what is there?": the parser keeps no existential "there")?"""
+    words = {w.strip(".,!?").lower() for w in sentence.text.split()} | {a.lower() for vg in sentence.verbs
+                                                                       for a in vg.adverbs}
+    return bool(words & vocab.pronouns["place"])
 
 
 def described_wh(sentence: Sentence, vocab: Vocabulary) -> Optional[NominalGroup]:

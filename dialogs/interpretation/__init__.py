@@ -29,6 +29,8 @@ def interpret(unit: Unit, i: Interpreter) -> Outcome:
         return Outcome("social", Speech("social", words=(sentence.type,)), closing=sentence.type == "farewell")
     if unit.intent == "address":
         return Outcome("social", Speech("silent"))
+    if unit.intent == "help":
+        return Outcome("social", Speech("help"))
     if unit.intent == "learn":
         return learn(Reading(unit, sentence), i)
     handler = _BY_INTENT.get(unit.intent or "")

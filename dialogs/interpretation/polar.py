@@ -9,10 +9,14 @@ bottle?") are answered from the perceiver's own model (SPARK's ``isVisible``).
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import Outcome, Speech, Unanswerable, failed
+from dialogs.document import NotFound, Outcome, Speech, Unanswerable, UnknownConcept, UnknownName, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
+from dialogs.interpretation.situations import polar_action
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement
+
+
+UNKNOWN = (UnknownName, UnknownConcept, NotFound)
 
 
 def yes_no(value: str, facts=(), ids=(), mentions=()) -> Outcome:
@@ -30,6 +34,10 @@ def interpret_polar(r: Reading, i: Interpreter) -> Outcome:
         return taxonomy(r, i)
     if form == "existential":
         return existential(r, i, vg)
+    if form == "action":
+        return polar_action(r, i, vg)
+    if form == "relation" and i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.knowing_predicate:
+        return knowing(r, i, vg)
     stmts = copula_facts(r, i, vg) if form == "copula" else relation_facts(r, i, vg)
     if isinstance(stmts, Outcome):
         return stmts
@@ -94,6 +102,42 @@ def relation_facts(r: Reading, i: Interpreter, vg: VerbalGroup):
     subjects = [r.g(k) for k in keys if r.g(k) is not None]
     things = [r.g(k) for k in objects if r.g(k) is not None]
     return [Statement(a, rel, b) for s in subjects for o in things for a in s.ids for b in o.ids]
+
+
+def knowing(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"Do you know Lena?", "does Tom know the box?": an agent knows what its model holds (thesis 3.2); the robot
+    knows its own model, so what is not in it, it does not know."""
+    rel = i.vocab.knowing_predicate
+    subjects = [r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None]
+    keys = [f"verbs.0.direct_objects.{n}" for n in range(len(vg.direct_objects))]
+    keys += [f"verbs.0.indirect.{j}.groups.{n}" for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    things = [r.g(k) for k in keys if r.g(k) is not None]
+    for g in subjects:
+        if not g.ok:
+            return failed(g.cause)
+    if not subjects or not things:
+        return failed(Unanswerable("vague"))
+    robot = all(g.ids == (i.k.robot,) for g in subjects)
+    unknown = next((g for g in things if not g.ok), None)
+    if unknown is not None:
+        # "do you know Bob?": a name the robot cannot ground is someone it does not know
+        return yes_no("no") if robot and isinstance(unknown.cause, UNKNOWN) else failed(unknown.cause)
+    stmts = [Statement(a, rel, b) for s in subjects for o in things for a in s.ids for b in o.ids if a != b]
+    if not stmts:
+        return failed(Unanswerable("vague"))
+    known = [x for x in stmts if knows(i, x.s, x.o)]
+    if len(known) == len(stmts):
+        return yes_no("yes", [(x, False) for x in stmts], mentions=r.mentions)
+    if robot:
+        return yes_no("no", [(x, True) for x in stmts if x not in known], mentions=r.mentions)
+    return yes_no("unknown", mentions=r.mentions)
+
+
+def knows(i: Interpreter, agent: str, thing: str) -> bool:
+    """Does the agent's model hold the thing (or a statement that the agent knows it)?"""
+    model = [i.k.robot] if agent == i.k.robot else [agent]
+    return i.k.exist([Statement(agent, i.vocab.knowing_predicate, thing)], models=model) or \
+        bool(i.k.about(thing, models=model))
 
 
 def decide(r: Reading, i: Interpreter, vg: VerbalGroup, stmts: list[Statement]) -> Outcome:

@@ -14,14 +14,16 @@ from typing import Optional
 from dialogs import forms
 from dialogs.document import Grounding, Outcome, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
+from dialogs.interpretation.situations import action_question, doings, wanted
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement
 
 
 def query(i: Interpreter, patterns: list[Statement], var: str) -> list:
-    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows)."""
+    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows).
+    Never a situation the dialogue made (an order's ``give_39e68b``): it is no answer."""
     found = i.k.find(patterns, var)
-    return found or i.k.find(patterns, var, models=[i.k.robot])
+    return things(i, found or i.k.find(patterns, var, models=[i.k.robot]))
 
 
 def answer(speech: Speech, ids, mentions=(), topic: Optional[Grounding] = None) -> Outcome:
@@ -46,22 +48,46 @@ def interpret_question(r: Reading, i: Interpreter) -> Outcome:
     vg = r.sentence.verbs[0] if r.sentence.verbs else VerbalGroup(verb=forms.COPULA)
     handler = {"where": where, "feature": feature, "count": how_many, "owner": owner, "stranded": stranded,
                "located": identity, "there": there, "which": which_is, "identity": identity,
-               "relation": relation_question, "capability": capability}.get(r.unit.form or "other")
+               "relation": relation_question, "capability": capability, "featured": featured,
+               "scene": scene, "action": action_question, "doings": doings}.get(r.unit.form or "other")
     if handler is None:
         return failed(Unanswerable("kind"))
     return handler(r, i, vg)
 
 
 def places_of(i: Interpreter, ident: str) -> list[tuple[str, str]]:
-    """(location predicate, place) of one thing, the most specific predicates first (isAt only when alone)."""
-    places: list[tuple[str, str]] = []
-    for pred in i.vocab.location_predicates:
-        for o in query(i, [Statement(ident, pred, "?o")], "?o"):
-            if not any(o == known for _, known in places):
-                places.append((pred, o))
-    specific = [(p, o) for p, o in places if p != i.vocab.location_root]
-    covered = {o for _, o in specific}
-    return specific + [(p, o) for p, o in places if p == i.vocab.location_root and o not in covered]
+    """(location predicate, place) of one thing, the most specific predicate to each place, those places first
+    (isAt only when alone); from what the speaker's model holds about it, else the robot's (one request each)."""
+    for models in (i.k.speaker_model, [i.k.robot]):
+        places = most_specific_places(i, i.k.about(ident, models=models), ident)
+        if places:
+            return places
+    return []
+
+
+def most_specific_places(i: Interpreter, stmts, ident: str) -> list[tuple[str, str]]:
+    """Of statements about a thing, its places, each with its most specific relation (isOn before isAt)."""
+    order = i.vocab.location_predicates
+    best: dict[str, str] = {}
+    for st in stmts:
+        if st.s == ident and st.p in order and st.o != ident:
+            if st.o not in best or order.index(st.p) < order.index(best[st.o]):
+                best[st.o] = st.p
+    return sorted(((p, o) for o, p in best.items()), key=lambda po: order.index(po[0]))
+
+
+def sides_of(i: Interpreter, places: list[tuple[str, str]]) -> tuple:
+    """(place, relation, anchor) for the places that are sides of something ("at your left": a place individual
+    that stands leftOf the speaker), so that the reply says what that place is."""
+    relations = set(i.vocab.relational_nouns.values())
+    out = []
+    for pred, place in places:
+        if pred != i.vocab.location_root or i.k.label(place):
+            continue
+        side = next((st for st in i.k.about(place) if st.s == place and st.p in relations), None)
+        if side is not None:
+            out.append((place, side.p, side.o))
+    return tuple(out)
 
 
 def where(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -76,11 +102,13 @@ def where(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         refs.append(g)
     things = tuple(dict.fromkeys(x for g in refs for x in g.ids))
     each = tuple((x, tuple(places_of(i, x))) for x in things)
+    sides = sides_of(i, [p for _, places in each for p in places])
     ids = list(dict.fromkeys(o for _, places in each for _, o in places))
     group = refs[0].group if len(refs) == 1 else None
     if not ids:
         return answer(Speech("where_unknown", ids=things, group=group), [], things)
-    return answer(Speech("where", ids=things, group=group, each=each), ids, things + tuple(ids), refs[0])
+    return answer(Speech("where", ids=things, group=group, each=each, values=sides), ids, things + tuple(ids),
+                  refs[0])
 
 
 def owner(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -120,9 +148,46 @@ def _constraints(r: Reading, i: Interpreter, vg: VerbalGroup, var: str):
     for prep, pred, g in i.places(r, vg, "verbs.0"):
         if not g.ok:
             return [], [], failed(g.cause)
+        if g.by == "side":              # "at your left": the relation to the anchor (see ``at_side``)
+            said.append((prep, g.group, None))
+            continue
         patterns += [Statement(var, pred, x) for x in g.ids]
         said.append((prep, g.group, g.id))
     return patterns, said, None
+
+
+def _sides(r: Reading, i: Interpreter, vg: VerbalGroup) -> list[tuple[str, str]]:
+    """(relation, anchor or "") of the relational places of a question ("at the left", "on your right")."""
+    return [g.features[0] for _, _, g in i.places(r, vg, "verbs.0") if g.ok and g.by == "side" and g.features]
+
+
+def at_side(i: Interpreter, patterns: list[Statement], sides: list[tuple[str, str]], var: str) -> list:
+    """What the patterns describe that is at these sides: ``X leftOf anchor``, or at a place of the scene that is
+    (``X isAt P``, ``P leftOf anchor``); with no anchor, those at that end of the row they make ("which binder is
+    at the left?": the one left of another and right of none)."""
+    anchored = [(rel, a) for rel, a in sides if a]
+    direct = patterns + [Statement(var, rel, a) for rel, a in anchored]
+    found = query(i, direct, var) if direct else []
+    if anchored:
+        placed = list(patterns)
+        for n, (rel, a) in enumerate(anchored):
+            placed += [Statement(var, i.vocab.location_root, f"?side{n}"), Statement(f"?side{n}", rel, a)]
+        rows = i.k.rows(placed, [var, "?side0"]) or i.k.rows(placed, [var, "?side0"], models=[i.k.robot])
+        spots = {row["side0"] for row in rows}
+        found = list(dict.fromkeys([row[var.lstrip("?")] for row in rows] + [f for f in found if f not in spots]))
+    for rel, a in sides:
+        if a:
+            continue
+        candidates = found if patterns else [row["a"] for row in i.k.rows([Statement("?a", rel, "?b")], ["?a"])]
+        pairs = [(row["a"], row["b"]) for row in i.k.rows([Statement("?a", rel, "?b")], ["?a", "?b"])] or \
+            [(row["a"], row["b"]) for row in i.k.rows([Statement("?a", rel, "?b")], ["?a", "?b"], models=[i.k.robot])]
+        among = set(candidates)
+        ends = [c for c in dict.fromkeys(candidates) if any(x == c and y in among for x, y in pairs)
+                and not any(y == c and x in among for x, y in pairs)]
+        if not ends:      # no row: from the speaker's side ("at the left" = at the speaker's left)
+            ends = [c for c in candidates if (c, i.k.speaker) in pairs]
+        found = ends
+    return found
 
 
 def _described(r: Reading):
@@ -154,13 +219,17 @@ def there(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         return failed(d.cause)
     if d is not None:
         patterns += [p.bind(d.description.var, "?x") for p in d.description.patterns]
-    if not patterns:
+    sides = _sides(r, i, vg)
+    if not patterns and not sides:
         return failed(Unanswerable("vague"))
-    found = _keep(i, d, query(i, patterns, "?x"))
-    places = tuple(x for _, _, x in said)
+    found = _keep(i, d, at_side(i, patterns, sides, "?x") if sides else query(i, patterns, "?x"))
+    found = things(i, found)
+    places = tuple(x for _, _, x in said if x)
     if not found:
         return answer(Speech("there_none", values=tuple(said)), [], places)
-    return answer(Speech("there", ids=tuple(found), values=tuple(said)), found, tuple(found) + places)
+    kind = [p.bind(d.description.var, "?x") for p in d.description.patterns] if d is not None else []
+    others = tuple(query(i, kind, "?x")) if kind and len(found) < 3 else ()    # to say which one ("the green one")
+    return answer(Speech("there", ids=tuple(found), values=tuple(said), each=others), found, tuple(found) + places)
 
 
 def stranded(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -217,30 +286,38 @@ def which_is(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
 
 
 def relation_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
-    """"What do you see?" (the object is asked), "who sees the bottle?" (the subject is asked)."""
+    """"What do you see?" (the object is asked), "which tape does Tom see?" (described), "who sees the bottle?"
+    (the subject is asked); knowing is answered from the knower's model (``knowledge``)."""
     rel = i.vocab.relation_verbs[(vg.verb or "").lower()]
     subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
                 None)
-    obj_keys = [f"verbs.0.direct_objects.{n}" for n in range(len(vg.direct_objects))]
-    obj_keys += [f"verbs.0.indirect.{j}.groups.{n}" for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
-    obj = next((r.g(k) for k in obj_keys if r.g(k) is not None), None)
-    for g in (subj, obj):
+    objects = [(None, r.g(f"verbs.0.direct_objects.{n}")) for n in range(len(vg.direct_objects))]
+    objects += [((ic.prep or "").lower(), r.g(f"verbs.0.indirect.{j}.groups.{n}"))
+                for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    objects = [(prep, g) for prep, g in objects if g is not None]
+    for g in [subj] + [g for _, g in objects]:
         if g is not None and not g.ok:
             return failed(g.cause)
+    desc = next((g for _, g in objects if g.description is not None), None)
+    about = next((g for prep, g in objects if prep in i.vocab.about_prepositions and g.description is None), None)
+    obj = next((g for _, g in objects if g.description is None and g is not about), None)
+    if rel == i.vocab.knowing_predicate and subj is not None:
+        return knowledge(r, i, subj, desc, about)
+    if rel == i.vocab.relation_verbs.get("want") and subj is not None and desc is None and obj is None:
+        return wanted(i, subj)
     seeing = rel == i.vocab.relation_verbs.get("see")
+    if subj is not None and desc is not None:
+        return which_related(i, subj, desc, rel, seeing)
     if subj is not None and obj is None:
         found = query(i, [Statement(subj.id, rel, "?x")], "?x")
         if seeing:
-            # what is visible in an agent's own model is what it sees (SPARK's isVisible)
-            found = sorted(set(found) | set(i.k.find([Statement("?x", "isVisible", "true")], "?x",
-                                                     models=[subj.id])))
+            found = seen_by(i, subj.id, rel)
+        found = things(i, found)
         act = "relation_of" if found else "relation_of_none"
         return answer(Speech(act, ids=(subj.id,), predicate=rel, values=tuple(found)), found,
                       tuple(found) + subj.ids)
     if obj is None:
         return failed(Unanswerable("vague"))
-    if subj is not None and obj.description is not None:
-        return which_related(i, subj, obj, rel, seeing)
     found = query(i, [Statement("?x", rel, obj.id)], "?x")
     act = "relation_to" if found else "relation_to_none"
     return answer(Speech(act, ids=obj.ids, group=obj.group, predicate=rel, values=tuple(found)), found,
@@ -256,10 +333,65 @@ def which_related(i: Interpreter, subj: Grounding, obj: Grounding, rel: str, see
         set(i.k.find([Statement(who, rel, "?x")], "?x", models=[i.k.robot]))
     if seeing:
         related |= set(i.k.find([Statement("?x", "isVisible", "true")], "?x", models=[who]))
-    found = [x for x in candidates if x in related]
+    found = things(i, [x for x in candidates if x in related])
     act = "relation_of" if found else "relation_of_none_kind"
     return answer(Speech(act, ids=(who,), predicate=rel, values=tuple(found), words=(desc.cls or "",)), found,
                   tuple(found) or (who,))
+
+
+def model_of(i: Interpreter, agent: str) -> list[str]:
+    """The model holding what an agent knows: the robot's own, or the robot's model of that agent."""
+    return [i.k.robot] if agent == i.k.robot else [agent]
+
+
+def knowledge(r: Reading, i: Interpreter, subj: Grounding, desc: Optional[Grounding],
+              about: Optional[Grounding]) -> Outcome:
+    """"What do you know?", "who do you know?", "which humans do you know?", "what does Tom know about the box?":
+    an agent knows what its model holds (thesis 3.2), the robot its own model."""
+    who, rel = subj.id, i.vocab.knowing_predicate
+    model = model_of(i, who)
+    if about is not None:
+        facts = known_facts(i, about.id, model)
+        act = "about" if facts else "about_none"
+        return answer(Speech(act, ids=(who,) + about.ids, group=about.group, facts=tuple((f, False) for f in facts)),
+                      [], about.ids, about)
+    if desc is not None:
+        patterns = [p.bind(desc.description.var, "?x") for p in desc.description.patterns]
+        found = _keep(i, desc, i.k.find(patterns, "?x", models=model))
+    else:
+        person = (r.sentence.aim or "").lower() == "person"
+        kind = i.vocab.generic_classes.get("someone") if person else None
+        patterns = [Statement("?x", "rdf:type", kind)] if kind else \
+            [Statement("?x", "rdf:type", "?c"), Statement("?c", "rdf:type", "owl:Class")]
+        found = i.k.find(patterns, "?x", models=model)
+        if not person:
+            excluded: set = set()
+            for cls in i.vocab.generic_excluded_classes:
+                excluded.update(i.k.find([Statement("?x", "rdf:type", cls)], "?x", models=model))
+            found = [x for x in found if x not in excluded]
+    found = [x for x in things(i, found) if x != who and isinstance(x, str) and ":" not in x]
+    if desc is not None and not found:
+        return answer(Speech("relation_of_none_kind", ids=(who,), predicate=rel, words=(desc.cls or "",)), [], (who,))
+    act = "relation_of" if found else "relation_of_none"
+    return answer(Speech(act, ids=(who,), predicate=rel, values=tuple(found)), found, tuple(found))
+
+
+def known_facts(i: Interpreter, thing: str, model: list[str]) -> list[Statement]:
+    """What a model holds about a thing that can be said: its kinds, its places (the most specific relation to
+    each place), its features and relations, and who perceives or owns it; no label, no schema statement and
+    nothing about the situations the dialogue made."""
+    hidden = set(i.language.phrases.unspeakable_classes)
+    out = [Statement(thing, "rdf:type", c) for c in i.k.classes_of(thing, direct=True, models=model)
+           if c not in hidden]
+    stmts = i.k.about(thing, models=model)
+    gone = i.k.situations([t for st in stmts for t in (st.s, st.o)], i.vocab.situation_class)
+    stmts = [st for st in stmts if st.s not in gone and st.o not in gone and st.s != st.o
+             and st.p != "rdf:type" and ":" not in st.p]
+    places = i.vocab.location_predicates
+    out += [Statement(thing, p, o) for p, o in most_specific_places(i, stmts, thing)]
+    relations = set(i.vocab.relation_verbs.values())
+    out += [st for st in stmts if st.p not in places and (st.s == thing or st.p in relations) and st not in out]
+    return out
 
 
 def identity(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -282,9 +414,51 @@ def identity(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     label = i.k.label(ident)
     speech = Speech("identity", ids=(ident,), group=g.group, values=tuple(sorted(classes)),
                     words=(label,) if label else ())
-    out = answer(speech, sorted(classes), g.ids)
+    # "who is Lena?" asks for a person: the answer is who (said with her label and class); "what is this?" its kind
+    person = (r.sentence.aim or "").lower() == "person"
+    out = answer(speech, list(g.ids) if person else sorted(classes), g.ids)
     return Outcome(out.kind, out.speech, answer=out.answer, mentions=out.mentions, active=out.active,
                    topic_class=g.cls or (sorted(classes)[0] if classes else None), topic_noun=g.group.noun)
+
+
+def featured(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"What is orange?", "what is big and heavy?": the things that have the features (not the adjective's category)."""
+    key, group = forms.identity_target(r.sentence, vg, i.vocab)
+    g = r.g(key)
+    if g is None or not g.features:
+        return failed(Unanswerable("about"))
+    found = query(i, [Statement("?x", p, v) for p, v in g.features], "?x")
+    said = " and ".join(a for a, _ in group.adjectives)
+    if not found:
+        return answer(Speech("featured_none", words=(said,)), [])
+    return answer(Speech("which", ids=tuple(found), words=(said,), values=(False,)), found, found)
+
+
+def seen_by(i: Interpreter, who: str, sees: str) -> list:
+    """What an agent sees: ``who sees ?x`` (its model, else the robot's) and what is visible in its own model
+    (SPARK's ``isVisible``); never the speaker or the robot themselves."""
+    found = query(i, [Statement(who, sees, "?x")], "?x") if who != i.k.robot else \
+        i.k.find([Statement(who, sees, "?x")], "?x", models=[i.k.robot])
+    visible = i.k.find([Statement("?x", "isVisible", "true")], "?x", models=[who])
+    return [x for x in things(i, list(found) + list(visible)) if x not in (i.k.speaker, i.k.robot)]
+
+
+def things(i: Interpreter, found) -> list:
+    """Individuals a person can be told about, each once: no situation the dialogue made (an order's generated
+    id); what was learnt ("there is a cup on the table" made ``cup_3f2a1c``) stays."""
+    found = list(dict.fromkeys(found))
+    gone = i.k.situations(found, i.vocab.situation_class)
+    return [x for x in found if x not in gone]
+
+
+def scene(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"What is here?", "what is there?": what the speaker sees, else what the robot sees."""
+    sees = i.vocab.relation_verbs.get("see", "sees")
+    for who in (i.k.speaker, i.k.robot):
+        found = seen_by(i, who, sees)
+        if found:
+            return answer(Speech("relation_of", ids=(who,), predicate=sees, values=tuple(found)), found, found)
+    return answer(Speech("relation_of_none", ids=(i.k.robot,), predicate=sees), [])
 
 
 def how_many(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:

@@ -129,13 +129,30 @@ class Reader:
                 self.classify(key, obj, create=self.unit.learn or generic)
         self.places(prefix, vg, exclude)
 
-    def places(self, prefix: str, vg: VerbalGroup, exclude: tuple = ()) -> None:
-        """The groups of the copula's location complements."""
+    def places(self, prefix: str, vg: VerbalGroup, exclude: tuple = (), relational: bool = False) -> None:
+        """The groups of the copula's location complements (``relational``: "at the left" may name a side)."""
         for j, ic in enumerate(vg.indirect):
             if not self.vocab.preposition_predicate(ic.prep):
                 continue
             for i, g in enumerate(ic.groups):
-                self.ground(f"{prefix}.indirect.{j}.groups.{i}", g, exclude)
+                key = f"{prefix}.indirect.{j}.groups.{i}"
+                if relational and (g.noun or "").lower() in self.vocab.relational_nouns and not g.proper:
+                    self.side(key, g)
+                else:
+                    self.ground(key, g, exclude)
+
+    def side(self, key: str, group: NominalGroup) -> Grounding:
+        """"the left", "my left", "the right of the box": the relation to the anchor (its possessor or
+        complement), kept as a feature; without an anchor, the anchor is left empty (the end of a row)."""
+        relation = self.vocab.relational_nouns[(group.noun or "").lower()]
+        owner = self.vocab.possessive_determiners.get((group.det or "").lower())
+        anchor = self.r._owner(owner) if owner else None
+        if anchor is None and group.complements:
+            anchor = self.ground(f"{key}.anchor", group.complements[0])
+            if not anchor.ok:
+                return self.keep(key, Grounding(group=group, cause=anchor.cause))
+            anchor = anchor.id
+        return self.keep(key, Grounding(group=group, features=((relation, anchor or ""),), by="side"))
 
     def asserted(self, vg: VerbalGroup) -> tuple[str, ...]:
         """Predicates a copula asserts, so that disambiguation never asks about them."""
@@ -288,15 +305,20 @@ class Reader:
             if target:
                 self.ground(target[0], forms.located(target[1], vg, vocab))
         elif form == "there":
-            self.places(key, vg)
+            self.places(key, vg, relational=True)
             self.described(sentence, prefix)
         elif form == "which":
             self.described(sentence, prefix)
             self.attributes(key, vg)
         elif form == "identity":
             self.identity(sentence, vg)
+        elif form == "featured":
+            key, group = forms.identity_target(sentence, vg, vocab)
+            self.features(key, group)               # "what is orange?": the things that are
         elif form == "relation":
             self.relation_question(sentence, vg, key, prefix)
+        elif form in ("action", "doings"):
+            self.situation(sentence, vg, key, prefix)
 
     def described(self, sentence: Sentence, prefix: str) -> None:
         """The questioned group's own description ("which *tape* is on the table?")."""
@@ -358,19 +380,39 @@ class Reader:
         self.places(key, vg)
 
     def relation_question(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
-        """"what do you see?", "who sees the bottle?", "which bottles can I see?"."""
-        subj = next((i for i, g in enumerate(sentence.subject) if not forms.is_wh(g, self.vocab)), None)
+        """"what do you see?", "who sees the bottle?", "which tape does Tom see?", "which bottles can I see?",
+        "what do you know about the box?": the perceiver or knower, what describes the asked things, the rest."""
+        vocab = self.vocab
+        subj = next((i for i, g in enumerate(sentence.subject) if not forms.is_wh(g, vocab)), None)
+        if subj is not None:
+            self.ground(f"{prefix}subject.{subj}", sentence.subject[subj])
         objects = [(f"{key}.direct_objects.{i}", g) for i, g in enumerate(vg.direct_objects)]
         objects += [(f"{key}.indirect.{j}.groups.{i}", g) for j, ic in enumerate(vg.indirect)
                     for i, g in enumerate(ic.groups)]
-        obj = next(((k, g) for k, g in objects if not forms.is_wh(g, self.vocab)), None)
-        if subj is not None:
-            self.ground(f"{prefix}subject.{subj}", sentence.subject[subj])
-        if obj is not None:
-            if subj is not None and (sentence.aim or "") in ("choice", "thing"):
-                self.describe(obj[0], forms.strip_wh(obj[1], self.vocab))
+        asked = subj is not None and (sentence.aim or "") in ("choice", "thing")
+        for k, g in objects:
+            if forms.is_wh(g, vocab):
+                if g.noun and g.noun.lower() not in vocab.wh_words:
+                    self.describe(k, forms.strip_wh(g, vocab))      # "which tape does Tom see?"
+            elif asked and not g.det and not g.proper and not g.pronoun and ".direct_objects." in k:
+                self.describe(k, forms.strip_wh(g, vocab))          # "which bottles can I see?" (no determiner)
             else:
-                self.ground(*obj)
+                self.ground(k, g)
+
+    def situation(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
+        """"who gave the atlas to Lena?", "did you take the dictionary?", "what did you do?": the groups that
+        describe an action of the KB (the questioned ones described, if they say what they are)."""
+        for i, g in enumerate(sentence.subject):
+            if not forms.is_wh(g, self.vocab):
+                self.ground(f"{prefix}subject.{i}", g)
+        groups = [(f"{key}.direct_objects.{i}", g) for i, g in enumerate(vg.direct_objects)]
+        groups += [(f"{key}.indirect.{j}.groups.{i}", g) for j, ic in enumerate(vg.indirect)
+                   for i, g in enumerate(ic.groups)]
+        for k, g in groups:
+            if not forms.is_wh(g, self.vocab):
+                self.ground(k, g)
+            elif g.noun and g.noun.lower() not in self.vocab.wh_words:
+                self.describe(k, forms.strip_wh(g, self.vocab))        # "which book did Marco give?"
 
     # ------------------------------------------------------------ polar questions
     def polar(self, sentence: Sentence, prefix: str) -> None:
@@ -402,7 +444,11 @@ class Reader:
                 self.ground(f"{prefix}subject.{i}", g, exclude)
             self.attributes(key, vg, exclude)
             return
-        self.unit.form = "relation"
-        self.subjects(sentence, prefix)
-        self.relation_objects(vg, key)
+        if verb in vocab.relation_verbs:
+            self.unit.form = "relation"
+            self.subjects(sentence, prefix)
+            self.relation_objects(vg, key)
+        else:
+            self.unit.form = "action"              # "did you take the dictionary?"
+            self.situation(sentence, vg, key, prefix)
 

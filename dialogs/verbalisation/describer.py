@@ -78,8 +78,10 @@ class Describer:
             return f"the {noun}" if definite else indefinite(noun)
         return "something" if is_generated(ident) else (words_of(ident) or ident)
 
-    def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object") -> str:
-        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle").
+    def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object",
+              among: Sequence[str] = ()) -> str:
+        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle"),
+        also from the others ``among`` which they were chosen ("the green binder", of two binders).
 
         More than ``list_cap`` of them are counted, with a few examples, instead of listed."""
         cap = self.en.phrases.list_cap
@@ -89,8 +91,11 @@ class Describer:
             return f"{self.en.number(len(ids))} things, among them {examples}"
         plain = [self.name(i, role) for i in ids]
         said = list(plain)
+        others = [o for o in dict.fromkeys(among) if o not in ids]
+        other_names = [self.name(o, role) for o in others]
         for i, text in enumerate(plain):
-            namesakes = [ids[j] for j, t in enumerate(plain) if t == text]
+            namesakes = [ids[j] for j, t in enumerate(plain) if t == text] + \
+                [others[j] for j, t in enumerate(other_names) if t == text]
             if len(namesakes) > 1 and text.startswith("the "):
                 feature = self.own_feature(ids[i], namesakes)
                 if feature:

@@ -36,9 +36,18 @@ def _be(s: d.Speech, w: Describer) -> str:
     return "are" if len(s.ids) > 1 else "is"
 
 
-def _places(places, w: Describer) -> str:
-    """"on the table and next to the toolbox"."""
-    return join([f"{w.en.location(p) or 'at'} {w.name(o)}" for p, o in places])
+def _places(places, w: Describer, sides=()) -> str:
+    """"on the table and next to the toolbox"; a place that is a side of something, "at your left"."""
+    side = {place: (rel, anchor) for place, rel, anchor in sides}
+
+    def where(p, o) -> str:
+        if o in side and w.en.phrases.sides.get(side[o][0]):
+            rel, anchor = side[o]
+            return f"{w.en.location(p) or 'at'} {w.name(anchor, 'possessive')} {w.en.phrases.sides[rel]}" \
+                if anchor in (w.k.speaker, w.k.robot) else \
+                f"{w.en.location(p) or 'at'} the {w.en.phrases.sides[rel]} of {w.name(anchor)}"
+        return f"{w.en.location(p) or 'at'} {w.name(o)}"
+    return join([where(p, o) for p, o in places])
 
 
 # ------------------------------------------------------------------ acknowledgements
@@ -54,12 +63,16 @@ def _action(a: d.SaidAction, w: Describer) -> str:
         subject = "I'll" if a.will else "I won't"
     else:
         subject = f"{w.name(who, 'subject')} {'will' if a.will else 'won' + chr(39) + 't'}"
-    words = [subject, a.verb]
+    return f"{subject} {action_words(a, w)}"
 
+
+def action_words(a: d.SaidAction, w: Describer, verb: Optional[str] = None) -> str:
+    """The verb (``verb``: a form of it) and its complements: "give you the banana", "put the cup on the table"."""
     def said(ids, group) -> str:
         if len(ids) > 1:
             return join([w.name(i) for i in ids])
         return w.group(group, ids[0]) if ids else w.group(group)
+    words = [verb or a.verb]
     datives = [p for p in a.parts if p[0] == "bare_indirect"]
     objects = [p for p in a.parts if p[0] == "direct_object"]
     others = [p for p in a.parts if p[0] == "indirect"]
@@ -69,6 +82,25 @@ def _action(a: d.SaidAction, w: Describer) -> str:
     for _, prep, ids, g in others:
         words.append(f"{prep} {said(ids, g)}" if prep else said(ids, g))
     return " ".join(x for x in words if x)
+
+
+def _third(ident, w: Describer) -> bool:
+    return ident not in (w.k.speaker, w.k.robot)
+
+
+def deed(a: d.SaidAction, w: Describer, tense: str = "past") -> str:
+    """An action as a fact: "Marco gave Lena the atlas", "Jonas gives Marco the calculator", "I didn't take it"."""
+    who = w.name(a.performer, "subject")
+    if not a.will:
+        aux = "didn't" if tense == "past" else ("doesn't" if _third(a.performer, w) else "don't")
+        return f"{who} {aux} {action_words(a, w)}"
+    verb = w.en.past(a.verb) if tense == "past" else w.en.present(a.verb, _third(a.performer, w))
+    return f"{who} {action_words(a, w, verb)}"
+
+
+def infinitive(a: d.SaidAction, w: Describer) -> str:
+    """An action as what someone wants or asked for: "me to give you the hammer"."""
+    return f"{w.name(a.performer, 'object')} to {action_words(a, w)}"
 
 
 def _fact(s: d.Speech, w: Describer) -> str:
@@ -98,8 +130,8 @@ def clash(c: d.Clash, w: Describer) -> str:
 # ------------------------------------------------------------------ answers
 def _where(s: d.Speech, w: Describer) -> str:
     if len(s.ids) == 1:
-        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w)}."
-    known = [f"{w.name(x, 'subject')} is {_places(places, w)}" for x, places in s.each if places]
+        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w, s.values)}."
+    known = [f"{w.name(x, 'subject')} is {_places(places, w, s.values)}" for x, places in s.each if places]
     unknown = [x for x, places in s.each if not places]
     text = capitalise(join(known)) + "."
     if unknown:
@@ -142,11 +174,13 @@ def _features(s: d.Speech, w: Describer) -> str:
 
 
 def _place_phrase(said, w: Describer) -> str:
-    return join([f"{prep} {w.group(group, ident)}" for prep, group, ident in said])
+    return join([f"{prep} {w.group(group, ident) if ident else w.group(group)}" for prep, group, ident in said])
 
 
 def _there(s: d.Speech, w: Describer) -> str:
-    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
+    """"The green binder is at the left." (``each``: the others of the kind asked about, to tell them apart)."""
+    names = w.names(list(s.ids), among=list(s.each))
+    return f"{capitalise(names)} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
 
 
 def _there_none(s: d.Speech, w: Describer) -> str:
@@ -170,6 +204,10 @@ def _which(s: d.Speech, w: Describer) -> str:
 
 def _which_none(s: d.Speech, w: Describer) -> str:
     return f"I don't know any {s.words[0]} like that."
+
+
+def _featured_none(s: d.Speech, w: Describer) -> str:
+    return f"As far as I know, nothing is {s.words[0]}."
 
 
 def _relation_of(s: d.Speech, w: Describer) -> str:
@@ -260,9 +298,75 @@ def _polar(s: d.Speech, w: Describer) -> str:
     value = s.values[0]
     text = {"yes": "Yes.", "no": "No.", "unknown": "I don't know."}[value]
     clauses = [w.fact(stmt, negative) for stmt, negative in s.facts]
+    clauses += [deed(a, w, s.words[0] if s.words else "past") for a in s.actions]
     if clauses and all(clauses) and value != "unknown":
         text = f"{text[:-1]}, {join(clauses)}."
     return text
+
+
+def _done(s: d.Speech, w: Describer) -> str:
+    """"Marco gave Lena the atlas." (the actions that answer a question about actions)."""
+    return capitalise(join([deed(a, w, s.values[0]) for a in s.actions])) + "."
+
+
+def _done_none(s: d.Speech, w: Describer) -> str:
+    return f"I don't know {s.words[0]}."
+
+
+def _doings(s: d.Speech, w: Describer) -> str:
+    """"I took the dictionary. You asked me to bring you the drill and to put the washer in the box."."""
+    who = s.ids[0]
+    texts = []
+    if s.actions:
+        texts.append(capitalise(join([deed(a, w) for a in s.actions])) + ".")
+    by: dict = {}
+    for desirer, a in s.each:
+        by.setdefault(desirer, []).append(a)
+    for desirer, acts in by.items():
+        asked = join([("" if n == 0 else "to ") + action_words(a, w) for n, a in enumerate(acts)])
+        performer = acts[0].performer
+        texts.append(f"{capitalise(w.name(desirer, 'subject'))} asked {w.name(performer, 'object')} to {asked}.")
+    if texts:
+        return " ".join(texts)
+    if who == w.k.robot:
+        return "I haven't done anything yet."
+    return f"I don't know what {w.name(who, 'subject')} did."
+
+
+def _wanted(s: d.Speech, w: Describer) -> str:
+    """"You want me to give you the hammer." / "Lena wants the washer and me to bring her the box."."""
+    who = s.ids[0]
+    verb = w.en.relation("desires", _third(who, w))
+    wants = [w.name(x) for x in s.values] + [infinitive(a, w) for a in s.actions]
+    return f"{capitalise(w.name(who, 'subject'))} {verb} {join(wants)}."
+
+
+def _about(s: d.Speech, w: Describer) -> str:
+    """"The toolbox is on the table and Lord of the Robots is next to the toolbox." (what a model holds)."""
+    who = s.ids[0]
+    # "the toolbox is a toolbox" says nothing: a kind already in the thing's name is left out
+    facts = [(x, neg) for x, neg in s.facts if x.p != "rdf:type" or
+             not w.name(x.s).lower().endswith(w.class_name(x.o).lower())]
+    clauses = [c for c in (w.fact(stmt, negative) for stmt, negative in facts) if c]
+    if not clauses:
+        return _about_none(s, w)
+    text = capitalise(join(clauses[:w.en.phrases.list_cap])) + "."
+    if who != w.k.robot:
+        third = _third(who, w)
+        text = f"{capitalise(w.name(who, 'subject'))} {w.en.relation('knows', third)} that {inner(text[:-1])}."
+    return text
+
+
+def _about_none(s: d.Speech, w: Describer) -> str:
+    who = s.ids[0]
+    thing = w.group(s.group, s.ids[1]) if s.group is not None and len(s.ids) > 1 else "it"
+    if who == w.k.robot:
+        return f"I don't know anything about {thing}."
+    return f"I don't know what {w.name(who, 'subject')} {w.en.relation('knows', _third(who, w))} about {thing}."
+
+
+def _help(s: d.Speech, w: Describer) -> str:
+    return w.en.phrases.help_reply
 
 
 # ------------------------------------------------------------------ social
@@ -371,11 +475,13 @@ ACTS: dict[str, Callable[[d.Speech, Describer], str]] = {
     "where": _where, "where_unknown": _where_unknown, "owner": _owner, "owner_unknown": _owner_unknown,
     "feature": _feature, "feature_unknown": _feature_unknown, "features": _features,
     "there": _there, "there_none": _there_none, "stranded": _stranded, "stranded_none": _stranded_none,
-    "which": _which, "which_none": _which_none,
+    "which": _which, "which_none": _which_none, "featured_none": _featured_none,
     "relation_of": _relation_of, "relation_of_none": _relation_of_none,
     "relation_of_none_kind": _relation_of_none_kind,
     "relation_to": _relation_to, "relation_to_none": _relation_to_none,
     "identity": _identity, "kind": _kind, "count": _count, "capability": _capability, "polar": _polar,
+    "done": _done, "done_none": _done_none, "doings": _doings, "wanted": _wanted, "about": _about,
+    "about_none": _about_none, "help": _help,
     "social": _social, "silent": _silent, "failure": _failure,
 }
 

@@ -296,21 +296,44 @@ def _relabel_copula_questions(doc, lex: Lexicon):
 
 
 def _relabel_wh_determiners(doc, lex: Lexicon):
-    """ "which humans do you know?": spaCy makes "which" the object and "humans" a second subject of the verb;
-    the wh-word is the noun's determiner and the noun the questioned object."""
+    """ "which humans do you know?", "which mug is white": spaCy hangs a lower-case "which" on the verb (as its
+    object, or unattached) beside the noun; the wh-word is the noun's determiner, and the noun is the asked
+    object when the verb has another subject ("you"), else the subject."""
     words = [t for t in doc if not t.is_punct]
-    if len(words) < 4:
+    if len(words) < 3:
         return doc
     wh, noun = words[0], words[1]
     if wh.lower_ not in lex.wh_words or wh.tag_ != "WDT" or wh.dep_ == "det" or noun.pos_ not in ("NOUN", "PROPN"):
         return doc
     verb = noun.head
-    if noun.dep_ != "nsubj" or wh.head.i != verb.i or \
-            not any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):
+    if noun.dep_ != "nsubj" or wh.head.i != verb.i:
         return doc
     heads, labels, tags, pos, lemmas = _arrays(doc)
     heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
-    labels[noun.i] = wh.dep_
+    if any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):
+        labels[noun.i] = "dobj" if wh.dep_ in ("dep", "pobj", "nsubj") else wh.dep_
+    try:
+        return _doc_from(doc, heads, labels, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
+
+def _relabel_verb_compounds(doc):
+    """ "what did carl eat?": spaCy makes the lower-case name a compound of the verb; a noun compounded to a verb
+    that has no subject is its subject."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        v = t.head
+        if t.dep_ == "compound" and t.pos_ in ("PROPN", "NOUN") and v.pos_ == "VERB" and t.i < v.i \
+                and not any(c.dep_ in ("nsubj", "nsubjpass") for c in v.children):
+            labels[t.i] = "nsubj"
+            for c in t.children:
+                if c.dep_ in ("aux", "auxpass", "neg"):
+                    heads[c.i] = v.i            # "did" hung on the name belongs to the verb
+            changed = True
+    if not changed:
+        return doc
     try:
         return _doc_from(doc, heads, labels, tags, pos, lemmas)
     except Exception:  # noqa: BLE001
@@ -494,5 +517,5 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _bare_word_subject(doc, nlp, lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
-    doc = _relabel_wh_determiners(doc, lex)
+    doc = _relabel_verb_compounds(_relabel_wh_determiners(doc, lex))
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

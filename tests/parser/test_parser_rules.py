@@ -170,3 +170,14 @@ def test_lower_case_which_is_the_determiner_of_the_asked_noun(nlp, parse):
     assert s.subject[0].noun == "you"
     g = s.verbs[0].direct_objects[0]
     assert g.det == "which" and g.noun == "human"
+
+
+@pytest.mark.parametrize("text,tense", [("what did carl eat?", "past simple"), ("which mug is white", None)])
+def test_lower_case_names_and_wh_words_keep_their_roles(parse, text, tense):
+    # spaCy: "carl/compound" of "eat" with "did" hung on it; "which/dep" of "is" beside "mug/nsubj"
+    s = parse(text).sentences[0]
+    assert s.subject and s.subject[0].noun in ("carl", "mug")
+    if tense:
+        assert s.verbs[0].tense == tense
+    else:
+        assert s.subject[0].det == "which"

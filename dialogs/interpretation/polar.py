@@ -154,6 +154,10 @@ def decide(r: Reading, i: Interpreter, vg: VerbalGroup, stmts: list[Statement]) 
             return yes_no("yes", [(x, False) for x in stmts], mentions=mentions)
         if not i.k.check(stmts, models=models):
             return yes_no("no", [instead(i, x) for x in stmts], mentions=mentions)
+    if seeing and all(x.s == i.k.robot for x in stmts) and \
+            i.k.exist([Statement(i.k.robot, stmts[0].p, "?seen")], models=[i.k.robot]):
+        # the robot knows what its own perception gives: seeing some things and not this one is a "no"
+        return yes_no("no", [(x, True) for x in stmts], mentions=mentions)
     return yes_no("unknown", mentions=mentions)
 
 

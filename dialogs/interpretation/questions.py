@@ -73,7 +73,9 @@ def most_specific_places(i: Interpreter, stmts, ident: str) -> list[tuple[str, s
         if st.s == ident and st.p in order and st.o != ident:
             if st.o not in best or order.index(st.p) < order.index(best[st.o]):
                 best[st.o] = st.p
-    return sorted(((p, o) for o, p in best.items()), key=lambda po: order.index(po[0]))
+    places = sorted(((p, o) for o, p in best.items()), key=lambda po: order.index(po[0]))
+    specific = [(p, o) for p, o in places if p not in i.vocab.implied_location_predicates]
+    return specific or places
 
 
 def sides_of(i: Interpreter, places: list[tuple[str, str]]) -> tuple:
@@ -412,8 +414,11 @@ def identity(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         [c for c in i.k.classes_of(ident, direct=True, models=[i.k.robot])
          if c not in i.language.phrases.unspeakable_classes]
     label = i.k.label(ident)
+    # "what is the kettle?": its class only repeats the question, its super-classes say what it is
+    supers = tuple(c for c in i.k.superclasses(classes[0], direct=True) if c != "owl:Thing") \
+        if len(classes) == 1 and g.group.noun and not g.group.proper and not g.group.pronoun else ()
     speech = Speech("identity", ids=(ident,), group=g.group, values=tuple(sorted(classes)),
-                    words=(label,) if label else ())
+                    words=(label,) if label else (), each=supers)
     # "who is Lena?" asks for a person: the answer is who (said with her label and class); "what is this?" its kind
     person = (r.sentence.aim or "").lower() == "person"
     out = answer(speech, list(g.ids) if person else sorted(classes), g.ids)

@@ -43,10 +43,9 @@ def tense_of(vg: VerbalGroup) -> str:
 
 
 # ------------------------------------------------------------------ the action a question describes
-def described(r: Reading, i: Interpreter, vg: VerbalGroup):
+def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction):
     """(patterns on ``?act``, predicate of the asked slot ``?x`` or None, failure): "who gave the atlas to Lena?"
     → ``?act rdf:type Give, ?act actsOnObject atlas_1, ?act receivedBy lena`` and ``performedBy``."""
-    action = library_action(i, vg.verb or "")
     patterns = [Statement(ACT, "rdf:type", action.concept)]
     asked: Optional[str] = None
     w_question = r.sentence.type == "w_question"
@@ -92,6 +91,9 @@ def open_role(i: Interpreter, action: LibraryAction, filled: set, person: bool) 
             continue
         if person == (role.range == agent) and (person or role.slot == "direct_object"):
             return role.predicate
+    fallback = i.language.actions.fallback_predicate
+    if not any(r.slot == "direct_object" for r in action.roles) and fallback not in filled:
+        return fallback                             # "what did Carl eat?": a verb of its own, its object involved
     return None
 
 
@@ -113,6 +115,27 @@ def matches(i: Interpreter, patterns: list[Statement], asked: Optional[str], dee
     return rows
 
 
+def search(r: Reading, i: Interpreter, vg: VerbalGroup, asking: bool):
+    """(rows, patterns, failure) for the action a question describes: as the action library reads the verb, else
+    as a verb of its own (``Drive`` with ``involves``, as the KB may hold it)."""
+    verb = vg.verb or ""
+    lib = i.language.actions
+    readings = [library_action(i, verb)]
+    if readings[0].concept != lib.unknown(verb).concept:
+        readings.append(lib.unknown(verb))
+    rows, patterns, asked = [], [], None
+    for action in readings:
+        patterns, asked, bad = described(r, i, vg, action)
+        if bad is not None:
+            return [], [], None, bad
+        if asking and asked is None:
+            continue
+        rows = matches(i, patterns, asked, deeds=tense_of(vg) == PAST)
+        if rows:
+            break
+    return rows, patterns, asked, None
+
+
 # ------------------------------------------------------------------ a situation said as an action
 def said_action(i: Interpreter, sit: str, will: bool = True, verb: Optional[str] = None) -> Optional[SaidAction]:
     """A situation of the KB as the robot says an action (``verb``: the speaker's own, when it names the action)."""
@@ -121,21 +144,24 @@ def said_action(i: Interpreter, sit: str, will: bool = True, verb: Optional[str]
         [s for s in i.k.about(sit) if s.s == sit]
     if not stmts:
         return None
-    classes = i.k.classes_of(sit, direct=True, models=model) or i.k.classes_of(sit, direct=True)
+    types = {s.o for s in stmts if s.p == "rdf:type"}
     lib = i.language.actions
-    action = lib.lookup(verb) if verb else None
-    if action is None or action.concept not in classes:
-        action = next((a for a in lib.actions if a.concept in classes), None)
+    action = (lib.lookup(verb) or lib.unknown(verb)) if verb else None
+    if action is None or action.concept not in types:
+        action = next((a for a in lib.actions if a.concept in types), None)
         verb = action.verb if action is not None else None
     if action is None:
-        named = sorted(c for c in classes if ":" not in c)
+        # a verb of its own ("Eat"): its most specific class, not one of the classes every action has
+        generic = set(i.k.superclasses(lib.actions[0].concept)) if lib.actions else set()
+        classes = i.k.classes_of(sit, direct=True, models=model) or i.k.classes_of(sit, direct=True)
+        named = sorted(c for c in classes if ":" not in c and c not in generic)
         if not named:
             return None
         verb = words_of(named[0])
         action = lib.unknown(verb)
     performer_pred = subject_predicate(action)
     performer = next((s.o for s in stmts if s.p == performer_pred), None)
-    if performer is None and not any(a.concept in classes for a in lib.actions):
+    if performer is None and not any(a.concept in types for a in lib.actions):
         return None                     # not an action: "I want peace"
     parts: dict[tuple, list] = {}
     said = {performer}
@@ -161,14 +187,14 @@ def said_actions(i: Interpreter, sits, will: bool = True, verb: Optional[str] = 
 # ------------------------------------------------------------------ questions
 def action_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     """"Who gave the atlas to Lena?", "what did Marco give to Lena?", "who does Jonas give the calculator to?"."""
-    patterns, asked, bad = described(r, i, vg)
+    rows, patterns, asked, bad = search(r, i, vg, asking=True)
     if bad is not None:
         return bad
     if asked is None:
         return failed(Unanswerable("kind"))
     tense = tense_of(vg)
-    rows = matches(i, patterns, asked, deeds=tense == PAST)
-    found = list(dict.fromkeys(row["x"] for row in rows if "x" in row))
+    said = {p.o for p in patterns}                  # "what did Carl eat?": Carl is involved too, but not asked
+    found = list(dict.fromkeys(row["x"] for row in rows if "x" in row and row["x"] not in said))
     acts = said_actions(i, [row["act"] for row in rows], verb=vg.verb)
     if not found or not acts:
         aim = "who" if (r.sentence.aim or "").lower() == "person" else "what"
@@ -180,11 +206,10 @@ def action_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
 def polar_action(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     """"Did you take the dictionary?": yes when the KB holds such an action (a deed, for the past); no when the
     robot is asked about its own past (it knows what it did); else "I don't know"."""
-    patterns, _, bad = described(r, i, vg)
+    rows, patterns, _, bad = search(r, i, vg, asking=False)
     if bad is not None:
         return bad
     tense = tense_of(vg)
-    rows = matches(i, patterns, None, deeds=tense == PAST)
     mentions = r.mentions
     if rows:
         acts = said_actions(i, [row["act"] for row in rows][:1], verb=vg.verb)

@@ -138,6 +138,7 @@ class GroundingFile(_Strict):
     relation_verbs: dict[str, str]
     knowing_predicate: str
     about_prepositions: Words
+    implied_location_predicates: Words
     relational_nouns: dict[str, str]
     help_verbs: Words
     situation_class: str

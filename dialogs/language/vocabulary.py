@@ -44,6 +44,7 @@ class Vocabulary:
     relation_verbs: dict
     knowing_predicate: str
     about_prepositions: frozenset
+    implied_location_predicates: tuple
     relational_nouns: dict
     help_verbs: frozenset
     situation_class: str
@@ -120,6 +121,7 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         knowing_predicate=g.knowing_predicate,
         about_prepositions=lower(g.about_prepositions),
+        implied_location_predicates=tuple(g.implied_location_predicates),
         relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
         help_verbs=lower(g.help_verbs),
         situation_class=g.situation_class,

@@ -314,7 +314,13 @@ class Reader:
             self.identity(sentence, vg)
         elif form == "featured":
             key, group = forms.identity_target(sentence, vg, vocab)
-            self.features(key, group)               # "what is orange?": the things that are
+            word = group.adjectives[0][0] if len(group.adjectives) == 1 else ""
+            if (sentence.aim or "").lower() == "person" and word and self.r.k.find_instances_named(word):
+                # "who is carl": a lower-case name the tagger took for an adjective
+                self.unit.form = "identity"
+                self.ground(key, replace(group, noun=word, adjectives=()))
+            else:
+                self.features(key, group)           # "what is orange?": the things that are
         elif form == "relation":
             self.relation_question(sentence, vg, key, prefix)
         elif form in ("action", "doings"):

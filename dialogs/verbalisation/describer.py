@@ -144,23 +144,46 @@ class Describer:
         words = [det] + [a for a, _ in group.adjectives] + [noun]
         return " ".join(w for w in words if w)
 
-    def fact(self, stmt, negative: bool = False) -> Optional[str]:
-        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable)."""
+    def fact(self, stmt, negative: bool = False, among: Sequence[str] = (), subjects: Sequence[str] = ()) \
+            -> Optional[str]:
+        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable).
+
+        ``subjects``: several subjects of the same fact ("the red mug and the white mug are on the counter");
+        ``among``: the other things of the sentence, from which namesakes are told apart ("the red mug")."""
         s, p, o = stmt
-        subject = self.name(s, "subject")
-        be = "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
+        subjects = list(subjects) or [s]
+        subject = self.names(subjects, role="subject", among=among)
+        plural = len(subjects) > 1
+        be = "are" if plural else "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
         be = be + " not" if negative else be
+        thing = self.names([o], among=list(among) + subjects) if isinstance(o, str) else self.name(o)
         if p == "rdf:type":
-            return f"{subject} {be} {indefinite(self.class_name(o))}"
+            kind = self.class_name(o)
+            return f"{subject} {be} {self.en.plural(kind) if plural else indefinite(kind)}"
         where = self.en.location(p)
         if where:
-            return f"{subject} {be} {where} {self.name(o)}"
+            return f"{subject} {be} {where} {thing}"
         if p in self.en.features:
             return f"{subject} {be} {self.value(o)}"
         if self.en.is_relation(p):
-            third = s not in (self.k.speaker, self.k.robot)
+            third = plural is False and s not in (self.k.speaker, self.k.robot)
             verb = self.en.relation(p, third_person=third)
             if negative:
                 verb = f"{'doesn' if third else 'don'}'t {self.en.relation(p, third_person=False)}"
-            return f"{subject} {verb} {self.name(o)}"
+            return f"{subject} {verb} {thing}"
         return None
+
+    def facts(self, facts: Sequence[tuple]) -> list[str]:
+        """(statement, negative) pairs as clauses, the facts that differ only by their subject said once, and
+        namesakes told apart ("the red mug is on the left of the white mug")."""
+        ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)]
+        groups: dict = {}
+        for stmt, negative in facts:
+            groups.setdefault((stmt[1], stmt[2], negative), []).append(stmt)
+        out = []
+        for (p, o, negative), stmts in groups.items():
+            subjects = list(dict.fromkeys(x[0] for x in stmts))
+            clause = self.fact(stmts[0], negative, among=ids, subjects=subjects)
+            if clause:
+                out.append(clause)
+        return out

@@ -262,6 +262,8 @@ def _identity(s: d.Speech, w: Describer) -> str:
         name = None                     # "the cardboard box" labelled "cardboard box": nothing to add
     if name and not group.proper:
         return f"{who} {be} {name}" + (f", {kinds}." if kinds else ".")
+    if s.each and said in kind_names:
+        return f"{who} {be} a kind of {join([w.class_name(c) for c in s.each], 'and')}."
     if kinds:
         return f"{who} {be} {kinds}."
     return f"I don't know what {who.lower() if pronoun else who} {be}."
@@ -297,7 +299,7 @@ def _capability(s: d.Speech, w: Describer) -> str:
 def _polar(s: d.Speech, w: Describer) -> str:
     value = s.values[0]
     text = {"yes": "Yes.", "no": "No.", "unknown": "I don't know."}[value]
-    clauses = [w.fact(stmt, negative) for stmt, negative in s.facts]
+    clauses = w.facts(s.facts) if all(w.fact(stmt, neg) for stmt, neg in s.facts) else [None]
     clauses += [deed(a, w, s.words[0] if s.words else "past") for a in s.actions]
     if clauses and all(clauses) and value != "unknown":
         text = f"{text[:-1]}, {join(clauses)}."
@@ -347,7 +349,7 @@ def _about(s: d.Speech, w: Describer) -> str:
     # "the toolbox is a toolbox" says nothing: a kind already in the thing's name is left out
     facts = [(x, neg) for x, neg in s.facts if x.p != "rdf:type" or
              not w.name(x.s).lower().endswith(w.class_name(x.o).lower())]
-    clauses = [c for c in (w.fact(stmt, negative) for stmt, negative in facts) if c]
+    clauses = w.facts(facts)
     if not clauses:
         return _about_none(s, w)
     text = capitalise(join(clauses[:w.en.phrases.list_cap])) + "."

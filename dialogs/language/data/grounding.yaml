@@ -130,6 +130,10 @@ relation_verbs:
 knowing_predicate: knows
 about_prepositions: [about, of]
 
+# "where is X?": places X only has through a chain (the mug on the counter is above what is under the
+# counter) are said only when nothing more specific is known
+implied_location_predicates: [isAbove, isBelow]
+
 # Relational nouns of place in questions ("which binder is at the left?", "what is on your right?"): the
 # relation to the anchor (the possessor; without one, the thing at that end among those asked about)
 relational_nouns:

@@ -242,6 +242,9 @@ class _Builder:
                     adjectives.extend(self.adjective(a) for a in c.conjuncts if a.i > c.i and a.i not in self.skip)
             elif dep == "compound":
                 compounds.append(c)
+                # "the blue flower pot": spaCy hangs the adjective on the first word of the compound noun
+                adjectives.extend(self.adjective(a) for a in self.kids(c, "amod")
+                                  if a.i < c.i and ordinal_value(a.text, self.lex) is None)
             elif dep == "prep":
                 if c.lower_ == "of" and not self.multiword(c):
                     for o in self.kids(c, "pobj"):

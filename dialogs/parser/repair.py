@@ -40,6 +40,14 @@ def _doc_from(doc, heads, deps, tags, pos, lemmas, words=None, spaces=None):
                tags=tags, pos=pos, lemmas=lemmas, heads=heads, deps=deps)
 
 
+def _rebuilt(doc, heads, deps, tags, pos, lemmas):
+    """The doc with the repaired annotations, or the doc itself when spaCy refuses them (a bad tree)."""
+    try:
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001 - a repair that cannot be built keeps spaCy's own parse
+        return doc
+
+
 def _arrays(doc):
     return ([t.head.i for t in doc], [t.dep_ for t in doc], [t.tag_ for t in doc], [t.pos_ for t in doc],
             [t.lemma_ for t in doc])
@@ -164,19 +172,17 @@ def _surrogate_verbs(doc, nlp, lex: Lexicon):
         return doc
     heads, deps, tags, pos, lemmas = _arrays(new)
     lemmas[t.i] = t.lower_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ lower-case names
-def _bare_word_subject(doc, nlp, lex: Lexicon):
-    """ "is marco a librarian", "is lena a student": a lower-case name after the opening "is" and before a
-    determiner is the subject, but spaCy reads it as a verb or an attribute; parse the sentence with the
-    surrogate name there, then put the word back (a common noun when English knows it as one, else a name)."""
+def _bare_word_subject(doc, lex: Lexicon):
+    """ "is marco a librarian", "is olaf a gardener": a lower-case name after the opening "is" and before a
+    determiner is the subject, but spaCy reads it as a verb, an attribute or an adjective (and the name "Tom"
+    in its place fares no better); the copula is the root, the name its subject, the determined group its
+    attribute (a common noun when English knows the word as one, else a name)."""
     words = [t for t in doc if not t.is_punct]
-    if nlp is None or len(words) < 4:
+    if len(words) < 4:
         return doc
     be, x, det = words[0], words[1], words[2]
     if be.lemma_.lower() != "be" or be.tag_ not in ("VBZ", "VBP", "VBD") or be.i != 0:
@@ -186,22 +192,22 @@ def _bare_word_subject(doc, nlp, lex: Lexicon):
     if not x.is_alpha or not x.is_lower or x.lower_ in closed or x.pos_ in ("PRON", "DET", "PART", "ADP") \
             or x.lower_ == "there":
         return doc
-    if det.lower_ not in lex.articles and det.lower_ not in lex.possessive_determiners:
+    attr = det.head
+    if (det.lower_ not in lex.articles and det.lower_ not in lex.possessive_determiners) \
+            or attr.i <= det.i or attr.pos_ not in ("NOUN", "PROPN"):
         return doc
     if x.dep_ == "nsubj" and x.head.i == be.i:
         return doc
-    name = lex.surrogate_name
-    masked = doc[:x.i].text_with_ws + name + x.whitespace_ + doc[x.i + 1:].text_with_ws
-    new = nlp(masked)
-    if len(new) != len(doc) or new[x.i].dep_ != "nsubj" or new[x.i].head.i != be.i:
-        return doc
-    heads, deps, tags, pos, lemmas = _arrays(new)
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t in doc:
+        if t.head.i in (x.i, attr.i) and t.i not in (x.i, attr.i) and t.i != det.i:
+            heads[t.i] = be.i                   # what hung on the misread name now hangs on the copula
+    heads[be.i], deps[be.i], pos[be.i] = be.i, "ROOT", "AUX"
+    heads[x.i], deps[x.i] = be.i, "nsubj"
+    heads[attr.i], deps[attr.i] = be.i, "attr"
     known = x.lower_ in word_index("noun")
     tags[x.i], pos[x.i], lemmas[x.i] = ("NN", "NOUN", x.lower_) if known else ("NNP", "PROPN", x.text)
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ one-word fragments
@@ -219,10 +225,7 @@ def _retag_one_word(doc, nlp):
         return doc
     heads, deps, tags, pos, lemmas = _arrays(doc)
     tags[w.i], pos[w.i], lemmas[w.i] = alone[0].tag_, alone[0].pos_, alone[0].lemma_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ re-labelling
@@ -289,10 +292,7 @@ def _relabel_copula_questions(doc, lex: Lexicon):
             changed = True
     if not changed:
         return doc
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
 def _relabel_wh_determiners(doc, lex: Lexicon):
@@ -312,10 +312,7 @@ def _relabel_wh_determiners(doc, lex: Lexicon):
     heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
     if any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):
         labels[noun.i] = "dobj" if wh.dep_ in ("dep", "pobj", "nsubj") else wh.dep_
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
 def _relabel_verb_compounds(doc):
@@ -334,10 +331,64 @@ def _relabel_verb_compounds(doc):
             changed = True
     if not changed:
         return doc
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_pronoun_determiners(doc):
+    """ "Who did Ida give the rake to?": spaCy makes "who" the determiner of the name (and hangs "did" on it);
+    "who" is the verb's questioned complement, "did" the verb's auxiliary."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 4 or words[0].tag_ not in ("WP",) or words[0].dep_ != "det":
         return doc
+    wh, noun = words[0], words[0].head
+    verb = noun.head
+    if noun.dep_ != "nsubj" or verb.pos_ not in ("VERB", "AUX"):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    stranded = any(c.dep_ in ("prep", "dative") and c.pos_ == "ADP" and not list(c.children) for c in verb.children)
+    heads[wh.i], labels[wh.i] = verb.i, "dative" if stranded else "dobj"
+    for c in noun.children:
+        if c.dep_ in ("aux", "auxpass", "neg"):
+            heads[c.i] = verb.i
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_do_support_nouns(doc):
+    """ "what did Ida wash?", "what did Olaf fix?": spaCy reads the verb as a noun ("Ida wash", "Olaf fix"); a
+    word with the auxiliary "do" is a verb, and the name before it its subject."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    words = [t for t in doc if not t.is_punct]
+    do = words[1] if len(words) == 4 and words[0].tag_ in ("WP", "WDT") else None
+    if do is not None and do.dep_ == "ROOT" and do.lemma_.lower() == "do" and words[3].head.i == do.i \
+            and words[3].pos_ == "NOUN" and words[2].head.i == words[3].i:
+        # "what did Ida prune?": "did" the root, "Ida prune" its subject; the last word is the verb
+        verb = words[3]
+        for t in doc:
+            if t.head.i == do.i and t.i != verb.i:
+                heads[t.i] = verb.i
+        heads[verb.i], labels[verb.i] = verb.i, "ROOT"
+        heads[do.i], labels[do.i], pos[do.i] = verb.i, "aux", "AUX"
+        labels[words[0].i] = "dobj"
+        tags[verb.i], pos[verb.i], lemmas[verb.i] = "VB", "VERB", verb.lower_
+        labels[words[2].i] = "nsubj"
+        changed = True
+    for t in doc:
+        if t.pos_ not in ("NOUN", "ADJ") or not any(c.dep_ == "aux" and c.lemma_.lower() == "do"
+                                                    for c in t.children):
+            continue
+        subject = next((c for c in t.children if c.dep_ in ("compound", "amod", "nmod") and c.i < t.i
+                        and c.pos_ in ("PROPN", "NOUN", "ADJ")), None)
+        if subject is None or any(c.dep_ == "nsubj" for c in t.children):
+            continue
+        tags[t.i], pos[t.i], lemmas[t.i] = "VB", "VERB", t.lower_
+        labels[subject.i] = "nsubj"
+        if subject.pos_ == "ADJ":
+            tags[subject.i], pos[subject.i] = ("NNP", "PROPN") if subject.text[:1].isupper() else ("NN", "NOUN")
+        changed = True
+    if not changed:
+        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
@@ -422,10 +473,7 @@ def _relabel_predicate_nouns(doc, lex: Lexicon):
     heads, labels, tags, pos, lemmas = _arrays(doc)
     for t in found:
         labels[t.i], tags[t.i], pos[t.i], lemmas[t.i] = "attr", "NN", "NOUN", t.lower_
-    try:
-        return _doc_from(doc, heads, labels, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, labels, tags, pos, lemmas)
 
 
 # ------------------------------------------------------------------ lists and compounds
@@ -461,10 +509,7 @@ def _relabel_split_lists(doc):
     for t, obj, comma in found:
         heads[t.i], deps[t.i] = obj.i, "conj"
         heads[comma.i] = obj.i
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
 
 def _relabel_split_compounds(doc):
@@ -493,10 +538,7 @@ def _relabel_split_compounds(doc):
             plural = n.tag_ == "VBZ"
             tags[n.i], pos[n.i] = ("NNS" if plural else "NN"), "NOUN"
             lemmas[n.i] = (noun_singular(n.lower_) if plural else None) or n.lower_
-    try:
-        return _doc_from(doc, heads, deps, tags, pos, lemmas)
-    except Exception:  # noqa: BLE001
-        return doc
+    return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
 
 def noun_singular(word: str) -> Optional[str]:
@@ -514,8 +556,9 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
-        doc = _bare_word_subject(doc, nlp, lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _relabel_split_compounds(_relabel_split_lists(doc))
-    doc = _relabel_verb_compounds(_relabel_wh_determiners(doc, lex))
+    doc = _relabel_verb_compounds(_relabel_do_support_nouns(_relabel_wh_determiners(_bare_word_subject(doc, lex),
+                                                                                     lex)))
+    doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

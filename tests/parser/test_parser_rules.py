@@ -141,7 +141,7 @@ def test_noun_lemma_unknown_to_english_keeps_the_word_as_typed(nlp, parse):
     assert parse("give me the atlases").sentences[0].verbs[0].direct_objects[0].noun == "atlas"
 
 
-@pytest.mark.parametrize("text,subject,obj", [("is marco a librarian", "marco", "librarian"),
+@pytest.mark.parametrize("text,subject,obj", [("is marco a librarian", "marco", "librarian"), ("is olaf a gardener", "olaf", "gardener"),
                                               ("is lena a student", "lena", "student"),
                                               ("is priya a human", "priya", "human")])
 def test_lower_case_name_after_the_opening_copula_is_the_subject(nlp, parse, text, subject, obj):
@@ -181,3 +181,28 @@ def test_lower_case_names_and_wh_words_keep_their_roles(parse, text, tense):
         assert s.verbs[0].tense == tense
     else:
         assert s.subject[0].det == "which"
+
+
+@pytest.mark.parametrize("text,subject,verb", [("what did Ida wash?", "Ida", "wash"),
+                                               ("what did Olaf fix?", "Olaf", "fix"),
+                                               ("what did Ida prune?", "Ida", "prune")])
+def test_a_word_with_the_auxiliary_do_is_a_verb(nlp, parse, text, subject, verb):
+    # spaCy: "wash/NN" with "Ida/compound"; or "did/ROOT" with the subject "Ida prune"
+    assert any(t.lower_ == verb and t.pos_ == "NOUN" for t in nlp(text))
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == subject and s.verbs[0].verb == verb and s.verbs[0].tense == "past simple"
+
+
+def test_who_read_as_the_determiner_of_the_subject(nlp, parse):
+    # spaCy: "Who/det" of "Ida", and "did" hung on "Ida"
+    assert _raw(nlp, "Who did Ida give the rake to?")["Who"][1] == "det"
+    s = parse("Who did Ida give the rake to?").sentences[0]
+    assert s.subject[0].noun == "Ida" and s.subject[0].det is None and s.verbs[0].tense == "past simple"
+    assert s.verbs[0].indirect[0].prep == "to" and not s.verbs[0].indirect[0].groups
+
+
+def test_an_adjective_of_a_compound_noun_is_the_groups(nlp, parse):
+    # spaCy: "blue/amod" of "flower", itself a compound of "pot"
+    assert _raw(nlp, "where is the blue flower pot?")["blue"][1] == "amod"
+    g = parse("where is the blue flower pot?").sentences[0].subject[0]
+    assert g.noun == "flower pot" and g.adjectives == (("blue", ()),)

@@ -59,12 +59,19 @@ def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction
     elif w_question:
         asked = performer                                   # "who gave the atlas to Lena?"
     filled = {performer}
-    for slot, prep, _, key in complements(vg, "verbs.0"):
+    found = complements(vg, "verbs.0")
+    # "what did Ida give Olaf?": the only object is the receiver, the thing is asked
+    dative = w_question and (r.sentence.aim or "").lower() == "thing" and [c[0] for c in found] == ["direct_object"] \
+        and role_of(action, "bare_indirect", None) is not None
+    for slot, prep, _, key in found:
         g = r.g(key)
         if g is None:
             continue
         if not g.ok:
             return [], None, failed(g.cause)
+        if dative and g.ids and all(i.k.is_instance_of(x, i.vocab.generic_classes.get("someone", "Agent"))
+                                    for x in g.ids):
+            slot = "bare_indirect"
         role = role_of(action, slot, prep)
         pred = role.predicate if role else i.language.actions.fallback_predicate
         filled.add(pred)
@@ -181,7 +188,9 @@ def said_action(i: Interpreter, sit: str, will: bool = True, verb: Optional[str]
 
 
 def said_actions(i: Interpreter, sits, will: bool = True, verb: Optional[str] = None) -> tuple[SaidAction, ...]:
-    return tuple(a for a in (said_action(i, s, will, verb) for s in dict.fromkeys(sits)) if a is not None)
+    """The situations as actions, each action said once (two orders to give the same thing are one)."""
+    return tuple(dict.fromkeys(a for a in (said_action(i, s, will, verb) for s in dict.fromkeys(sits))
+                               if a is not None))
 
 
 # ------------------------------------------------------------------ questions
@@ -251,7 +260,7 @@ def doings(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         for row in i.k.rows([Statement("?d", "desires", ACT)], ["?d", ACT], models=[i.k.robot]):
             desirers.setdefault(row["act"], row["d"])
     done = said_actions(i, [s for s in sits if s not in desirers])
-    asked = tuple((desirers[s], a) for s in sits if s in desirers for a in said_actions(i, [s]))
+    asked = tuple(dict.fromkeys((desirers[s], a) for s in sits if s in desirers for a in said_actions(i, [s])))
     return Outcome("answer", Speech("doings", ids=(who,), actions=done, each=asked, values=(tense_of(vg),)),
                    answer=[])
 
@@ -266,7 +275,8 @@ def wanted(i: Interpreter, subj: Grounding) -> Outcome:
     for s in desires:
         said = said_action(i, s)
         if said is not None:
-            acts.append(said)
+            if said not in acts:
+                acts.append(said)
         elif s not in i.k.situations([s], i.vocab.situation_class):
             plain.append(s)
     if not acts and not plain:

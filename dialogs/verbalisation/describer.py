@@ -100,7 +100,16 @@ class Describer:
                 feature = self.own_feature(ids[i], namesakes)
                 if feature:
                     said[i] = f"the {feature} {text[4:]}"
-        return join(said, conjunction)
+        # namesakes nothing tells apart are counted: "the toolbox and two wrenches"
+        out: list[str] = []
+        for text in said:
+            same = said.count(text)
+            if same > 1 and text.startswith("the "):
+                if text not in out and f"{self.en.number(same)} {self.en.plural(text[4:])}" not in out:
+                    out.append(f"{self.en.number(same)} {self.en.plural(text[4:])}")
+            else:
+                out.append(text)
+        return join(out, conjunction)
 
     def own_feature(self, ident: str, namesakes: Sequence[str]) -> Optional[str]:
         """A feature value of ``ident`` that none of its namesakes has ("blue")."""

@@ -36,8 +36,9 @@ def _be(s: d.Speech, w: Describer) -> str:
     return "are" if len(s.ids) > 1 else "is"
 
 
-def _places(places, w: Describer, sides=()) -> str:
-    """"on the table and next to the toolbox"; a place that is a side of something, "at your left"."""
+def _places(places, w: Describer, sides=(), among=()) -> str:
+    """"on the table and next to the toolbox"; a place that is a side of something, "at your left"; a place
+    named like one of ``among`` (the thing located) told apart from it ("left of the green pot")."""
     side = {place: (rel, anchor) for place, rel, anchor in sides}
 
     def where(p, o) -> str:
@@ -46,7 +47,7 @@ def _places(places, w: Describer, sides=()) -> str:
             return f"{w.en.location(p) or 'at'} {w.name(anchor, 'possessive')} {w.en.phrases.sides[rel]}" \
                 if anchor in (w.k.speaker, w.k.robot) else \
                 f"{w.en.location(p) or 'at'} the {w.en.phrases.sides[rel]} of {w.name(anchor)}"
-        return f"{w.en.location(p) or 'at'} {w.name(o)}"
+        return f"{w.en.location(p) or 'at'} {w.names([o], among=among) if among else w.name(o)}"
     return join([where(p, o) for p, o in places])
 
 
@@ -130,8 +131,9 @@ def clash(c: d.Clash, w: Describer) -> str:
 # ------------------------------------------------------------------ answers
 def _where(s: d.Speech, w: Describer) -> str:
     if len(s.ids) == 1:
-        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w, s.values)}."
-    known = [f"{w.name(x, 'subject')} is {_places(places, w, s.values)}" for x, places in s.each if places]
+        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w, s.values, s.ids)}."
+    known = [f"{w.names([x], role='subject', among=s.ids)} is {_places(places, w, s.values, s.ids)}"
+             for x, places in s.each if places]
     unknown = [x for x, places in s.each if not places]
     text = capitalise(join(known)) + "."
     if unknown:

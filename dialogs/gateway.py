@@ -218,6 +218,10 @@ class Gateway:
             return []
         return [x.o for x in self.about(term) if x.s == term and x.p == predicate]
 
+    def instances(self, cls: str) -> list[str]:
+        """The individuals of a class in the speaker's model (to tell namesakes apart)."""
+        return self.find([Statement("?x", "rdf:type", cls)], "?x") if is_name(cls) else []
+
     def holds(self, stmt: Statement, about: str) -> bool:
         """Does a statement involving ``about`` hold in the speaker's model (answered from ``about``)?"""
         return stmt in self.about(about)

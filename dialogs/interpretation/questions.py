@@ -321,6 +321,10 @@ def relation_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     if obj is None:
         return failed(Unanswerable("vague"))
     found = query(i, [Statement("?x", rel, obj.id)], "?x")
+    if not found and rel == i.vocab.relation_verbs.get("want"):
+        # "who wants the scissors?": who desires a situation the thing is involved in
+        found = query(i, [Statement("?x", rel, "?s"), Statement("?s", i.language.actions.fallback_predicate,
+                                                                  obj.id)], "?x")
     act = "relation_to" if found else "relation_to_none"
     return answer(Speech(act, ids=obj.ids, group=obj.group, predicate=rel, values=tuple(found)), found,
                   tuple(found) + obj.ids)
@@ -488,10 +492,17 @@ def how_many(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         if who is not None:
             if not who.ok:
                 return failed(who.cause)
-            # perception lives in the perceiver's model: check the relation in either model
-            related = set(i.k.find([Statement(who.id, rel, "?x")], "?x")) | \
-                set(i.k.find([Statement(who.id, rel, "?x")], "?x", models=[i.k.robot]))
-            found = [x for x in found if x in related]
+            if rel == i.vocab.knowing_predicate:
+                # "how many tools do you know?": what the knower's model holds
+                found = _keep(i, counted, things(i, i.k.find([p.bind(desc.var, "?x") for p in desc.patterns] +
+                                                              patterns, "?x", models=model_of(i, who.id))))
+            else:
+                # perception lives in the perceiver's model: check the relation in either model
+                related = set(i.k.find([Statement(who.id, rel, "?x")], "?x")) | \
+                    set(i.k.find([Statement(who.id, rel, "?x")], "?x", models=[i.k.robot]))
+                if rel == i.vocab.relation_verbs.get("see"):
+                    related |= set(seen_by(i, who.id, rel))
+                found = [x for x in found if x in related]
     who_id = who.id if who is not None else None
     speech = Speech("count", ids=tuple(found), count=len(found), words=(counted.group.noun or "thing",),
                     values=(desc.cls, who_id), predicate=rel if who_id else None, each=tuple(said))

@@ -272,6 +272,7 @@ def wanted(i: Interpreter, subj: Grounding) -> Outcome:
     pattern = [Statement(who, "desires", "?s")]
     desires = list(dict.fromkeys(list(i.k.find(pattern, "?s")) + list(i.k.find(pattern, "?s", models=[i.k.robot]))))
     acts, plain = [], []
+    involves = i.language.actions.fallback_predicate
     for s in desires:
         said = said_action(i, s)
         if said is not None:
@@ -279,6 +280,9 @@ def wanted(i: Interpreter, subj: Grounding) -> Outcome:
                 acts.append(said)
         elif s not in i.k.situations([s], i.vocab.situation_class):
             plain.append(s)
+        else:       # a situation with no action: what it involves is what is wanted ("Tom wants the box")
+            plain += [st.o for st in i.k.about(s, models=[i.k.robot]) if st.s == s and st.p == involves
+                      and st.o != who and st.o not in plain]
     if not acts and not plain:
         return Outcome("answer", Speech("relation_of_none", ids=(who,), predicate="desires"), answer=[])
     return Outcome("answer", Speech("wanted", ids=(who,), actions=tuple(acts), values=tuple(plain)), answer=plain,

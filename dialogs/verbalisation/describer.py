@@ -18,6 +18,9 @@ from dialogs.statements import is_generated
 from dialogs.verbalisation.english import English, indefinite, join, words_of
 
 
+_BE_CLAUSE = re.compile(r"(.+? (?:is|are|am)(?: not)? )(.+)")
+
+
 class Lexical(Protocol):
     """What the verbaliser may ask about KB terms (answers come from the speaker's model, then the robot's)."""
 
@@ -29,6 +32,7 @@ class Lexical(Protocol):
     def superclasses(self, cls: str) -> list[str]: ...
     def find_class(self, noun: str) -> Optional[str]: ...
     def values(self, term: str, predicate: str) -> list: ...
+    def instances(self, cls: str) -> list[str]: ...
 
 
 class Describer:
@@ -111,6 +115,22 @@ class Describer:
                 out.append(text)
         return join(out, conjunction)
 
+    def apart(self, ids: Sequence[str], role: str = "object") -> str:
+        """Things the robot answers with, each named apart from the others of its kind ("the red marker")."""
+        ids = list(ids)
+        if len(ids) > self.en.phrases.list_cap:
+            return self.names(ids, role=role)
+        kinds = dict.fromkeys(c for c in (self.most_specific_class(i) for i in ids if isinstance(i, str)) if c)
+        return self.names(ids, role=role, among=[x for c in kinds for x in self.k.instances(c)])
+
+    def distinct(self, ident, role: str = "object") -> str:
+        """A thing named apart from the others of its kind in the speaker's world ("the red marker", when there
+        are two markers), for things the robot names by itself rather than in the speaker's words."""
+        if not isinstance(ident, str) or ident in (self.k.speaker, self.k.robot):
+            return self.name(ident, role)
+        cls = self.most_specific_class(ident)
+        return self.names([ident], role=role, among=self.k.instances(cls) if cls else ())
+
     def own_feature(self, ident: str, namesakes: Sequence[str]) -> Optional[str]:
         """A feature value of ``ident`` that none of its namesakes has ("blue")."""
         for pred in self.en.features:
@@ -189,10 +209,22 @@ class Describer:
         groups: dict = {}
         for stmt, negative in facts:
             groups.setdefault((stmt[1], stmt[2], negative), []).append(stmt)
-        out = []
+        out: list[str] = []
         for (p, o, negative), stmts in groups.items():
             subjects = list(dict.fromkeys(x[0] for x in stmts))
             clause = self.fact(stmts[0], negative, among=ids, subjects=subjects)
-            if clause:
+            if clause and clause not in out:
                 out.append(clause)
-        return out
+        return self.merged(out)
+
+    @staticmethod
+    def merged(clauses: list[str]) -> list[str]:
+        """"the cup is red", "the cup is on the table" → "the cup is red and on the table" (same subject, "be")."""
+        out: list[tuple[Optional[str], list[str]]] = []
+        for clause in clauses:
+            m = _BE_CLAUSE.match(clause)
+            if m and out and out[-1][0] == m.group(1):
+                out[-1][1].append(m.group(2))
+            else:
+                out.append((m.group(1), [m.group(2)]) if m else (None, [clause]))
+        return [prefix + join(parts) if prefix else parts[0] for prefix, parts in out]

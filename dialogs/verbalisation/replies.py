@@ -71,7 +71,9 @@ def action_words(a: d.SaidAction, w: Describer, verb: Optional[str] = None) -> s
     """The verb (``verb``: a form of it) and its complements: "give you the banana", "put the cup on the table"."""
     def said(ids, group) -> str:
         if len(ids) > 1:
-            return join([w.name(i) for i in ids])
+            return w.names(list(ids))
+        if ids and not (group.noun or group.adjectives or group.pronoun):
+            return w.distinct(ids[0])            # read back from the KB: named apart from its namesakes
         return w.group(group, ids[0]) if ids else w.group(group)
     words = [verb or a.verb]
     datives = [p for p in a.parts if p[0] == "bare_indirect"]
@@ -181,7 +183,7 @@ def _place_phrase(said, w: Describer) -> str:
 
 def _there(s: d.Speech, w: Describer) -> str:
     """"The green binder is at the left." (``each``: the others of the kind asked about, to tell them apart)."""
-    names = w.names(list(s.ids), among=list(s.each))
+    names = w.names(list(s.ids), among=list(s.each)) if s.each else w.apart(s.ids)
     return f"{capitalise(names)} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
 
 
@@ -201,7 +203,7 @@ def _stranded_none(s: d.Speech, w: Describer) -> str:
 
 def _which(s: d.Speech, w: Describer) -> str:
     said = [indefinite(text) if article else text for text, article in zip(s.words, s.values)]
-    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {join(said)}."
+    return f"{capitalise(w.apart(s.ids))} {'are' if len(s.ids) > 1 else 'is'} {join(said)}."
 
 
 def _which_none(s: d.Speech, w: Describer) -> str:
@@ -215,7 +217,7 @@ def _featured_none(s: d.Speech, w: Describer) -> str:
 def _relation_of(s: d.Speech, w: Describer) -> str:
     who = s.ids[0]
     third = who not in (w.k.speaker, w.k.robot)
-    return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {w.names(list(s.values))}."
+    return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {w.apart(s.values)}."
 
 
 def _relation_of_none(s: d.Speech, w: Describer) -> str:

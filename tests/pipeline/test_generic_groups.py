@@ -192,4 +192,9 @@ def test_long_lists_are_counted_not_listed(scene):
     said = describer.names(ids)
     assert said.startswith("20 things, among them") and said.count("ball") <= 3
     cap = LANGUAGE.phrases.list_cap
-    assert describer.names(ids[:cap]).count("ball") == cap
+    # up to the cap they are listed; namesakes nothing tells apart are counted ("ten balls")
+    assert describer.names(ids[:cap]) == f"{describer.en.number(cap)} balls"
+    scene.add(["ball_0 hasColor red"], models=["human"])
+    scene.remove(["ball_0 hasColor green"], models=["human"])
+    said = _describer(Gateway(scene, "human")).names(ids[:3])
+    assert "the red ball" in said and "two balls" in said

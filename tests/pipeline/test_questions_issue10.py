@@ -130,7 +130,7 @@ def test_an_order_is_no_deed(session_for, garden):
 def test_a_verb_of_its_own_is_read_back(session_for, garden):
     garden.add(["act_3 rdf:type Prune", "act_3 performedBy ida", "act_3 involves pot_1"], models=["human"])
     r = ask(session_for(), "what did Ida prune?")
-    assert r.answer == ["pot_1"] and r.text == "Ida pruned the flower pot."
+    assert r.answer == ["pot_1"] and r.text == "Ida pruned the blue flower pot."
 
 
 @pytest.mark.parametrize("text,answer,said", [("which flower pot is on the left?", ["pot_1"], "blue"),

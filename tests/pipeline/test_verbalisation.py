@@ -47,6 +47,9 @@ class Table:
     def values(self, term, predicate):
         return self.facts.get((term, predicate), [])
 
+    def instances(self, cls):
+        return sorted(t for t, cs in self.classes.items() if cls in cs)
+
 
 def describer(table):
     v = LANGUAGE.vocab

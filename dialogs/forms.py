@@ -93,6 +93,47 @@ def existential(sentence: Sentence, vg: VerbalGroup, vocab: Vocabulary) -> bool:
     return is_indefinite(first, vocab) and bool(first.noun) and not any(o.noun for o in vg.direct_objects)
 
 
+# ------------------------------------------------------------------ question shapes said another way
+def normalised(sentence: Sentence, vocab: Vocabulary) -> Sentence:
+    """The sentence in the shape the stages read, when the parse says the same thing another way:
+    "do you know where the ladle is?" → "where is the ladle?"; "which one is red?" keeps its "which" (the
+    parser takes it for the aim); "is anything in the drawer?" has "anything" for subject."""
+    embedded = embedded_question(sentence, vocab)
+    if embedded is not None:
+        return embedded
+    if sentence.type == "w_question" and (sentence.aim or "") == "choice":
+        subject = tuple(replace(g, det="which") if _bare_substitute(g, vocab) else g for g in sentence.subject)
+        return replace(sentence, subject=subject)
+    vg = sentence.verbs[0] if len(sentence.verbs) == 1 else None
+    if sentence.type == "yes_no_question" and not sentence.subject and vg is not None \
+            and (vg.verb or "").lower() == COPULA and vg.direct_objects and locations(vg, vocab) \
+            and is_indefinite(vg.direct_objects[0], vocab):
+        return replace(sentence, subject=vg.direct_objects[:1],
+                       verbs=(replace(vg, direct_objects=vg.direct_objects[1:]),))
+    return sentence
+
+
+def _bare_substitute(group: NominalGroup, vocab: Vocabulary) -> bool:
+    return (group.noun or "").lower() in vocab.pronouns["substitute"] and not group.det
+
+
+def embedded_question(sentence: Sentence, vocab: Vocabulary) -> Optional[Sentence]:
+    """"Do you know where the ladle is?", "can you tell me what you see?", "tell me who Ben is": the question
+    embedded in the verb, as a w-question of its own (None when there is none)."""
+    if len(sentence.verbs) != 1:
+        return None
+    vg = sentence.verbs[0]
+    others = [g for ic in vg.indirect for g in ic.groups]
+    if (vg.verb or "").lower() not in vocab.embedding_verbs or vg.negative or vg.direct_objects \
+            or len(vg.subordinates) != 1 or any(vocab.pronoun_class(g.noun) != "speaker" for g in others):
+        return None
+    sub = vg.subordinates[0]
+    wh = (sub.conjunction or "").lower()
+    if wh not in vocab.wh_words or not sub.verbs:
+        return None
+    return replace(sub, type="w_question", aim=vocab.aim_words.get(wh, "thing"), conjunction=None)
+
+
 # ------------------------------------------------------------------ content analysis (thesis 5.2)
 def is_goal(vg: VerbalGroup, vocab: Vocabulary) -> bool:
     """"I want", "I need", "I'd like" (but not "I like bananas")."""
@@ -204,7 +245,8 @@ def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
         if any(not ic.groups for ic in vg.indirect):
             return "stranded"
         target = next((g for g in sentence.subject if not is_wh(g, vocab)), None)
-        if target is not None and described is None and locations(vg, vocab):
+        if target is not None and (target.noun or not target.adjectives) and described is None \
+                and locations(vg, vocab):
             return "located"
         if any(vocab.preposition_predicate(ic.prep) for ic in vg.indirect):
             return "there"

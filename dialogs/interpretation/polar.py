@@ -38,6 +38,9 @@ def interpret_polar(r: Reading, i: Interpreter) -> Outcome:
         return polar_action(r, i, vg)
     if form == "relation" and i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.knowing_predicate:
         return knowing(r, i, vg)
+    if form == "relation" and any(g.description is not None for k, g in r.unit.groundings.items()
+                                  if k.startswith(r.prefix + "verbs.0.direct_objects.")):
+        return some_related(r, i, vg)
     stmts = copula_facts(r, i, vg) if form == "copula" else relation_facts(r, i, vg)
     if isinstance(stmts, Outcome):
         return stmts
@@ -102,6 +105,34 @@ def relation_facts(r: Reading, i: Interpreter, vg: VerbalGroup):
     subjects = [r.g(k) for k in keys if r.g(k) is not None]
     things = [r.g(k) for k in objects if r.g(k) is not None]
     return [Statement(a, rel, b) for s in subjects for o in things for a in s.ids for b in o.ids]
+
+
+def some_related(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"Do you see a mug?", "does Ben have anything?": whether the subject relates to something the indefinite
+    group describes (yes, with what; no when the robot's own perception has other things; else unknown)."""
+    from dialogs.interpretation.questions import query, seen_by
+    rel = i.vocab.relation_verbs.get((vg.verb or "").lower())
+    subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
+                None)
+    desc = next(g for k, g in r.unit.groundings.items()
+                if k.startswith(r.prefix + "verbs.0.direct_objects.") and g.description is not None)
+    for g in (subj, desc):
+        if g is None or not g.ok:
+            return failed(g.cause if g is not None else Unanswerable("vague"))
+    who = subj.id
+    if rel == i.vocab.relation_verbs.get("see"):
+        related = set(seen_by(i, who, rel))
+    else:
+        related = set(i.k.find([Statement(who, rel, "?x")], "?x")) | \
+            set(i.k.find([Statement(who, rel, "?x")], "?x", models=[i.k.robot]))
+    d = desc.description
+    candidates = query(i, [p.bind(d.var, "?x") for p in d.patterns], "?x") if related else []
+    found = [x for x in candidates if x in related]
+    if found:
+        return yes_no("yes", [(Statement(who, rel, x), False) for x in found[:3]], mentions=tuple(found))
+    if who == i.k.robot and related:
+        return yes_no("no", mentions=r.mentions)
+    return yes_no("unknown", mentions=r.mentions)
 
 
 def knowing(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:

@@ -74,8 +74,23 @@ def most_specific_places(i: Interpreter, stmts, ident: str) -> list[tuple[str, s
             if st.o not in best or order.index(st.p) < order.index(best[st.o]):
                 best[st.o] = st.p
     places = sorted(((p, o) for o, p in best.items()), key=lambda po: order.index(po[0]))
-    specific = [(p, o) for p, o in places if p not in i.vocab.implied_location_predicates]
-    return specific or places
+    specific = [(p, o) for p, o in places if p not in i.vocab.implied_location_predicates] or places
+    kept = {p: nearest(i, p, [o for q, o in specific if q == p]) for p in dict.fromkeys(p for p, _ in specific)}
+    return [(p, o) for p, o in specific if o in kept[p]]
+
+
+def nearest(i: Interpreter, pred: str, places: list, reverse: bool = False) -> list:
+    """Of several places of one thing by a chained relation ("under the counter" and "under the mugs on it"),
+    the nearest: those no other of them stands in that relation to; ``reverse``: of several things at one place
+    ("in the garage": the box and what is in the box), those in no other of them."""
+    if pred not in i.vocab.chained_location_predicates or len(places) < 2:
+        return list(places)
+    among = set(places)
+    pairs = {(row["a"], row["b"]) for models in (i.k.speaker_model, [i.k.robot])
+             for row in i.k.rows([Statement("?a", pred, "?b")], ["?a", "?b"], models=models)}
+    if reverse:
+        return [x for x in places if not any((x, y) in pairs for y in among if y != x)]
+    return [x for x in places if not any((y, x) in pairs for y in among if y != x)]
 
 
 def sides_of(i: Interpreter, places: list[tuple[str, str]]) -> tuple:
@@ -221,15 +236,25 @@ def there(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         return failed(d.cause)
     if d is not None:
         patterns += [p.bind(d.description.var, "?x") for p in d.description.patterns]
+    featured = next((g for g in (r.g(f"subject.{n}") for n in range(len(r.sentence.subject)))
+                     if g is not None and g.features and not g.ids), None)
+    if featured is not None:                        # "what is hot and on the counter?"
+        patterns += [Statement("?x", p, v) for p, v in featured.features]
     sides = _sides(r, i, vg)
     if not patterns and not sides:
         return failed(Unanswerable("vague"))
     found = _keep(i, d, at_side(i, patterns, sides, "?x") if sides else query(i, patterns, "?x"))
     found = things(i, found)
+    if (r.sentence.aim or "").lower() == "person":
+        found = people(i, found)                    # "who is in the kitchen?"
+    chained = [pred for _, pred, g in i.places(r, vg, "verbs.0") if g.ok and g.ids]
+    if len(chained) == 1 and len(found) > 1:        # "what is in the garage?": the box, not what is in the box
+        found = nearest(i, chained[0], found, reverse=True)
     places = tuple(x for _, _, x in said if x)
     if not found:
         return answer(Speech("there_none", values=tuple(said)), [], places)
-    kind = [p.bind(d.description.var, "?x") for p in d.description.patterns] if d is not None else []
+    kind = [p.bind(d.description.var, "?x") for p in d.description.patterns] \
+        if d is not None and not d.description.generic else []
     others = tuple(query(i, kind, "?x")) if kind and len(found) < 3 else ()    # to say which one ("the green one")
     return answer(Speech("there", ids=tuple(found), values=tuple(said), each=others), found, tuple(found) + places)
 
@@ -261,6 +286,7 @@ def stranded(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         for x in g.ids:
             found += [y for y in query(i, [Statement(x, pred, "?x")] + desc + others, "?x")
                       if y not in found and y not in g.ids]
+        found = nearest(i, pred, found)
         if found:
             places.append((prep, tuple(found)))
     ids = tuple(dict.fromkeys(x for _, found in places for x in found))
@@ -452,6 +478,16 @@ def seen_by(i: Interpreter, who: str, sees: str) -> list:
     return [x for x in things(i, list(found) + list(visible)) if x not in (i.k.speaker, i.k.robot)]
 
 
+def people(i: Interpreter, found) -> list:
+    """Those of the things that are agents (a "who" question), in the speaker's or the robot's model."""
+    agent = i.vocab.generic_classes.get("someone")
+    if not agent or not found:
+        return []
+    known = set(i.k.find([Statement("?x", "rdf:type", agent)], "?x")) | \
+        set(i.k.find([Statement("?x", "rdf:type", agent)], "?x", models=[i.k.robot]))
+    return [x for x in found if x in known]
+
+
 def things(i: Interpreter, found) -> list:
     """Individuals a person can be told about, each once: no situation the dialogue made (an order's generated
     id); what was learnt ("there is a cup on the table" made ``cup_3f2a1c``) stays."""
@@ -465,6 +501,8 @@ def scene(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     sees = i.vocab.relation_verbs.get("see", "sees")
     for who in (i.k.speaker, i.k.robot):
         found = seen_by(i, who, sees)
+        if (r.sentence.aim or "").lower() == "person":
+            found = people(i, found)                # "who is here?"
         if found:
             return answer(Speech("relation_of", ids=(who,), predicate=sees, values=tuple(found)), found, found)
     return answer(Speech("relation_of_none", ids=(i.k.robot,), predicate=sees), [])

@@ -139,7 +139,9 @@ class GroundingFile(_Strict):
     knowing_predicate: str
     about_prepositions: Words
     implied_location_predicates: Words
+    chained_location_predicates: Words
     relational_nouns: dict[str, str]
+    embedding_verbs: Words
     help_verbs: Words
     situation_class: str
     any_action_verbs: Words

@@ -45,7 +45,10 @@ class Vocabulary:
     knowing_predicate: str
     about_prepositions: frozenset
     implied_location_predicates: tuple
+    chained_location_predicates: frozenset
     relational_nouns: dict
+    embedding_verbs: frozenset
+    aim_words: dict                         # wh-word -> aim (parser.yaml), for embedded questions
     help_verbs: frozenset
     situation_class: str
     any_action_verbs: frozenset
@@ -122,7 +125,10 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         knowing_predicate=g.knowing_predicate,
         about_prepositions=lower(g.about_prepositions),
         implied_location_predicates=tuple(g.implied_location_predicates),
+        chained_location_predicates=frozenset(g.chained_location_predicates),
         relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
+        embedding_verbs=lower(g.embedding_verbs),
+        aim_words={k.lower(): v for k, v in parser.aims.words.items()},
         help_verbs=lower(g.help_verbs),
         situation_class=g.situation_class,
         any_action_verbs=lower(g.any_action_verbs),

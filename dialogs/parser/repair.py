@@ -296,8 +296,8 @@ def _relabel_copula_questions(doc, lex: Lexicon):
 
 
 def _relabel_wh_determiners(doc, lex: Lexicon):
-    """ "which humans do you know?", "which mug is white": spaCy hangs a lower-case "which" on the verb (as its
-    object, or unattached) beside the noun; the wh-word is the noun's determiner, and the noun is the asked
+    """ "which humans do you know?", "which mug is white": spaCy hangs a lower-case "which" elsewhere (the verb's
+    object, a preposition's) beside the noun; the wh-word is the noun's determiner, and the noun is the asked
     object when the verb has another subject ("you"), else the subject."""
     words = [t for t in doc if not t.is_punct]
     if len(words) < 3:
@@ -306,8 +306,8 @@ def _relabel_wh_determiners(doc, lex: Lexicon):
     if wh.lower_ not in lex.wh_words or wh.tag_ != "WDT" or wh.dep_ == "det" or noun.pos_ not in ("NOUN", "PROPN"):
         return doc
     verb = noun.head
-    if noun.dep_ != "nsubj" or wh.head.i != verb.i:
-        return doc
+    if noun.dep_ != "nsubj" or wh.head.i == noun.i:
+        return doc                  # (the wh-word may hang anywhere: "which/pobj mug is next to the kettle")
     heads, labels, tags, pos, lemmas = _arrays(doc)
     heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
     if any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):

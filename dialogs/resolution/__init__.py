@@ -33,6 +33,7 @@ def resolve(unit: Unit, k: Gateway, context: DialogueContext, language: Language
     vocab = language.vocab
     sentence = unit.sentence
     if unit.intent is None:
+        unit.sentence = sentence = forms.normalised(sentence, vocab)
         unit.intent = forms.intent(sentence, vocab, said)
     resolver = Resolver(k, context, vocab, choices=unit.choices, learn=unit.learn, current=[])
     reader = Reader(unit, resolver, vocab, language.actions, resuming=resuming)

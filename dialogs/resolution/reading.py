@@ -307,6 +307,9 @@ class Reader:
         elif form == "there":
             self.places(key, vg, relational=True)
             self.described(sentence, prefix)
+            for i, g in enumerate(sentence.subject):
+                if not g.noun and g.adjectives:
+                    self.features(f"{prefix}subject.{i}", g)      # "what is hot and on the counter?"
         elif form == "which":
             self.described(sentence, prefix)
             self.attributes(key, vg)
@@ -453,7 +456,14 @@ class Reader:
         if verb in vocab.relation_verbs:
             self.unit.form = "relation"
             self.subjects(sentence, prefix)
-            self.relation_objects(vg, key)
+            for i, g in enumerate(vg.direct_objects):
+                if forms.is_indefinite(g, vocab) and vocab.relation_verbs[verb] != vocab.knowing_predicate:
+                    self.describe(f"{key}.direct_objects.{i}", g)       # "do you see a mug?", "anything"
+                else:
+                    self.ground(f"{key}.direct_objects.{i}", g)
+            for j, ic in enumerate(vg.indirect):
+                for i, g in enumerate(ic.groups):
+                    self.ground(f"{key}.indirect.{j}.groups.{i}", g)
         else:
             self.unit.form = "action"              # "did you take the dictionary?"
             self.situation(sentence, vg, key, prefix)

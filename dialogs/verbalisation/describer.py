@@ -173,8 +173,8 @@ class Describer:
         words = [det] + [a for a, _ in group.adjectives] + [noun]
         return " ".join(w for w in words if w)
 
-    def fact(self, stmt, negative: bool = False, among: Sequence[str] = (), subjects: Sequence[str] = ()) \
-            -> Optional[str]:
+    def fact(self, stmt, negative: bool = False, among: Sequence[str] = (), subjects: Sequence[str] = (),
+             objects: Sequence[str] = ()) -> Optional[str]:
         """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable).
 
         ``subjects``: several subjects of the same fact ("the red mug and the white mug are on the counter");
@@ -185,7 +185,8 @@ class Describer:
         plural = len(subjects) > 1
         be = "are" if plural else "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
         be = be + " not" if negative else be
-        thing = self.names([o], among=list(among) + subjects) if isinstance(o, str) else self.name(o)
+        objects = list(objects) or [o]
+        thing = self.names(objects, among=list(among) + subjects) if isinstance(o, str) else self.name(o)
         if p == "rdf:type":
             kind = self.class_name(o)
             return f"{subject} {be} {self.en.plural(kind) if plural else indefinite(kind)}"
@@ -206,13 +207,22 @@ class Describer:
         """(statement, negative) pairs as clauses, the facts that differ only by their subject said once, and
         namesakes told apart ("the red mug is on the left of the white mug")."""
         ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)]
-        groups: dict = {}
+        by_object: dict = {}
         for stmt, negative in facts:
-            groups.setdefault((stmt[1], stmt[2], negative), []).append(stmt)
+            by_object.setdefault((stmt[1], stmt[2], negative), []).append(stmt)
+        # facts left with one subject that differ only by their object: "I see the box and the toolbox"
+        by_subject: dict = {}
+        for (p, o, negative), stmts in by_object.items():
+            subjects = tuple(dict.fromkeys(x[0] for x in stmts))
+            key = (subjects, p, negative) if len(subjects) == 1 and p not in ("rdf:type",) and \
+                isinstance(o, str) and (self.en.is_relation(p) or self.en.location(p)) else (subjects, p, o, negative)
+            by_subject.setdefault(key, []).append(stmts[0])
         out: list[str] = []
-        for (p, o, negative), stmts in groups.items():
-            subjects = list(dict.fromkeys(x[0] for x in stmts))
-            clause = self.fact(stmts[0], negative, among=ids, subjects=subjects)
+        for key, stmts in by_subject.items():
+            subjects, negative = list(key[0]), key[-1]
+            objects = list(dict.fromkeys(x[2] for x in stmts))
+            clause = self.fact(stmts[0], negative, among=ids, subjects=subjects,
+                               objects=objects if len(objects) > 1 else ())
             if clause and clause not in out:
                 out.append(clause)
         return self.merged(out)

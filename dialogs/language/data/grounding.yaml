@@ -134,6 +134,9 @@ about_prepositions: [about, of]
 # counter) are said only when nothing more specific is known
 implied_location_predicates: [isAbove, isBelow]
 
+# Places that chain (the tape in the box in the garage is in the garage too): an answer keeps the nearest
+chained_location_predicates: [isIn, isAbove, isBelow]
+
 # Relational nouns of place in questions ("which binder is at the left?", "what is on your right?"): the
 # relation to the anchor (the possessor; without one, the thing at that end among those asked about)
 relational_nouns:
@@ -141,6 +144,10 @@ relational_nouns:
   right: rightOf
   front: inFrontOf
   back: behind
+
+# "do you know where the ladle is?", "can you tell me what you see?": a question embedded in one of these
+# verbs (with no object of its own) is asked for itself
+embedding_verbs: [know, tell, say]
 
 # "help" alone (no object, no complement): a request for the short help reply; "help me" stays an order
 help_verbs: [help, assist]

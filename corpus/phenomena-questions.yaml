@@ -377,3 +377,804 @@ cases:
         expect:
           understood: false
           reply: too many .*more information
+
+  # ------------------------------------------------------------------ issue 10: a kitchen of its own
+  # What the blind cases of corpus/blind/questions.yaml do not cover, in another scene: Anna speaks,
+  # Ben (a chef) and Carl (a waiter) are around; the robot sees the kettle, the red mug and Ben.
+  - id: q10-what-is-colour
+    description: "\"what is red?\" lists the red things, not the category of red"
+    speaker: anna
+    kb:
+      all: &kitchen
+        - "Human rdfs:subClassOf Agent"
+        - "Chef rdfs:subClassOf Human"
+        - "Waiter rdfs:subClassOf Human"
+        - "Chef owl:disjointWith Waiter"
+        - "Utensil rdfs:subClassOf Artifact"
+        - "Mug rdfs:subClassOf Cup"
+        - "Kettle rdfs:subClassOf Container"
+        - "Pan rdfs:subClassOf Utensil"
+        - "Ladle rdfs:subClassOf Utensil"
+        - "Counter rdfs:subClassOf Furniture"
+        - "Drawer rdfs:subClassOf Container"
+        - "anna rdf:type Human"
+        - "anna rdfs:label \"Anna\""
+        - "ben rdf:type Chef"
+        - "ben rdfs:label \"Ben\""
+        - "carl rdf:type Waiter"
+        - "carl rdfs:label \"Carl\""
+        - "mug_1 rdf:type Mug"
+        - "mug_1 hasColor red"
+        - "mug_1 isOn counter_1"
+        - "mug_2 rdf:type Mug"
+        - "mug_2 hasColor white"
+        - "mug_2 isOn counter_1"
+        - "mug_1 isLeftOf mug_2"
+        - "counter_1 rdf:type Counter"
+        - "kettle_1 rdf:type Kettle"
+        - "kettle_1 isNextTo mug_2"
+        - "kettle_1 hasFeature hot"
+        - "kettle_1 isOn counter_1"
+        - "ladle_1 rdf:type Ladle"
+        - "ladle_1 isIn drawer_1"
+        - "drawer_1 rdf:type Drawer"
+        - "pan_1 rdf:type Pan"
+        - "pan_1 isBelow counter_1"
+        - "pan_1 hasFeature dirty"
+        - "myself sees kettle_1"
+        - "myself sees mug_1"
+        - "anna sees mug_2"
+        - "ben sees pan_1"
+        - "ben isIn kitchen_1"
+        - "kitchen_1 rdf:type Kitchen"
+        - "Kitchen rdfs:subClassOf Room"
+        - "carl isIn kitchen_1"
+        - "mug_1 isIn kitchen_1"
+        - "ben hasInHand ladle_1"
+        - "myself sees ben"
+    turns:
+      - say: "what is red?"
+        expect: {"answer": ["mug_1"]}
+
+  - id: q10-which-class-is-colour-sloppy
+    description: "lower case, no question mark: the white one of the mugs"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which mug is white"
+        expect: {"answer": ["mug_2"]}
+
+  - id: q10-what-is-feature
+    description: "a feature with no category (\"hot\") names the things that have it"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "What is hot?"
+        expect: {"answer": ["kettle_1"], "reply": "kettle"}
+
+  - id: q10-what-thing-is-feature
+    description: "\"what thing is dirty?\": a generic noun and a feature"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what thing is dirty?"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-which-class-is-feature
+    description: "a super-class noun restricts the things with the feature"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which utensil is dirty?"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-what-is-feature-none
+    description: "nothing is green: an empty answer, said"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is green?"
+        expect: {"answer": [], "reply": "nothing is green"}
+
+  - id: q10-what-is-feature-and-place
+    description: "a feature and a place together"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is hot and on the counter"
+        expect: {"answer": ["kettle_1"]}
+
+  - id: q10-what-is-a-class
+    description: "\"what is a ladle?\" stays a definition"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is a ladle?"
+        expect: {"reply": "utensil"}
+
+  - id: q10-what-is-a-class-subclass
+    description: "a definition through the scene's taxonomy"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "What is a mug?"
+        expect: {"answer": ["Cup"], "reply": "cup"}
+
+  - id: q10-what-is-the-thing
+    description: "\"what is the kettle?\" says what kind of thing a kettle is"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is the kettle?"
+        expect: {"answer": ["Kettle"], "reply": "kind of container"}
+
+  - id: q10-which-one-is-feature
+    description: "\"which one\" after talking of mugs is a mug"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "where is the red mug?"
+      - say: "which one is white?"
+        expect: {"answer": ["mug_2"]}
+
+  - id: q10-polar-on
+    description: "a relation asked and held"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the kettle on the counter?"
+        expect: {"answer": "yes", "reply": "^Yes, the kettle is on the counter"}
+
+  - id: q10-polar-in-sloppy
+    description: "no question mark"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Is the ladle in the drawer"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-under
+    description: "\"under\" is isBelow"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the pan under the counter?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-next-to-described
+    description: "the object told by its colour"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Is the kettle next to the white mug?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-left-of
+    description: "a side relation asked, namesakes told apart in the reply"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the red mug on the left of the white mug?"
+        expect: {"answer": "yes", "reply": "red mug is on the left of the white mug"}
+
+  - id: q10-polar-plural
+    description: "two subjects, one clause"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "are the mugs on the counter?"
+        expect: {"answer": "yes", "reply": "the red mug and the white mug are on the counter"}
+
+  - id: q10-polar-existential
+    description: "\"is there a mug on the counter?\""
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is there a mug on the counter?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-anything-in
+    description: "\"is anything in the drawer?\": \"anything\" is the subject"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is anything in the drawer?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-feature-other-value
+    description: "a colour is functional: another colour says no"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the red mug white?"
+        expect: {"answer": "no"}
+
+  - id: q10-polar-feature-unknown
+    description: "nothing known of that feature: open world"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the ladle clean?"
+        expect: {"answer": "unknown"}
+
+  - id: q10-polar-feature-yes
+    description: "lower case, no question mark"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the kettle hot"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-class-inferred
+    description: "a mug is a cup"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the red mug a cup?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-class-disjoint-lower-name
+    description: "a lower-case name; chefs are no waiters"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is ben a waiter?"
+        expect: {"answer": "no"}
+
+  - id: q10-polar-class-yes
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Is Ben a chef?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-class-superclass
+    description: "a chef is a human"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is ben a human?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-know-someone
+    description: "Carl is in the robot's model"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you know Carl?"
+        expect: {"answer": "yes", "reply": "I know Carl"}
+
+  - id: q10-polar-know-thing
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you know the kettle?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-know-nothing-named
+    description: "an unknown name is someone the robot does not know"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you know the zorglub?"
+        expect: {"answer": "no"}
+
+  - id: q10-polar-see
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you see the kettle?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-see-not
+    description: "the robot sees other things and not the pan"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "can you see the pan?"
+        expect: {"answer": "no"}
+
+  - id: q10-polar-can-someone-see
+    description: "another agent's perception"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "can Ben see the pan?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-see-anything
+    description: "\"anything\": yes, with what is seen"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you see anything?"
+        expect: {"answer": "yes", "reply": "kettle"}
+
+  - id: q10-polar-see-a-class
+    description: "an indefinite object"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you see a mug?"
+        expect: {"answer": "yes", "reply": "red mug"}
+
+  - id: q10-polar-did-you
+    description: "a past action of the robot"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_9 rdf:type Bring", "act_9 performedBy myself", "act_9 actsOnObject mug_1", "act_9 receivedBy anna"]
+      anna: ["act_9 rdf:type Bring", "act_9 performedBy myself", "act_9 actsOnObject mug_1", "act_9 receivedBy anna"]
+    turns:
+      - say: "did you bring me the red mug?"
+        expect: {"answer": "yes", "reply": "brought you the red mug"}
+
+  - id: q10-polar-did-someone
+    description: "someone else's past action, another verb of the same action"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+      anna: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+    turns:
+      - say: "Did Carl take the pan?"
+        expect: {"answer": "yes"}
+
+  - id: q10-polar-did-you-not
+    description: "the robot knows what it did"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "did you take the ladle?"
+        expect: {"answer": "no", "reply": "didn't take the ladle"}
+
+  - id: q10-polar-did-own-verb
+    description: "a verb of its own class"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_6 rdf:type Wash", "act_6 performedBy carl", "act_6 involves pan_1"]
+      anna: ["act_6 rdf:type Wash", "act_6 performedBy carl", "act_6 involves pan_1"]
+    turns:
+      - say: "did carl wash the pan?"
+        expect: {"answer": "yes", "reply": "washed"}
+
+  - id: q10-what-do-you-see
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what do you see?"
+        expect: {"answer": ["kettle_1", "mug_1", "ben"]}
+
+  - id: q10-what-does-someone-see
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what does Ben see?"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-what-can-i-see
+    description: "the speaker's own view"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what can I see?"
+        expect: {"answer": ["mug_2"], "reply": "^You see the white mug"}
+
+  - id: q10-which-do-you-see
+    description: "a described object of perception"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which mug do you see?"
+        expect: {"answer": ["mug_1"]}
+
+  - id: q10-how-many-do-you-see
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "how many mugs do you see?"
+        expect: {"answer": ["mug_1"], "reply": "one mug"}
+
+  - id: q10-what-classes-do-you-know
+    description: "instances of a class in the robot's model"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what utensils do you know?"
+        expect: {"answer": ["ladle_1", "pan_1"]}
+
+  - id: q10-which-people-do-you-know
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which chefs do you know?"
+        expect: {"answer": ["ben"]}
+
+  - id: q10-who-do-you-know
+    description: "agents of the robot's model"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who do you know?"
+        expect: {"answer": ["anna", "ben", "carl"]}
+
+  - id: q10-what-do-you-know-about
+    description: "the facts of the robot's model about a thing"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what do you know about the kettle?"
+        expect: {"reply": "(?=.*on the counter)(?=.*hot)"}
+
+  - id: q10-who-is-name
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who is Ben?"
+        expect: {"answer": ["ben"], "reply": "chef"}
+
+  - id: q10-who-is-lower-name
+    description: "a lower-case name the tagger takes for an adjective"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who is carl"
+        expect: {"answer": ["carl"], "reply": "waiter"}
+
+  - id: q10-who-is-contracted
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who's ben"
+        expect: {"answer": ["ben"]}
+
+  - id: q10-where-two-relations
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "where is the kettle?"
+        expect: {"reply": "(?=.*on the counter)(?=.*next to)"}
+
+  - id: q10-where-sloppy
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "where's the ladle"
+        expect: {"answer": ["drawer_1"], "reply": "in the drawer"}
+
+  - id: q10-where-under
+    description: "isBelow said \"under\"; implied places left out"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "where is the pan?"
+        expect: {"answer": ["counter_1"], "reply": "^The pan is under the counter\\.$"}
+
+  - id: q10-where-side
+    description: "a side relation to a namesake, told apart"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "where is the red mug?"
+        expect: {"reply": "(?=.*on the counter)(?=.*left of the white mug)"}
+
+  - id: q10-where-person
+    description: "a person's place"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Where is Ben?"
+        expect: {"answer": ["kitchen_1"], "reply": "in the kitchen"}
+
+  - id: q10-which-at-left
+    description: "the relational noun \"left\" with no anchor: the end of the row"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which mug is on the left?"
+        expect: {"answer": ["mug_1"], "reply": "red"}
+
+  - id: q10-which-at-right-sloppy
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "which mug is at the right"
+        expect: {"answer": ["mug_2"]}
+
+  - id: q10-who-gave
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "who gave the ladle to Carl?"
+        expect: {"answer": ["ben"], "reply": "Ben gave Carl the ladle"}
+
+  - id: q10-what-did-give
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "what did Ben give to Carl?"
+        expect: {"answer": ["ladle_1"]}
+
+  - id: q10-who-did-give-to
+    description: "a stranded \"to\""
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "who did Ben give the ladle to?"
+        expect: {"answer": ["carl"]}
+
+  - id: q10-what-did-give-dative
+    description: "the only object is the receiver"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "what did Ben give Carl?"
+        expect: {"answer": ["ladle_1"]}
+
+  - id: q10-who-took
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+      anna: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+    turns:
+      - say: "who took the pan?"
+        expect: {"answer": ["carl"]}
+
+  - id: q10-what-did-take-lower
+    description: "a lower-case name"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+      anna: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+    turns:
+      - say: "what did carl take?"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-what-did-you-give
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_9 rdf:type Bring", "act_9 performedBy myself", "act_9 actsOnObject mug_1", "act_9 receivedBy anna"]
+      anna: ["act_9 rdf:type Bring", "act_9 performedBy myself", "act_9 actsOnObject mug_1", "act_9 receivedBy anna"]
+    turns:
+      - say: "what did you bring me?"
+        expect: {"answer": ["mug_1"]}
+
+  - id: q10-what-did-own-verb
+    description: "a verb of its own: the thing involved, not the performer"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_6 rdf:type Wash", "act_6 performedBy carl", "act_6 involves pan_1"]
+      anna: ["act_6 rdf:type Wash", "act_6 performedBy carl", "act_6 involves pan_1"]
+    turns:
+      - say: "what did Carl wash?"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-what-did-someone-do
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "What did Ben do?"
+        expect: {"reply": "Ben gave Carl the ladle"}
+
+  - id: q10-whats-on
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "What's on the counter?"
+        expect: {"answer": ["mug_1", "mug_2", "kettle_1"]}
+
+  - id: q10-what-is-under
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is under the counter"
+        expect: {"answer": ["pan_1"]}
+
+  - id: q10-what-is-next-to
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is next to the white mug?"
+        expect: {"answer": ["kettle_1"]}
+
+  - id: q10-who-is-in
+    description: "\"who\" asks for agents only"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who is in the kitchen?"
+        expect: {"answer": ["ben", "carl"]}
+
+  - id: q10-what-is-in
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is in the kitchen?"
+        expect: {"answer": ["ben", "carl", "mug_1"]}
+
+  - id: q10-what-is-there
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is there"
+        expect: {"reply": "mug|kettle"}
+
+  - id: q10-what-is-here
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "What is here?"
+        expect: {"answer": ["mug_2"], "reply": "white mug"}
+
+  - id: q10-who-is-here
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who is here?"
+        expect: {"answer": ["ben"]}
+
+  - id: q10-what-is-holding
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is Ben holding?"
+        expect: {"answer": ["ladle_1"]}
+
+  - id: q10-who-has
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who has the ladle?"
+        expect: {"answer": ["ben"]}
+
+  - id: q10-what-is-stranded-under
+    description: "the nearest of the chained places"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is the pan under?"
+        expect: {"answer": ["counter_1"]}
+
+  - id: q10-what-are-on
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what are the mugs on?"
+        expect: {"answer": ["counter_1"]}
+
+  - id: q10-do-you-know-where
+    description: "an embedded question"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Do you know where the ladle is?"
+        expect: {"answer": ["drawer_1"], "reply": "in the drawer"}
+
+  - id: q10-can-you-tell-me-what
+    description: "an embedded question in a request"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "can you tell me what you see?"
+        expect: {"answer": ["kettle_1", "mug_1", "ben"]}
+
+  - id: q10-what-can-you-do
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "What can you do"
+        expect: {"reply": "give"}
+
+  - id: q10-help
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "Help"
+        expect: {"reply": "ask|tell", "absent": ["* rdf:type Help"]}
+
+  - id: q10-help-exclaimed
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "help!"
+        expect: {"reply": "ask|tell"}
+
+  - id: q10-bye
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "is the kettle hot?"
+        expect: {"answer": "yes"}
+      - say: "goodbye"
+        expect: {"reply": "bye"}

@@ -19,10 +19,11 @@ from dialogs.statements import Statement
 UNKNOWN = (UnknownName, UnknownConcept, NotFound)
 
 
-def yes_no(value: str, facts=(), ids=(), mentions=()) -> Outcome:
-    """"Yes, the bottle is on the table." / "No, ..." / "I don't know." (as data)."""
+def yes_no(value: str, facts=(), ids=(), mentions=(), among=()) -> Outcome:
+    """"Yes, the bottle is on the table." / "No, ..." / "I don't know." (as data); ``among``: the things the
+    facts' terms are told apart from when said ("the red mug", of the mugs asked about)."""
     mentions = tuple(dict.fromkeys(tuple(ids) + tuple(mentions)))
-    return Outcome("answer", Speech("polar", values=(value,), facts=tuple(facts)), answer=value,
+    return Outcome("answer", Speech("polar", values=(value,), facts=tuple(facts), each=tuple(among)), answer=value,
                    mentions=mentions, active=mentions)
 
 
@@ -129,7 +130,9 @@ def some_related(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     candidates = query(i, [p.bind(d.var, "?x") for p in d.patterns], "?x") if related else []
     found = [x for x in candidates if x in related]
     if found:
-        return yes_no("yes", [(Statement(who, rel, x), False) for x in found[:3]], mentions=tuple(found))
+        among = candidates if not d.generic and len(candidates) <= i.language.phrases.list_cap else ()
+        return yes_no("yes", [(Statement(who, rel, x), False) for x in found[:3]], mentions=tuple(found),
+                      among=among)
     if who == i.k.robot and related:
         return yes_no("no", mentions=r.mentions)
     return yes_no("unknown", mentions=r.mentions)

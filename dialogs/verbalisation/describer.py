@@ -203,10 +203,10 @@ class Describer:
             return f"{subject} {verb} {thing}"
         return None
 
-    def facts(self, facts: Sequence[tuple]) -> list[str]:
+    def facts(self, facts: Sequence[tuple], among: Sequence[str] = ()) -> list[str]:
         """(statement, negative) pairs as clauses, the facts that differ only by their subject said once, and
-        namesakes told apart ("the red mug is on the left of the white mug")."""
-        ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)]
+        namesakes told apart ("the red mug is on the left of the white mug"), also from those ``among``."""
+        ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)] + list(among)
         by_object: dict = {}
         for stmt, negative in facts:
             by_object.setdefault((stmt[1], stmt[2], negative), []).append(stmt)

@@ -303,7 +303,7 @@ def _capability(s: d.Speech, w: Describer) -> str:
 def _polar(s: d.Speech, w: Describer) -> str:
     value = s.values[0]
     text = {"yes": "Yes.", "no": "No.", "unknown": "I don't know."}[value]
-    clauses = w.facts(s.facts) if all(w.fact(stmt, neg) for stmt, neg in s.facts) else [None]
+    clauses = w.facts(s.facts, among=s.each) if all(w.fact(stmt, neg) for stmt, neg in s.facts) else [None]
     clauses += [deed(a, w, s.words[0] if s.words else "past") for a in s.actions]
     if clauses and all(clauses) and value != "unknown":
         text = f"{text[:-1]}, {join(clauses)}."

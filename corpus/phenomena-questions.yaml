@@ -1178,3 +1178,132 @@ cases:
         expect: {"answer": "yes"}
       - say: "goodbye"
         expect: {"reply": "bye"}
+
+  - id: q10-embedded-who
+    description: "an embedded \"who\" question"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you know who Ben is?"
+        expect: {"answer": ["ben"], "reply": "chef"}
+
+  - id: q10-embedded-what-in
+    description: "an embedded question with a place"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "do you know what is in the drawer?"
+        expect: {"answer": ["ladle_1"]}
+
+  - id: q10-tell-me-about
+    description: "\"tell me about X\" is what the robot knows about X"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "tell me about the kettle"
+        expect: {"reply": "(?=.*counter)(?=.*hot)", "absent": ["* desires *"]}
+
+  - id: q10-describe
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "describe the pan"
+        expect: {"reply": "(?=.*under the counter)(?=.*dirty)", "absent": ["* desires *"]}
+
+  - id: q10-tell-someone-is-an-order
+    description: "telling someone else stays an order"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "tell Ben about the kettle"
+        expect: {"statements": ["anna desires ?s", "?s involves ben"]}
+
+  - id: q10-passive
+    description: "a passive question: its subject is the theme"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "what was given to carl?"
+        expect: {"answer": ["ladle_1"], "reply": "Ben gave Carl the ladle"}
+
+  - id: q10-perfect
+    description: "the present perfect asks about what was done"
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+      anna: ["act_7 rdf:type Give", "act_7 performedBy ben", "act_7 actsOnObject ladle_1", "act_7 receivedBy carl"]
+    turns:
+      - say: "what has Ben given to Carl?"
+        expect: {"answer": ["ladle_1"], "reply": "Ben gave Carl the ladle"}
+
+  - id: q10-did-anyone
+    speaker: anna
+    kb:
+      all: *kitchen
+      myself: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+      anna: ["act_8 rdf:type Get", "act_8 performedBy carl", "act_8 actsOnObject pan_1"]
+    turns:
+      - say: "did anyone take the pan?"
+        expect: {"answer": "yes", "reply": "Carl took the pan"}
+
+  - id: q10-what-is-visible
+    description: "what the speaker sees"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what is visible?"
+        expect: {"answer": ["mug_2"]}
+
+  - id: q10-who-is-on-none
+    description: "nobody on the counter"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who is on the counter?"
+        expect: {"answer": [], "reply": "anyone"}
+
+  - id: q10-lower-name-knows
+    description: "lower-case names English does not know are names; Ben has no model: open world"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "does carl know ben?"
+        expect: {"answer": "unknown"}
+
+  - id: q10-features-apart
+    description: "two mugs, each with its colour"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "what colour are the mugs?"
+        expect: {"answer": ["red", "white"], "reply": "(?=.*red mug is red)(?=.*white mug is white)"}
+
+  - id: q10-who-are-you
+    description: "the robot says what it is"
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who are you?"
+        expect: {"answer": ["myself"], "reply": "^I am a robot"}
+
+  - id: q10-who-am-i
+    speaker: anna
+    kb:
+      all: *kitchen
+    turns:
+      - say: "who am I?"
+        expect: {"answer": ["anna"], "reply": "Anna"}

@@ -98,7 +98,7 @@ def normalised(sentence: Sentence, vocab: Vocabulary) -> Sentence:
     """The sentence in the shape the stages read, when the parse says the same thing another way:
     "do you know where the ladle is?" → "where is the ladle?"; "which one is red?" keeps its "which" (the
     parser takes it for the aim); "is anything in the drawer?" has "anything" for subject."""
-    embedded = embedded_question(sentence, vocab)
+    embedded = embedded_question(sentence, vocab) or description_request(sentence, vocab)
     if embedded is not None:
         return embedded
     if sentence.type == "w_question" and (sentence.aim or "") == "choice":
@@ -115,6 +115,33 @@ def normalised(sentence: Sentence, vocab: Vocabulary) -> Sentence:
 
 def _bare_substitute(group: NominalGroup, vocab: Vocabulary) -> bool:
     return (group.noun or "").lower() in vocab.pronouns["substitute"] and not group.det
+
+
+def description_request(sentence: Sentence, vocab: Vocabulary) -> Optional[Sentence]:
+    """"Tell me about the kettle", "describe the kettle", "can you describe it?": "what do you know about the
+    kettle?" (None when the sentence is no such request)."""
+    if len(sentence.verbs) != 1 or sentence.type not in ("imperative", "yes_no_question", "statement"):
+        return None
+    vg = sentence.verbs[0]
+    if (vg.verb or "").lower() not in vocab.describing_verbs or vg.negative or vg.subordinates:
+        return None
+    if sentence.subject and not addressed_to_robot(sentence, vocab):
+        return None
+    if any(vocab.pronoun_class(g.noun) != "speaker" for ic in vg.indirect if not ic.prep for g in ic.groups):
+        return None                                 # "tell Jerry about the box": an order to tell someone else
+    about = [g for ic in vg.indirect if (ic.prep or "").lower() in vocab.about_prepositions for g in ic.groups]
+    if about and any(vocab.pronoun_class(g.noun) != "speaker" for g in vg.direct_objects):
+        return None
+    things = about or ([g for g in vg.direct_objects if vocab.pronoun_class(g.noun) != "speaker"]
+                       if not any(ic.prep for ic in vg.indirect) else [])
+    knowing = next((verb for verb, p in vocab.relation_verbs.items() if p == vocab.knowing_predicate), None)
+    robot = min(vocab.pronouns["robot"]) if vocab.pronouns["robot"] else None
+    if len(things) != 1 or knowing is None or robot is None or not vocab.about_prepositions:
+        return None
+    ask = VerbalGroup(verb=knowing, tense="present simple",
+                      indirect=(IndirectComplement(prep=vocab.about_prepositions[0], groups=tuple(things)),))
+    return Sentence(type="w_question", aim="thing", text=sentence.text,
+                    subject=(NominalGroup(noun=robot, pronoun=True),), verbs=(ask,))
 
 
 def embedded_question(sentence: Sentence, vocab: Vocabulary) -> Optional[Sentence]:

@@ -252,7 +252,8 @@ def there(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         found = nearest(i, chained[0], found, reverse=True)
     places = tuple(x for _, _, x in said if x)
     if not found:
-        return answer(Speech("there_none", values=tuple(said)), [], places)
+        person = ("person",) if (r.sentence.aim or "").lower() == "person" else ()
+        return answer(Speech("there_none", values=tuple(said), words=person), [], places)
     kind = [p.bind(d.description.var, "?x") for p in d.description.patterns] \
         if d is not None and not d.description.generic else []
     others = tuple(query(i, kind, "?x")) if kind and len(found) < 3 else ()    # to say which one ("the green one")
@@ -462,7 +463,16 @@ def featured(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     g = r.g(key)
     if g is None or not g.features:
         return failed(Unanswerable("about"))
-    found = query(i, [Statement("?x", p, v) for p, v in g.features], "?x")
+    patterns = [Statement("?x", p, v) for p, v in g.features]
+    # "what is visible?": what the speaker sees (SPARK's isVisible in their model, or their "sees")
+    visible = Statement(*i.vocab.visible_patterns[0].format(x="?x", speaker=i.k.speaker).split(" ", 2)) \
+        if i.vocab.visible_patterns else None
+    if visible in patterns:
+        patterns.remove(visible)
+        seen = seen_by(i, i.k.speaker, i.vocab.relation_verbs.get("see", "sees"))
+        found = [x for x in (query(i, patterns, "?x") if patterns else seen) if x in seen]
+    else:
+        found = query(i, patterns, "?x")
     said = " and ".join(a for a, _ in group.adjectives)
     if not found:
         return answer(Speech("featured_none", words=(said,)), [])

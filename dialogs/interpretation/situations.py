@@ -39,7 +39,9 @@ def subject_predicate(action: LibraryAction) -> str:
 
 
 def tense_of(vg: VerbalGroup) -> str:
-    return PAST if "past" in (vg.tense or "") else "present"
+    """"past" for what was done ("did you take", "has Ben given"), else "present"."""
+    tense = vg.tense or ""
+    return PAST if "past" in tense or "perfect" in tense else "present"
 
 
 # ------------------------------------------------------------------ the action a question describes
@@ -50,15 +52,19 @@ def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction
     asked: Optional[str] = None
     w_question = r.sentence.type == "w_question"
     performer = subject_predicate(action)
+    # the passive's subject is the theme ("what was given to Carl?"), its "by" complement the performer
+    theme = next((r.predicate for r in action.roles if r.slot == "direct_object"),
+                 i.language.actions.fallback_predicate)
+    said_subject = theme if vg.passive else performer
     subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
                 None)
     if subj is not None:
         if not subj.ok:
             return [], None, failed(subj.cause)
-        patterns += [Statement(ACT, performer, x) for x in subj.ids]
+        patterns += [Statement(ACT, said_subject, x) for x in subj.ids]
     elif w_question:
-        asked = performer                                   # "who gave the atlas to Lena?"
-    filled = {performer}
+        asked = said_subject                                # "who gave the atlas to Lena?"
+    filled = {said_subject}
     found = complements(vg, "verbs.0")
     # "what did Ida give Olaf?": the only object is the receiver, the thing is asked
     dative = w_question and (r.sentence.aim or "").lower() == "thing" and [c[0] for c in found] == ["direct_object"] \
@@ -74,6 +80,8 @@ def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction
             slot = "bare_indirect"
         role = role_of(action, slot, prep)
         pred = role.predicate if role else i.language.actions.fallback_predicate
+        if vg.passive and prep in i.vocab.agent_prepositions:
+            pred = performer
         filled.add(pred)
         if g.description is not None:                       # "which book did Marco give to Lena?"
             asked = asked or pred

@@ -142,6 +142,8 @@ class GroundingFile(_Strict):
     chained_location_predicates: Words
     relational_nouns: dict[str, str]
     embedding_verbs: Words
+    describing_verbs: Words
+    agent_prepositions: Words
     help_verbs: Words
     situation_class: str
     any_action_verbs: Words

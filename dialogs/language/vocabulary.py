@@ -43,11 +43,13 @@ class Vocabulary:
     directions: frozenset
     relation_verbs: dict
     knowing_predicate: str
-    about_prepositions: frozenset
+    about_prepositions: tuple
     implied_location_predicates: tuple
     chained_location_predicates: frozenset
     relational_nouns: dict
     embedding_verbs: frozenset
+    describing_verbs: frozenset
+    agent_prepositions: frozenset
     aim_words: dict                         # wh-word -> aim (parser.yaml), for embedded questions
     help_verbs: frozenset
     situation_class: str
@@ -123,11 +125,13 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         directions=lower(g.directions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         knowing_predicate=g.knowing_predicate,
-        about_prepositions=lower(g.about_prepositions),
+        about_prepositions=tuple(str(x).lower() for x in g.about_prepositions),
         implied_location_predicates=tuple(g.implied_location_predicates),
         chained_location_predicates=frozenset(g.chained_location_predicates),
         relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
         embedding_verbs=lower(g.embedding_verbs),
+        describing_verbs=lower(g.describing_verbs),
+        agent_prepositions=lower(g.agent_prepositions),
         aim_words={k.lower(): v for k, v in parser.aims.words.items()},
         help_verbs=lower(g.help_verbs),
         situation_class=g.situation_class,

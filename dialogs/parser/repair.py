@@ -176,6 +176,36 @@ def _surrogate_verbs(doc, nlp, lex: Lexicon):
 
 
 # ------------------------------------------------------------------ lower-case names
+_OPEN_CLASS = ("PROPN", "NOUN", "VERB", "ADJ", "ADV")
+
+
+def _english(word: str) -> bool:
+    """A word English knows (as a lemma of an open class, or a regular plural of a noun)."""
+    return any(word in word_index(pos) for pos in ("noun", "verb", "adj", "adv")) or noun_singular(word) is not None
+
+
+def _capitalise_unknown_words(doc, nlp, lex: Lexicon):
+    """ "does carl know ben?", "what did carl eat?": a lower-case word English does not know is a name typed in
+    lower case, which spaCy misreads (a compound, a verb); parse the sentence with it capitalised, as a name."""
+    closed = lex.wh_words | lex.articles | lex.possessive_determiners | lex.pronoun_nouns | lex.modals | \
+        lex.polite_words | frozenset(lex.indefinite_pronouns) | lex.possessive_pronouns | lex.addressees
+    unknown = [t for t in doc if t.is_alpha and t.is_lower and len(t) > 1 and t.pos_ in _OPEN_CLASS
+               and t.lower_ not in closed and not _english(t.lower_) and not _english(t.lemma_.lower())]
+    if not unknown:
+        return doc
+    marks = {t.i for t in unknown}
+    masked = "".join((t.text.capitalize() if t.i in marks else t.text) + t.whitespace_ for t in doc)
+    new = nlp(masked)
+    if len(new) != len(doc):
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(new)
+    for i in marks:
+        lemmas[i] = doc[i].text
+    try:        # the words as typed (a lower-case name stays lower-case), on the tree of the capitalised one
+        return _doc_from(doc, heads, deps, tags, pos, lemmas)
+    except Exception:  # noqa: BLE001
+        return doc
+
 def _bare_word_subject(doc, lex: Lexicon):
     """ "is marco a librarian", "is olaf a gardener": a lower-case name after the opening "is" and before a
     determiner is the subject, but spaCy reads it as a verb, an attribute or an adjective (and the name "Tom"
@@ -189,8 +219,8 @@ def _bare_word_subject(doc, lex: Lexicon):
         return doc
     closed = lex.wh_words | lex.articles | lex.possessive_determiners | lex.pronoun_nouns | \
         frozenset(lex.indefinite_pronouns) | lex.possessive_pronouns
-    if not x.is_alpha or not x.is_lower or x.lower_ in closed or x.pos_ in ("PRON", "DET", "PART", "ADP") \
-            or x.lower_ == "there":
+    if not x.is_alpha or not (x.is_lower or x.pos_ == "PROPN") or x.lower_ in closed \
+            or x.pos_ in ("PRON", "DET", "PART", "ADP") or x.lower_ == "there":
         return doc
     attr = det.head
     if (det.lower_ not in lex.articles and det.lower_ not in lex.possessive_determiners) \
@@ -205,7 +235,7 @@ def _bare_word_subject(doc, lex: Lexicon):
     heads[be.i], deps[be.i], pos[be.i] = be.i, "ROOT", "AUX"
     heads[x.i], deps[x.i] = be.i, "nsubj"
     heads[attr.i], deps[attr.i] = be.i, "attr"
-    known = x.lower_ in word_index("noun")
+    known = x.is_lower and x.lower_ in word_index("noun")
     tags[x.i], pos[x.i], lemmas[x.i] = ("NN", "NOUN", x.lower_) if known else ("NNP", "PROPN", x.text)
     return _rebuilt(doc, heads, deps, tags, pos, lemmas)
 
@@ -553,6 +583,7 @@ def noun_singular(word: str) -> Optional[str]:
 def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
+        doc = _capitalise_unknown_words(doc, nlp, lex)
         doc = _protect_names(doc, nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)

@@ -203,10 +203,15 @@ class Describer:
             return f"{subject} {verb} {thing}"
         return None
 
-    def facts(self, facts: Sequence[tuple], among: Sequence[str] = ()) -> list[str]:
+    def facts(self, facts: Sequence[tuple], among: Sequence[str] = (), apart: bool = False) -> list[str]:
         """(statement, negative) pairs as clauses, the facts that differ only by their subject said once, and
-        namesakes told apart ("the red mug is on the left of the white mug"), also from those ``among``."""
+        namesakes told apart ("the red mug is on the left of the white mug"), also from those ``among`` (and,
+        ``apart``, from all the things of their kinds)."""
         ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)] + list(among)
+        if apart:           # told apart from every other thing of their kinds ("the white mug")
+            kinds = dict.fromkeys(c for c in (self.most_specific_class(x[2]) for x, _ in facts
+                                              if isinstance(x[2], str) and x[1] != "rdf:type") if c)
+            ids += [x for c in list(kinds)[:self.en.phrases.list_cap] for x in self.k.instances(c)]
         by_object: dict = {}
         for stmt, negative in facts:
             by_object.setdefault((stmt[1], stmt[2], negative), []).append(stmt)

@@ -168,7 +168,8 @@ def _feature_unknown(s: d.Speech, w: Describer) -> str:
 
 def _features(s: d.Speech, w: Describer) -> str:
     """"The toolbox is red and Lord of the Robots is blue." (each thing)."""
-    known = [f"{w.name(x, 'subject')} is {join([w.value(v) for v in vs])}" for x, vs in s.each if vs]
+    ids = [x for x, _ in s.each]
+    known = [f"{w.names([x], role='subject', among=ids)} is {join([w.value(v) for v in vs])}" for x, vs in s.each if vs]
     unknown = [x for x, vs in s.each if not vs]
     text = capitalise(join(known)) + "." if known else ""
     if unknown:
@@ -188,7 +189,8 @@ def _there(s: d.Speech, w: Describer) -> str:
 
 
 def _there_none(s: d.Speech, w: Describer) -> str:
-    return f"I don't know of anything {_place_phrase(s.values, w)}."
+    anyone = "anyone" if s.words and s.words[0] == "person" else "anything"
+    return f"I don't know of {anyone} {_place_phrase(s.values, w)}."
 
 
 def _stranded(s: d.Speech, w: Describer) -> str:
@@ -250,6 +252,8 @@ def _identity(s: d.Speech, w: Describer) -> str:
     """"It is a banana.", "Tom is a human.", "You are Tom, a human."."""
     ident, group, classes = s.ids[0], s.group, list(s.values)
     name = s.words[0] if s.words else None
+    if name and name == str(ident):
+        name = None                     # "myself" labelled "myself": the label says nothing more
     pronoun = group.pronoun or not group.noun
     who = "It" if pronoun else capitalise(w.group(group, ident, role="subject"))
     if group.proper and not name and group.noun:
@@ -353,7 +357,7 @@ def _about(s: d.Speech, w: Describer) -> str:
     # "the toolbox is a toolbox" says nothing: a kind already in the thing's name is left out
     facts = [(x, neg) for x, neg in s.facts if x.p != "rdf:type" or
              not w.name(x.s).lower().endswith(w.class_name(x.o).lower())]
-    clauses = w.facts(facts)
+    clauses = w.facts(facts, apart=True)
     if not clauses:
         return _about_none(s, w)
     text = capitalise(join(clauses[:w.en.phrases.list_cap])) + "."

@@ -206,3 +206,10 @@ def test_an_adjective_of_a_compound_noun_is_the_groups(nlp, parse):
     assert _raw(nlp, "where is the blue flower pot?")["blue"][1] == "amod"
     g = parse("where is the blue flower pot?").sentences[0].subject[0]
     assert g.noun == "flower pot" and g.adjectives == (("blue", ()),)
+
+
+@pytest.mark.parametrize("text,subject", [("does carl know ben?", "carl"), ("what did carl eat?", "carl")])
+def test_a_lower_case_word_english_does_not_know_is_parsed_as_a_name(nlp, parse, text, subject):
+    # spaCy: "carl/compound", "know/compound" of "ben/ROOT": no verb at all
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == subject and s.verbs and s.verbs[0].verb in ("know", "eat")

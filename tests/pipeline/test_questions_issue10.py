@@ -167,3 +167,60 @@ def test_no_situation_is_a_candidate_or_an_answer_of_another_session(session_for
         assert not any(GENERATED.search(str(a)) for a in (r.answer or []))
     r = ask(other, "give me something")
     assert not any(GENERATED.search(x.split()[2]) for x in r.added.get("olaf", []) if "actsOnObject" in x)
+
+
+@pytest.mark.parametrize("text,answer", [
+    ("do you know where the rake is?", ["shed_1"]),
+    ("Can you tell me what you see?", ["pot_1", "shovel_1"]),
+    ("do you know who Ida is", ["ida"]),
+])
+def test_an_embedded_question_is_asked_for_itself(session_for, garden, text, answer):
+    assert sorted(ask(session_for(), text).answer) == answer
+
+
+@pytest.mark.parametrize("text", ["tell me about the shovel", "describe the shovel", "can you describe the shovel?"])
+def test_a_description_request_says_what_is_known(session_for, garden, text):
+    r = ask(session_for(), text)
+    assert r.kind == "answer" and "rusty" in r.text and not [x for x in r.added.get("human", [])
+                                                            if "desires" in x]
+
+
+def test_telling_someone_else_stays_an_order(session_for, garden):
+    assert "desires" in str(ask(session_for(), "tell Ida about the shovel").added)
+
+
+def test_passive_and_perfect_questions_over_actions(session_for, deeds):
+    assert ask(session_for(), "what was given to Olaf?").answer == ["rake_1"]
+    assert ask(session_for(), "what has Ida given to Olaf?").text == "Ida gave Olaf the rake."
+
+
+def test_what_is_visible_is_what_the_speaker_sees(session_for, garden):
+    garden.add(["human sees pot_2"], models=["human"])
+    assert ask(session_for(), "what is visible?").answer == ["pot_2"]
+
+
+def test_who_is_somewhere_and_who_is_here_are_agents(session_for, garden):
+    garden.add(["ida isIn shed_1", "myself sees ida"])
+    garden.add(["ida isIn shed_1", "myself sees ida"], models=["human"])
+    assert ask(session_for(), "who is in the shed?").answer == ["ida"]
+    assert ask(session_for(), "who is here?").answer == ["ida"]
+
+
+def test_which_one_after_a_kind_was_spoken_of(session_for, garden):
+    s = session_for()
+    ask(s, "where is the blue flower pot?")
+    assert ask(s, "which one is green?").answer == ["pot_2"]
+
+
+def test_lower_case_names_in_questions(session_for, garden):
+    garden.add(["ida rdf:type Gardener"], models=["olaf"])
+    assert ask(session_for(), "does olaf know ida?").answer == "yes"
+    assert ask(session_for(), "is olaf a gardener").answer == "no"
+    assert ask(session_for(), "who is olaf").answer == ["olaf"]
+
+
+def test_chained_places_answer_the_nearest(session_for, garden):
+    garden.add(["box_1 rdf:type Box", "box_1 isIn shed_1", "trowel_1 rdf:type Tool", "trowel_1 isIn box_1"],
+               models=["human"])
+    assert ask(session_for(), "where is the tool in the box?").answer == ["box_1"]
+    assert sorted(ask(session_for(), "what is in the shed?").answer) == ["box_1", "rake_1"]

@@ -16,7 +16,8 @@ generic_nouns: [thing, things, object, objects, stuff]
 # Generic groups ("the things", "everything", "something"): their description says almost nothing, so they
 # stand for individuals only (never classes), minus the ontology's values and the agents; a word listed in
 # `generic_classes` stands for that class instead ("someone" -> an Agent).
-generic_excluded_classes: [Intangible, Agent]   # colours, sizes, materials, postures; people and robots
+generic_excluded_classes: [Intangible, Agent, Situation]   # colours, sizes, materials, postures; people and
+                                                            # robots; actions and desires
 generic_classes:
   someone: Agent
   somebody: Agent
@@ -144,6 +145,13 @@ relational_nouns:
   right: rightOf
   front: inFrontOf
   back: behind
+
+# "tell me about the kettle", "describe the kettle": what the robot knows about it (as "what do you know about
+# the kettle?"); the thing is the "about" complement, else the object
+describing_verbs: [describe, tell, say]
+
+# "what was given to Carl by Ben?": the preposition of a passive's performer
+agent_prepositions: [by]
 
 # "do you know where the ladle is?", "can you tell me what you see?": a question embedded in one of these
 # verbs (with no object of its own) is asked for itself

@@ -121,7 +121,7 @@ def some_related(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         if g is None or not g.ok:
             return failed(g.cause if g is not None else Unanswerable("vague"))
     who = subj.id
-    if rel == i.vocab.relation_verbs.get("see"):
+    if rel == i.vocab.perception_predicate:
         related = set(seen_by(i, who, rel))
     else:
         related = set(i.k.find([Statement(who, rel, "?x")], "?x")) | \
@@ -177,7 +177,7 @@ def knows(i: Interpreter, agent: str, thing: str) -> bool:
 def decide(r: Reading, i: Interpreter, vg: VerbalGroup, stmts: list[Statement]) -> Outcome:
     """Yes when the facts hold, no when they cannot, else unknown; the speaker's model first."""
     seeing = (vg.verb or "").lower() != forms.COPULA and \
-        i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.relation_verbs.get("see")
+        i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.perception_predicate
     mentions = r.mentions
     if seeing and all(visible_to(i, x) for x in stmts):
         return yes_no("yes", [(x, False) for x in stmts], mentions=mentions)

@@ -332,9 +332,9 @@ def relation_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     obj = next((g for _, g in objects if g.description is None and g is not about), None)
     if rel == i.vocab.knowing_predicate and subj is not None:
         return knowledge(r, i, subj, desc, about)
-    if rel == i.vocab.relation_verbs.get("want") and subj is not None and desc is None and obj is None:
+    if rel == i.vocab.desire_predicate and subj is not None and desc is None and obj is None:
         return wanted(i, subj)
-    seeing = rel == i.vocab.relation_verbs.get("see")
+    seeing = rel == i.vocab.perception_predicate
     if subj is not None and desc is not None:
         return which_related(i, subj, desc, rel, seeing)
     if subj is not None and obj is None:
@@ -348,7 +348,7 @@ def relation_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     if obj is None:
         return failed(Unanswerable("vague"))
     found = query(i, [Statement("?x", rel, obj.id)], "?x")
-    if not found and rel == i.vocab.relation_verbs.get("want"):
+    if not found and rel == i.vocab.desire_predicate:
         # "who wants the scissors?": who desires a situation the thing is involved in
         found = query(i, [Statement("?x", rel, "?s"), Statement("?s", i.language.actions.fallback_predicate,
                                                                   obj.id)], "?x")
@@ -386,14 +386,14 @@ def knowledge(r: Reading, i: Interpreter, subj: Grounding, desc: Optional[Ground
     if about is not None:
         facts = known_facts(i, about.id, model)
         act = "about" if facts else "about_none"
-        return answer(Speech(act, ids=(who,) + about.ids, group=about.group, facts=tuple((f, False) for f in facts)),
-                      [], about.ids, about)
+        return answer(Speech(act, ids=(who,) + about.ids, group=about.group, facts=tuple((f, False) for f in facts),
+                             predicate=rel), [], about.ids, about)
     if desc is not None:
         patterns = [p.bind(desc.description.var, "?x") for p in desc.description.patterns]
         found = _keep(i, desc, i.k.find(patterns, "?x", models=model))
     else:
         person = (r.sentence.aim or "").lower() == "person"
-        kind = i.vocab.generic_classes.get("someone") if person else None
+        kind = i.vocab.agent_class if person else None
         patterns = [Statement("?x", "rdf:type", kind)] if kind else \
             [Statement("?x", "rdf:type", "?c"), Statement("?c", "rdf:type", "owl:Class")]
         found = i.k.find(patterns, "?x", models=model)
@@ -469,7 +469,7 @@ def featured(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         if i.vocab.visible_patterns else None
     if visible in patterns:
         patterns.remove(visible)
-        seen = seen_by(i, i.k.speaker, i.vocab.relation_verbs.get("see", "sees"))
+        seen = seen_by(i, i.k.speaker, i.vocab.perception_predicate)
         found = [x for x in (query(i, patterns, "?x") if patterns else seen) if x in seen]
     else:
         found = query(i, patterns, "?x")
@@ -490,7 +490,7 @@ def seen_by(i: Interpreter, who: str, sees: str) -> list:
 
 def people(i: Interpreter, found) -> list:
     """Those of the things that are agents (a "who" question), in the speaker's or the robot's model."""
-    agent = i.vocab.generic_classes.get("someone")
+    agent = i.vocab.agent_class
     if not agent or not found:
         return []
     known = set(i.k.find([Statement("?x", "rdf:type", agent)], "?x")) | \
@@ -508,7 +508,7 @@ def things(i: Interpreter, found) -> list:
 
 def scene(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     """"What is here?", "what is there?": what the speaker sees, else what the robot sees."""
-    sees = i.vocab.relation_verbs.get("see", "sees")
+    sees = i.vocab.perception_predicate
     for who in (i.k.speaker, i.k.robot):
         found = seen_by(i, who, sees)
         if (r.sentence.aim or "").lower() == "person":
@@ -548,7 +548,7 @@ def how_many(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
                 # perception lives in the perceiver's model: check the relation in either model
                 related = set(i.k.find([Statement(who.id, rel, "?x")], "?x")) | \
                     set(i.k.find([Statement(who.id, rel, "?x")], "?x", models=[i.k.robot]))
-                if rel == i.vocab.relation_verbs.get("see"):
+                if rel == i.vocab.perception_predicate:
                     related |= set(seen_by(i, who.id, rel))
                 found = [x for x in found if x in related]
     who_id = who.id if who is not None else None

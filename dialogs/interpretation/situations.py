@@ -75,7 +75,7 @@ def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction
             continue
         if not g.ok:
             return [], None, failed(g.cause)
-        if dative and g.ids and all(i.k.is_instance_of(x, i.vocab.generic_classes.get("someone", "Agent"))
+        if dative and g.ids and all(i.k.is_instance_of(x, i.vocab.agent_class)
                                     for x in g.ids):
             slot = "bare_indirect"
         role = role_of(action, slot, prep)
@@ -100,7 +100,7 @@ def described(r: Reading, i: Interpreter, vg: VerbalGroup, action: LibraryAction
 def open_role(i: Interpreter, action: LibraryAction, filled: set, person: bool) -> Optional[str]:
     """The role a w-question asks when no slot is empty in words: "what did Marco give?" the theme, "whom did
     Marco give the atlas?" the agent that receives it."""
-    agent = i.vocab.generic_classes.get("someone")
+    agent = i.vocab.agent_class
     for role in action.roles:
         if role.slot == "subject" or role.predicate in filled:
             continue
@@ -114,7 +114,7 @@ def open_role(i: Interpreter, action: LibraryAction, filled: set, person: bool) 
 
 def desired(i: Interpreter) -> set:
     """The situations someone desires (orders, wishes), in the speaker's and the robot's models."""
-    pattern = [Statement("?d", "desires", "?s")]
+    pattern = [Statement("?d", i.vocab.desire_predicate, "?s")]
     return set(i.k.find(pattern, "?s")) | set(i.k.find(pattern, "?s", models=[i.k.robot]))
 
 
@@ -265,7 +265,7 @@ def doings(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     sits = list(dict.fromkeys(row["act"] for row in rows))
     desirers = {}
     if sits:
-        for row in i.k.rows([Statement("?d", "desires", ACT)], ["?d", ACT], models=[i.k.robot]):
+        for row in i.k.rows([Statement("?d", i.vocab.desire_predicate, ACT)], ["?d", ACT], models=[i.k.robot]):
             desirers.setdefault(row["act"], row["d"])
     done = said_actions(i, [s for s in sits if s not in desirers])
     asked = tuple(dict.fromkeys((desirers[s], a) for s in sits if s in desirers for a in said_actions(i, [s])))
@@ -277,7 +277,7 @@ def wanted(i: Interpreter, subj: Grounding) -> Outcome:
     """"What do I want?", "what does Lena want?": the situations the agent desires, said as actions, and the
     things it desires (answered by their ids)."""
     who = subj.id
-    pattern = [Statement(who, "desires", "?s")]
+    pattern = [Statement(who, i.vocab.desire_predicate, "?s")]
     desires = list(dict.fromkeys(list(i.k.find(pattern, "?s")) + list(i.k.find(pattern, "?s", models=[i.k.robot]))))
     acts, plain = [], []
     involves = i.language.actions.fallback_predicate
@@ -292,6 +292,8 @@ def wanted(i: Interpreter, subj: Grounding) -> Outcome:
             plain += [st.o for st in i.k.about(s, models=[i.k.robot]) if st.s == s and st.p == involves
                       and st.o != who and st.o not in plain]
     if not acts and not plain:
-        return Outcome("answer", Speech("relation_of_none", ids=(who,), predicate="desires"), answer=[])
-    return Outcome("answer", Speech("wanted", ids=(who,), actions=tuple(acts), values=tuple(plain)), answer=plain,
+        return Outcome("answer", Speech("relation_of_none", ids=(who,), predicate=i.vocab.desire_predicate),
+                       answer=[])
+    return Outcome("answer", Speech("wanted", ids=(who,), actions=tuple(acts), values=tuple(plain),
+                                    predicate=i.vocab.desire_predicate), answer=plain,
                    mentions=tuple(plain))

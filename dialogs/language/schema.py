@@ -137,6 +137,9 @@ class GroundingFile(_Strict):
     capability_verbs: Words
     relation_verbs: dict[str, str]
     knowing_predicate: str
+    perception_predicate: str
+    desire_predicate: str
+    agent_class: str
     about_prepositions: Words
     implied_location_predicates: Words
     chained_location_predicates: Words

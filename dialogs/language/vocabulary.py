@@ -43,6 +43,9 @@ class Vocabulary:
     directions: frozenset
     relation_verbs: dict
     knowing_predicate: str
+    perception_predicate: str
+    desire_predicate: str
+    agent_class: str
     about_prepositions: tuple
     implied_location_predicates: tuple
     chained_location_predicates: frozenset
@@ -125,6 +128,9 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         directions=lower(g.directions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
         knowing_predicate=g.knowing_predicate,
+        perception_predicate=g.perception_predicate,
+        desire_predicate=g.desire_predicate,
+        agent_class=g.agent_class,
         about_prepositions=tuple(str(x).lower() for x in g.about_prepositions),
         implied_location_predicates=tuple(g.implied_location_predicates),
         chained_location_predicates=frozenset(g.chained_location_predicates),

@@ -346,7 +346,7 @@ def _doings(s: d.Speech, w: Describer) -> str:
 def _wanted(s: d.Speech, w: Describer) -> str:
     """"You want me to give you the hammer." / "Lena wants the washer and me to bring her the box."."""
     who = s.ids[0]
-    verb = w.en.relation("desires", _third(who, w))
+    verb = w.en.relation(s.predicate, _third(who, w))
     wants = [w.name(x) for x in s.values] + [infinitive(a, w) for a in s.actions]
     return f"{capitalise(w.name(who, 'subject'))} {verb} {join(wants)}."
 
@@ -363,7 +363,7 @@ def _about(s: d.Speech, w: Describer) -> str:
     text = capitalise(join(clauses[:w.en.phrases.list_cap])) + "."
     if who != w.k.robot:
         third = _third(who, w)
-        text = f"{capitalise(w.name(who, 'subject'))} {w.en.relation('knows', third)} that {inner(text[:-1])}."
+        text = f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} that {inner(text[:-1])}."
     return text
 
 
@@ -372,7 +372,7 @@ def _about_none(s: d.Speech, w: Describer) -> str:
     thing = w.group(s.group, s.ids[1]) if s.group is not None and len(s.ids) > 1 else "it"
     if who == w.k.robot:
         return f"I don't know anything about {thing}."
-    return f"I don't know what {w.name(who, 'subject')} {w.en.relation('knows', _third(who, w))} about {thing}."
+    return f"I don't know what {w.name(who, 'subject')} {w.en.relation(s.predicate, _third(who, w))} about {thing}."
 
 
 def _help(s: d.Speech, w: Describer) -> str:

@@ -129,6 +129,11 @@ relation_verbs:
 # "what books do you know?" and "what do you know about the box?" are answered from the knower's model,
 # not only from statements with this predicate. `about_prepositions` introduce what the question is about.
 knowing_predicate: knows
+# The KB predicates of perceiving and of desiring ("what do you see?", "what does Tom want?", "who wants X?")
+perception_predicate: sees
+desire_predicate: desires
+# The class of those who act and perceive: "who" asks for them, and they receive what is given
+agent_class: Agent
 about_prepositions: [about, of]
 
 # "where is X?": places X only has through a chain (the mug on the counter is above what is under the

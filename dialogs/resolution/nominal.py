@@ -302,7 +302,7 @@ class Resolver:
             return None
         if kind == "substitute":
             return self.context.last_class
-        cls = self.k.find_class(noun)
+        cls = self.k.find_class(noun) or self._typed_compound(group)
         if cls is None and required:
             if self.learn and is_word_name(noun.replace(" ", "_")):
                 return None
@@ -310,6 +310,22 @@ class Resolver:
                 return None
             raise Ungrounded(UnknownConcept(noun))
         return cls
+
+    def _typed_compound(self, group: NominalGroup) -> Optional[str]:
+        """A class named by the words typed before the noun and the noun ("the first aid kit": the parser reads
+        "first" as an ordinal, the KB knows FirstAidKit), the longest such name first."""
+        words = (group.text or "").split()
+        last = (group.noun or "").split()[-1:] if group.noun else []
+        if not last or last[0] not in words or len(words) < 2:
+            return None
+        end = len(words) - words[::-1].index(last[0])
+        start = 1 if words[0].lower() in self.vocab.articles or words[0].lower() in self.vocab.demonstrative_determiners \
+            or words[0].lower() in self.vocab.possessive_determiners else 0
+        for k in range(start, end - len(group.noun.split())):
+            cls = self.k.find_class(" ".join(words[k:end]))
+            if cls:
+                return cls
+        return None
 
     def adjective(self, adj: str) -> tuple[str, str]:
         """An adjective as (predicate, value): colours → hasColor, sizes → hasSize, ... else hasFeature."""
@@ -433,7 +449,7 @@ class Resolver:
             return self._ref(group, narrowed[:group.number], cls, plural=True)
         if len(candidates) == 1:
             return self._ref(group, candidates, cls)
-        if group.ordinal and group.ordinal <= len(candidates):
+        if group.ordinal and group.ordinal <= len(candidates) and not (cls and cls == self._typed_compound(group)):
             return self._ref(group, (candidates[group.ordinal - 1],), cls)
         if desc.demonstrative:
             focus = self._focus(candidates)

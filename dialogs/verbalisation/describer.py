@@ -159,6 +159,9 @@ class Describer:
         noun = (group.noun or "").strip()
         if not noun or noun.lower() in self.substitutes and ident is not None:
             return self.name(ident, role) if ident is not None else "it"     # "the one", "the things"
+        kind = self.most_specific_class(ident) if ident is not None and not self.k.find_class(noun) else None
+        if kind and self.class_name(kind).endswith(" " + noun.lower()):
+            noun = self.class_name(kind)            # "the first aid kit": the parser kept "aid kit" as the noun
         if ident is not None and not group.adjectives and not self.k.find_class(noun):
             # "jerry", "toto": a name typed in lower case; its label, else the name as a name
             if self.k.label(ident):

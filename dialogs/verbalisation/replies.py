@@ -270,7 +270,7 @@ def _identity(s: d.Speech, w: Describer) -> str:
         name = None                     # "the cardboard box" labelled "cardboard box": nothing to add
     if name and not group.proper:
         return f"{who} {be} {name}" + (f", {kinds}." if kinds else ".")
-    if s.each and said in kind_names:
+    if s.each and said and any(k.endswith(said) for k in kind_names):
         return f"{who} {be} a kind of {join([w.class_name(c) for c in s.each], 'and')}."
     if kinds:
         return f"{who} {be} {kinds}."

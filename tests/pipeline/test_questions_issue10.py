@@ -224,3 +224,13 @@ def test_chained_places_answer_the_nearest(session_for, garden):
                models=["human"])
     assert ask(session_for(), "where is the tool in the box?").answer == ["box_1"]
     assert sorted(ask(session_for(), "what is in the shed?").answer) == ["box_1", "rake_1"]
+
+
+def test_a_class_named_with_an_ordinal_word(session_for, garden):
+    """"the first aid kit": the parser reads "first" as an ordinal; the KB's FirstAidKit names the thing."""
+    garden.add(["FirstAidKit rdfs:subClassOf Container", "kit_1 rdf:type FirstAidKit", "kit_1 isIn shed_1",
+                "kit_2 rdf:type FirstAidKit", "kit_2 isNextTo bench_1", "kit_2 hasColor red"], models=["human"])
+    r = ask(session_for(), "where is the red first aid kit?")
+    assert r.answer == ["bench_1"] and r.text == "The red first aid kit is next to the bench."
+    r = ask(session_for(), "what is the first aid kit in the shed?")
+    assert r.text == "The first aid kit is a kind of container."

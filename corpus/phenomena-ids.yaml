@@ -266,3 +266,21 @@ cases:
       - speaker: p_7
         say: what does Sam want?
         expect: {reply: '^(?![\s\S]*(_[0-9a-f]{6}\b|\b(give|bring|get|put|move|show|take|help)_|\b(it|d|dr|p)_\d))[\s\S]*Sam wants me to bring Sam the scissors'}
+
+  - id: ids-what-did-i-ask
+    description: "the speaker's orders said back, without their ids"
+    kb:
+      all: *office
+    turns:
+      - {say: bring me the scissors}
+      - say: what did I ask you to do?
+        expect: {reply: '^(?![\s\S]*(_[0-9a-f]{6}\b|\b(give|bring|get|put|move|show|take|help)_|\b(it|d|dr|p)_\d))[\s\S]*You asked me to bring you the scissors'}
+
+  - id: ids-what-did-kim-ask
+    description: "another person's orders, asked by the speaker"
+    kb:
+      all: *office
+    turns:
+      - {speaker: p_7, say: give me the black stapler}
+      - say: what did Kim ask for?
+        expect: {reply: '^(?![\s\S]*(_[0-9a-f]{6}\b|\b(give|bring|get|put|move|show|take|help)_|\b(it|d|dr|p)_\d))[\s\S]*Kim asked me to give Kim the stapler'}

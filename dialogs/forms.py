@@ -254,8 +254,8 @@ def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
     ``located`` ("what is the thing on the table?"), ``there`` ("what is in the box?"), ``which``
     ("which bottle is blue?"), ``featured`` ("what is orange?": the things with a feature), ``scene``
     ("what is here?"), ``identity`` ("what is this?"), ``relation`` ("what do you see?"),
-    ``capability`` ("what can you do?"), ``doings`` ("what did you do?"), ``action`` ("who gave the atlas to
-    Lena?": over the actions the KB holds) or ``other``."""
+    ``capability`` ("what can you do?"), ``doings`` ("what did you do?"), ``asked`` ("what did I ask you?"),
+    ``action`` ("who gave the atlas to Lena?": over the actions the KB holds) or ``other``."""
     aim = (sentence.aim or "thing").lower()
     vg = sentence.verbs[0] if sentence.verbs else VerbalGroup(verb=COPULA)
     if aim == "place":
@@ -292,6 +292,9 @@ def question_form(sentence: Sentence, vocab: Vocabulary) -> str:
         return "other"
     if verb in vocab.any_action_verbs and not vg.direct_objects:
         return "doings"
+    if verb in vocab.asking_verbs and tense_past_or_perfect(vg) and \
+            all(vocab.pronoun_class(g.noun) == "robot" for g in vg.direct_objects):
+        return "asked"                              # "what did I ask you to do?"
     return "action"
 
 
@@ -300,6 +303,11 @@ def names_place(sentence: Sentence, vocab: Vocabulary) -> bool:
     words = {w.strip(".,!?").lower() for w in sentence.text.split()} | {a.lower() for vg in sentence.verbs
                                                                        for a in vg.adverbs}
     return bool(words & vocab.pronouns["place"])
+
+
+def tense_past_or_perfect(vg: VerbalGroup) -> bool:
+    """"did you take", "has Ben given": about what was done."""
+    return "past" in (vg.tense or "") or "perfect" in (vg.tense or "")
 
 
 def described_wh(sentence: Sentence, vocab: Vocabulary) -> Optional[NominalGroup]:

@@ -14,7 +14,7 @@ from typing import Optional
 from dialogs import forms
 from dialogs.document import Grounding, Outcome, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
-from dialogs.interpretation.situations import action_question, doings, wanted
+from dialogs.interpretation.situations import action_question, asked, doings, wanted
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement
 
@@ -49,7 +49,7 @@ def interpret_question(r: Reading, i: Interpreter) -> Outcome:
     handler = {"where": where, "feature": feature, "count": how_many, "owner": owner, "stranded": stranded,
                "located": identity, "there": there, "which": which_is, "identity": identity,
                "relation": relation_question, "capability": capability, "featured": featured,
-               "scene": scene, "action": action_question, "doings": doings}.get(r.unit.form or "other")
+               "scene": scene, "action": action_question, "doings": doings, "asked": asked}.get(r.unit.form or "other")
     if handler is None:
         return failed(Unanswerable("kind"))
     return handler(r, i, vg)

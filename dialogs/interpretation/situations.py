@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import Optional
 
 from action_library import Action as LibraryAction
+from dialogs import forms
 from dialogs.document import Grounding, Outcome, SaidAction, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
 from dialogs.parser.model import NominalGroup, VerbalGroup
@@ -40,8 +41,7 @@ def subject_predicate(action: LibraryAction) -> str:
 
 def tense_of(vg: VerbalGroup) -> str:
     """"past" for what was done ("did you take", "has Ben given"), else "present"."""
-    tense = vg.tense or ""
-    return PAST if "past" in tense or "perfect" in tense else "present"
+    return PAST if forms.tense_past_or_perfect(vg) else "present"
 
 
 # ------------------------------------------------------------------ the action a question describes
@@ -270,6 +270,21 @@ def doings(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
     done = said_actions(i, [s for s in sits if s not in desirers])
     asked = tuple(dict.fromkeys((desirers[s], a) for s in sits if s in desirers for a in said_actions(i, [s])))
     return Outcome("answer", Speech("doings", ids=(who,), actions=done, each=asked, values=(tense_of(vg),)),
+                   answer=[])
+
+
+def asked(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"What did I ask you (to do)?", "what did Kim ask for?": the situations the subject desires, said as the
+    actions they ask for."""
+    subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
+                None)
+    if subj is None or not subj.ok:
+        return failed(subj.cause if subj is not None else Unanswerable("vague"))
+    who = subj.id
+    pattern = [Statement(who, i.vocab.desire_predicate, "?s")]
+    sits = list(dict.fromkeys(list(i.k.find(pattern, "?s")) + list(i.k.find(pattern, "?s", models=[i.k.robot]))))
+    acts = said_actions(i, sits)
+    return Outcome("answer", Speech("doings", ids=(who,), each=tuple((who, a) for a in acts), values=("asked",)),
                    answer=[])
 
 

@@ -146,6 +146,7 @@ class GroundingFile(_Strict):
     relational_nouns: dict[str, str]
     embedding_verbs: Words
     describing_verbs: Words
+    asking_verbs: Words
     agent_prepositions: Words
     help_verbs: Words
     situation_class: str

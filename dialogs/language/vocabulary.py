@@ -52,6 +52,7 @@ class Vocabulary:
     relational_nouns: dict
     embedding_verbs: frozenset
     describing_verbs: frozenset
+    asking_verbs: frozenset
     agent_prepositions: frozenset
     aim_words: dict                         # wh-word -> aim (parser.yaml), for embedded questions
     help_verbs: frozenset
@@ -137,6 +138,7 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         relational_nouns={k.lower(): v for k, v in g.relational_nouns.items()},
         embedding_verbs=lower(g.embedding_verbs),
         describing_verbs=lower(g.describing_verbs),
+        asking_verbs=lower(g.asking_verbs),
         agent_prepositions=lower(g.agent_prepositions),
         aim_words={k.lower(): v for k, v in parser.aims.words.items()},
         help_verbs=lower(g.help_verbs),

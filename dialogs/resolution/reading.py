@@ -328,6 +328,8 @@ class Reader:
             self.relation_question(sentence, vg, key, prefix)
         elif form in ("action", "doings"):
             self.situation(sentence, vg, key, prefix)
+        elif form == "asked":
+            self.subjects(sentence, prefix)
 
     def described(self, sentence: Sentence, prefix: str) -> None:
         """The questioned group's own description ("which *tape* is on the table?")."""

@@ -338,6 +338,8 @@ def _doings(s: d.Speech, w: Describer) -> str:
         texts.append(f"{capitalise(w.name(desirer, 'subject'))} asked {w.name(performer, 'object')} to {asked}.")
     if texts:
         return " ".join(texts)
+    if s.values and s.values[0] == "asked":
+        return f"{capitalise(w.name(who, 'subject'))} {'haven' if who == w.k.speaker else 'hasn'}'t asked me anything."
     if who == w.k.robot:
         return "I haven't done anything yet."
     return f"I don't know what {w.name(who, 'subject')} did."

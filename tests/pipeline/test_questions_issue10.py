@@ -234,3 +234,10 @@ def test_a_class_named_with_an_ordinal_word(session_for, garden):
     assert r.answer == ["bench_1"] and r.text == "The red first aid kit is next to the bench."
     r = ask(session_for(), "what is the first aid kit in the shed?")
     assert r.text == "The first aid kit is a kind of container."
+
+
+def test_what_did_i_ask_says_the_orders(session_for, garden):
+    s = session_for()
+    assert ask(s, "what did I ask you?").text == "You haven't asked me anything."
+    ask(s, "give me the rake")
+    assert ask(s, "what did I ask you to do?").text == "You asked me to give you the rake."

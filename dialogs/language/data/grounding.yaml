@@ -155,6 +155,9 @@ relational_nouns:
 # the kettle?"); the thing is the "about" complement, else the object
 describing_verbs: [describe, tell, say]
 
+# "what did I ask you (to do)?", "what did Kim ask for?": the orders and wishes of the subject
+asking_verbs: [ask, tell, order, request]
+
 # "what was given to Carl by Ben?": the preposition of a passive's performer
 agent_prepositions: [by]
 

@@ -115,21 +115,25 @@ class Describer:
                 out.append(text)
         return join(out, conjunction)
 
+    def kin(self, cls: Optional[str]) -> list[str]:
+        """The things of a class, to tell one of them apart (none when there are too many to name them all)."""
+        found = self.k.instances(cls) if cls else []
+        return found if len(found) <= self.en.phrases.list_cap else []
+
     def apart(self, ids: Sequence[str], role: str = "object") -> str:
         """Things the robot answers with, each named apart from the others of its kind ("the red marker")."""
         ids = list(ids)
         if len(ids) > self.en.phrases.list_cap:
             return self.names(ids, role=role)
         kinds = dict.fromkeys(c for c in (self.most_specific_class(i) for i in ids if isinstance(i, str)) if c)
-        return self.names(ids, role=role, among=[x for c in kinds for x in self.k.instances(c)])
+        return self.names(ids, role=role, among=[x for c in kinds for x in self.kin(c)])
 
     def distinct(self, ident, role: str = "object") -> str:
         """A thing named apart from the others of its kind in the speaker's world ("the red marker", when there
         are two markers), for things the robot names by itself rather than in the speaker's words."""
         if not isinstance(ident, str) or ident in (self.k.speaker, self.k.robot):
             return self.name(ident, role)
-        cls = self.most_specific_class(ident)
-        return self.names([ident], role=role, among=self.k.instances(cls) if cls else ())
+        return self.names([ident], role=role, among=self.kin(self.most_specific_class(ident)))
 
     def own_feature(self, ident: str, namesakes: Sequence[str]) -> Optional[str]:
         """A feature value of ``ident`` that none of its namesakes has ("blue")."""
@@ -213,8 +217,9 @@ class Describer:
         ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)] + list(among)
         if apart:           # told apart from every other thing of their kinds ("the white mug")
             kinds = dict.fromkeys(c for c in (self.most_specific_class(x[2]) for x, _ in facts
-                                              if isinstance(x[2], str) and x[1] != "rdf:type") if c)
-            ids += [x for c in list(kinds)[:self.en.phrases.list_cap] for x in self.k.instances(c)]
+                                              if isinstance(x[2], str) and not x[2].startswith('"')
+                                              and (self.en.location(x[1]) or self.en.is_relation(x[1]))) if c)
+            ids += [x for c in list(kinds)[:self.en.phrases.list_cap] for x in self.kin(c)]
         by_object: dict = {}
         for stmt, negative in facts:
             by_object.setdefault((stmt[1], stmt[2], negative), []).append(stmt)

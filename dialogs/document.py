@@ -171,10 +171,12 @@ class Description:
 @dataclass(frozen=True)
 class Place:
     """A place named by a relational noun ("my left", "behind the box" as "the back of the box"): what stands
-    in ``predicate`` to ``anchor`` (isLeftOf the speaker); ``ids``: the scene's place individuals there."""
+    in ``predicate`` to ``anchor`` (isLeftOf the speaker); ``ids``: the scene's place individuals there;
+    ``implicit``: no anchor was said ("the left"), the speaker's is assumed."""
     predicate: str
     anchor: str
     ids: tuple[str, ...] = ()
+    implicit: bool = False
 
 
 @dataclass(frozen=True)

@@ -9,16 +9,21 @@ bottle?") are answered from the perceiver's own model (SPARK's ``isVisible``).
 from __future__ import annotations
 
 from dialogs import forms
-from dialogs.document import Outcome, Speech, Unanswerable, failed
+from dialogs.document import NotFound, Outcome, Speech, Unanswerable, UnknownConcept, UnknownName, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
+from dialogs.interpretation.situations import polar_action
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement, complement_of, is_generated
 
 
-def yes_no(value: str, facts=(), ids=(), mentions=()) -> Outcome:
-    """"Yes, the bottle is on the table." / "No, ..." / "I don't know." (as data)."""
+UNKNOWN = (UnknownName, UnknownConcept, NotFound)
+
+
+def yes_no(value: str, facts=(), ids=(), mentions=(), among=()) -> Outcome:
+    """"Yes, the bottle is on the table." / "No, ..." / "I don't know." (as data); ``among``: the things the
+    facts' terms are told apart from when said ("the red mug", of the mugs asked about)."""
     mentions = tuple(dict.fromkeys(tuple(ids) + tuple(mentions)))
-    return Outcome("answer", Speech("polar", values=(value,), facts=tuple(facts)), answer=value,
+    return Outcome("answer", Speech("polar", values=(value,), facts=tuple(facts), each=tuple(among)), answer=value,
                    mentions=mentions, active=mentions)
 
 
@@ -30,6 +35,13 @@ def interpret_polar(r: Reading, i: Interpreter) -> Outcome:
         return taxonomy(r, i)
     if form == "existential":
         return existential(r, i, vg)
+    if form == "action":
+        return polar_action(r, i, vg)
+    if form == "relation" and i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.knowing_predicate:
+        return knowing(r, i, vg)
+    if form == "relation" and any(g.description is not None for k, g in r.unit.groundings.items()
+                                  if k.startswith(r.prefix + "verbs.0.direct_objects.")):
+        return some_related(r, i, vg)
     stmts = copula_facts(r, i, vg) if form == "copula" else relation_facts(r, i, vg)
     if isinstance(stmts, Outcome):
         return stmts
@@ -99,10 +111,76 @@ def relation_facts(r: Reading, i: Interpreter, vg: VerbalGroup):
     return [Statement(a, rel, b) for s in subjects for o in things for a in s.ids for b in o.ids]
 
 
+def some_related(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"Do you see a mug?", "does Ben have anything?": whether the subject relates to something the indefinite
+    group describes (yes, with what; no when the robot's own perception has other things; else unknown)."""
+    from dialogs.interpretation.questions import query, seen_by
+    rel = i.vocab.relation_verbs.get((vg.verb or "").lower())
+    subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
+                None)
+    desc = next(g for k, g in r.unit.groundings.items()
+                if k.startswith(r.prefix + "verbs.0.direct_objects.") and g.description is not None)
+    for g in (subj, desc):
+        if g is None or not g.ok:
+            return failed(g.cause if g is not None else Unanswerable("vague"))
+    who = subj.id
+    if rel == i.vocab.perception_predicate:
+        related = set(seen_by(i, who, rel))
+    else:
+        related = set(i.k.find([Statement(who, rel, "?x")], "?x")) | \
+            set(i.k.find([Statement(who, rel, "?x")], "?x", models=[i.k.robot]))
+    d = desc.description
+    candidates = query(i, [p.bind(d.var, "?x") for p in d.patterns], "?x") if related else []
+    found = [x for x in candidates if x in related]
+    if found:
+        among = candidates if not d.generic and len(candidates) <= i.language.phrases.list_cap else ()
+        return yes_no("yes", [(Statement(who, rel, x), False) for x in found[:3]], mentions=tuple(found),
+                      among=among)
+    if who == i.k.robot and related:
+        return yes_no("no", mentions=r.mentions)
+    return yes_no("unknown", mentions=r.mentions)
+
+
+def knowing(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"Do you know Lena?", "does Tom know the box?": an agent knows what its model holds (thesis 3.2); the robot
+    knows its own model, so what is not in it, it does not know."""
+    rel = i.vocab.knowing_predicate
+    subjects = [r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None]
+    keys = [f"verbs.0.direct_objects.{n}" for n in range(len(vg.direct_objects))]
+    keys += [f"verbs.0.indirect.{j}.groups.{n}" for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    things = [r.g(k) for k in keys if r.g(k) is not None]
+    for g in subjects:
+        if not g.ok:
+            return failed(g.cause)
+    if not subjects or not things:
+        return failed(Unanswerable("vague"))
+    robot = all(g.ids == (i.k.robot,) for g in subjects)
+    unknown = next((g for g in things if not g.ok), None)
+    if unknown is not None:
+        # "do you know Bob?": a name the robot cannot ground is someone it does not know
+        return yes_no("no") if robot and isinstance(unknown.cause, UNKNOWN) else failed(unknown.cause)
+    stmts = [Statement(a, rel, b) for s in subjects for o in things for a in s.ids for b in o.ids if a != b]
+    if not stmts:
+        return failed(Unanswerable("vague"))
+    known = [x for x in stmts if knows(i, x.s, x.o)]
+    if len(known) == len(stmts):
+        return yes_no("yes", [(x, False) for x in stmts], mentions=r.mentions)
+    if robot:
+        return yes_no("no", [(x, True) for x in stmts if x not in known], mentions=r.mentions)
+    return yes_no("unknown", mentions=r.mentions)
+
+
+def knows(i: Interpreter, agent: str, thing: str) -> bool:
+    """Does the agent's model hold the thing (or a statement that the agent knows it)?"""
+    model = [i.k.robot] if agent == i.k.robot else [agent]
+    return i.k.exist([Statement(agent, i.vocab.knowing_predicate, thing)], models=model) or \
+        bool(i.k.about(thing, models=model))
+
+
 def decide(r: Reading, i: Interpreter, vg: VerbalGroup, stmts: list[Statement]) -> Outcome:
     """Yes when the facts hold, no when they cannot, else unknown; the speaker's model first."""
     seeing = (vg.verb or "").lower() != forms.COPULA and \
-        i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.relation_verbs.get("see")
+        i.vocab.relation_verbs.get((vg.verb or "").lower()) == i.vocab.perception_predicate
     mentions = r.mentions
     if seeing and all(visible_to(i, x) for x in stmts):
         return yes_no("yes", [(x, False) for x in stmts], mentions=mentions)
@@ -113,6 +191,10 @@ def decide(r: Reading, i: Interpreter, vg: VerbalGroup, stmts: list[Statement]) 
             return yes_no("yes", [(x, False) for x in stmts], mentions=mentions)
         if not i.k.check(stmts, models=models):
             return yes_no("no", [instead(i, x) for x in stmts], mentions=mentions)
+    if seeing and all(x.s == i.k.robot for x in stmts) and \
+            i.k.exist([Statement(i.k.robot, stmts[0].p, "?seen")], models=[i.k.robot]):
+        # the robot knows what its own perception gives: seeing some things and not this one is a "no"
+        return yes_no("no", [(x, True) for x in stmts], mentions=mentions)
     return yes_no("unknown", mentions=mentions)
 
 

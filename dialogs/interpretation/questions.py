@@ -14,14 +14,16 @@ from typing import Optional
 from dialogs import forms
 from dialogs.document import Grounding, Outcome, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
+from dialogs.interpretation.situations import action_question, asked, doings, wanted
 from dialogs.parser.model import VerbalGroup
 from dialogs.statements import Statement
 
 
 def query(i: Interpreter, patterns: list[Statement], var: str) -> list:
-    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows)."""
+    """Solve in the speaker's model; when it knows nothing, in the robot's (the robot answers what it knows).
+    Never a situation the dialogue made (an order's ``give_39e68b``): it is no answer."""
     found = i.k.find(patterns, var)
-    return found or i.k.find(patterns, var, models=[i.k.robot])
+    return things(i, found or i.k.find(patterns, var, models=[i.k.robot]))
 
 
 def answer(speech: Speech, ids, mentions=(), topic: Optional[Grounding] = None) -> Outcome:
@@ -46,22 +48,49 @@ def interpret_question(r: Reading, i: Interpreter) -> Outcome:
     vg = r.sentence.verbs[0] if r.sentence.verbs else VerbalGroup(verb=forms.COPULA)
     handler = {"where": where, "feature": feature, "count": how_many, "owner": owner, "stranded": stranded,
                "located": identity, "there": there, "which": which_is, "identity": identity,
-               "relation": relation_question, "capability": capability}.get(r.unit.form or "other")
+               "relation": relation_question, "capability": capability, "featured": featured,
+               "scene": scene, "action": action_question, "doings": doings, "asked": asked}.get(r.unit.form or "other")
     if handler is None:
         return failed(Unanswerable("kind"))
     return handler(r, i, vg)
 
 
 def places_of(i: Interpreter, ident: str) -> list[tuple[str, str]]:
-    """(location predicate, place) of one thing, the most specific predicates first (isAt only when alone)."""
-    places: list[tuple[str, str]] = []
-    for pred in i.vocab.location_predicates:
-        for o in query(i, [Statement(ident, pred, "?o")], "?o"):
-            if not any(o == known for _, known in places):
-                places.append((pred, o))
-    specific = [(p, o) for p, o in places if p != i.vocab.location_root]
-    covered = {o for _, o in specific}
-    return specific + [(p, o) for p, o in places if p == i.vocab.location_root and o not in covered]
+    """(location predicate, place) of one thing, the most specific predicate to each place, those places first
+    (isAt only when alone); from what the speaker's model holds about it, else the robot's (one request each)."""
+    for models in (i.k.speaker_model, [i.k.robot]):
+        places = most_specific_places(i, i.k.about(ident, models=models), ident)
+        if places:
+            return places
+    return []
+
+
+def most_specific_places(i: Interpreter, stmts, ident: str) -> list[tuple[str, str]]:
+    """Of statements about a thing, its places, each with its most specific relation (isOn before isAt)."""
+    order = i.vocab.location_predicates
+    best: dict[str, str] = {}
+    for st in stmts:
+        if st.s == ident and st.p in order and st.o != ident:
+            if st.o not in best or order.index(st.p) < order.index(best[st.o]):
+                best[st.o] = st.p
+    places = sorted(((p, o) for o, p in best.items()), key=lambda po: order.index(po[0]))
+    specific = [(p, o) for p, o in places if p not in i.vocab.implied_location_predicates] or places
+    kept = {p: nearest(i, p, [o for q, o in specific if q == p]) for p in dict.fromkeys(p for p, _ in specific)}
+    return [(p, o) for p, o in specific if o in kept[p]]
+
+
+def nearest(i: Interpreter, pred: str, places: list, reverse: bool = False) -> list:
+    """Of several places of one thing by a chained relation ("under the counter" and "under the mugs on it"),
+    the nearest: those no other of them stands in that relation to; ``reverse``: of several things at one place
+    ("in the garage": the box and what is in the box), those in no other of them."""
+    if pred not in i.vocab.chained_location_predicates or len(places) < 2:
+        return list(places)
+    among = set(places)
+    pairs = {(row["a"], row["b"]) for models in (i.k.speaker_model, [i.k.robot])
+             for row in i.k.rows([Statement("?a", pred, "?b")], ["?a", "?b"], models=models)}
+    if reverse:
+        return [x for x in places if not any((x, y) in pairs for y in among if y != x)]
+    return [x for x in places if not any((y, x) in pairs for y in among if y != x)]
 
 
 def where(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -126,6 +155,23 @@ def _constraints(r: Reading, i: Interpreter, vg: VerbalGroup, var: str):
     return patterns, said, None
 
 
+def row_end(i: Interpreter, patterns: list[Statement], places: list, var: str) -> list:
+    """ "which binder is at the left?", no anchor said: those the patterns describe at that end of the row they
+    make (left of another, and none left of them); [] when they make no row (then the speaker's left is meant)."""
+    sides = {(p.predicate, p.anchor) for p in places}
+    base = [st for st in patterns if not (st.s == var and (st.p, st.o) in sides)]
+    found = query(i, base, var) if base else None
+    for predicate in dict.fromkeys(p.predicate for p in places):
+        rel = [Statement("?a", predicate, "?b")]
+        pairs = {(row["a"], row["b"]) for row in i.k.rows(rel, ["?a", "?b"]) or
+                 i.k.rows(rel, ["?a", "?b"], models=[i.k.robot])}
+        among = set(found) if found is not None else {x for pair in pairs for x in pair}
+        among -= {i.k.speaker, i.k.robot}
+        found = sorted((c for c in among if any(a == c and b in among for a, b in pairs)
+                        and not any(b == c and a in among for a, b in pairs)), key=str)
+    return found or []
+
+
 def _described(r: Reading):
     """The questioned group's own grounding ("which *tape*"), or None."""
     for n, g in enumerate(r.sentence.subject):
@@ -155,15 +201,30 @@ def there(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         return failed(d.cause)
     if d is not None:
         patterns += [p.bind(d.description.var, "?x") for p in d.description.patterns]
+    featured = next((g for g in (r.g(f"subject.{n}") for n in range(len(r.sentence.subject)))
+                     if g is not None and g.features and not g.ids), None)
+    if featured is not None:                        # "what is hot and on the counter?"
+        patterns += [Statement("?x", p, v) for p, v in featured.features]
     if not patterns:
         return failed(Unanswerable("vague"))
-    found = _keep(i, d, query(i, patterns, "?x"))
+    unanchored = [g.place for _, _, g in i.places(r, vg, "verbs.0") if g.ok and g.place and g.place.implicit]
+    found = row_end(i, patterns, unanchored, "?x") if unanchored else []
+    found = _keep(i, d, found or query(i, patterns, "?x"))
     spots = {p for _, _, g in i.places(r, vg, "verbs.0") if g.place for p in g.place.ids}
-    found = [x for x in found if x not in spots]      # "what is at my left?": what is there, not the place
+    found = things(i, [x for x in found if x not in spots])   # "what is at my left?": what is there, not the place
+    if (r.sentence.aim or "").lower() == "person":
+        found = people(i, found)                    # "who is in the kitchen?"
+    chained = [pred for _, pred, g in i.places(r, vg, "verbs.0") if g.ok and g.ids]
+    if len(chained) == 1 and len(found) > 1:        # "what is in the garage?": the box, not what is in the box
+        found = nearest(i, chained[0], found, reverse=True)
     places = tuple(x for _, _, x in said if x)
     if not found:
-        return answer(Speech("there_none", values=tuple(said)), [], places)
-    return answer(Speech("there", ids=tuple(found), values=tuple(said)), found, tuple(found) + places)
+        person = ("person",) if (r.sentence.aim or "").lower() == "person" else ()
+        return answer(Speech("there_none", values=tuple(said), words=person), [], places)
+    kind = [p.bind(d.description.var, "?x") for p in d.description.patterns] \
+        if d is not None and not d.description.generic else []
+    others = tuple(query(i, kind, "?x")) if kind and len(found) < 3 else ()    # to say which one ("the green one")
+    return answer(Speech("there", ids=tuple(found), values=tuple(said), each=others), found, tuple(found) + places)
 
 
 def stranded(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -193,6 +254,7 @@ def stranded(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         for x in g.ids:
             found += [y for y in query(i, [Statement(x, pred, "?x")] + desc + others, "?x")
                       if y not in found and y not in g.ids]
+        found = nearest(i, pred, found)
         if found:
             places.append((prep, tuple(found)))
     ids = tuple(dict.fromkeys(x for _, found in places for x in found))
@@ -221,31 +283,43 @@ def which_is(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
 
 
 def relation_question(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
-    """"What do you see?" (the object is asked), "who sees the bottle?" (the subject is asked)."""
+    """"What do you see?" (the object is asked), "which tape does Tom see?" (described), "who sees the bottle?"
+    (the subject is asked); knowing is answered from the knower's model (``knowledge``)."""
     rel = i.vocab.relation_verbs[(vg.verb or "").lower()]
     subj = next((r.g(f"subject.{n}") for n in range(len(r.sentence.subject)) if r.g(f"subject.{n}") is not None),
                 None)
-    obj_keys = [f"verbs.0.direct_objects.{n}" for n in range(len(vg.direct_objects))]
-    obj_keys += [f"verbs.0.indirect.{j}.groups.{n}" for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
-    obj = next((r.g(k) for k in obj_keys if r.g(k) is not None), None)
-    for g in (subj, obj):
+    objects = [(None, r.g(f"verbs.0.direct_objects.{n}")) for n in range(len(vg.direct_objects))]
+    objects += [((ic.prep or "").lower(), r.g(f"verbs.0.indirect.{j}.groups.{n}"))
+                for j, ic in enumerate(vg.indirect) for n in range(len(ic.groups))]
+    objects = [(prep, g) for prep, g in objects if g is not None]
+    for g in [subj] + [g for _, g in objects]:
         if g is not None and not g.ok:
             return failed(g.cause)
-    seeing = rel == i.vocab.relation_verbs.get("see")
+    desc = next((g for _, g in objects if g.description is not None), None)
+    about = next((g for prep, g in objects if prep in i.vocab.about_prepositions and g.description is None), None)
+    obj = next((g for _, g in objects if g.description is None and g is not about), None)
+    if rel == i.vocab.knowing_predicate and subj is not None:
+        return knowledge(r, i, subj, desc, about)
+    if rel == i.vocab.desire_predicate and subj is not None and desc is None and obj is None:
+        return wanted(i, subj)
+    seeing = rel == i.vocab.perception_predicate
+    if subj is not None and desc is not None:
+        return which_related(i, subj, desc, rel, seeing)
     if subj is not None and obj is None:
         found = query(i, [Statement(subj.id, rel, "?x")], "?x")
         if seeing:
-            # what is visible in an agent's own model is what it sees (SPARK's isVisible)
-            found = sorted(set(found) | set(i.k.find([Statement("?x", "isVisible", "true")], "?x",
-                                                     models=[subj.id])))
+            found = seen_by(i, subj.id, rel)
+        found = things(i, found)
         act = "relation_of" if found else "relation_of_none"
         return answer(Speech(act, ids=(subj.id,), predicate=rel, values=tuple(found)), found,
                       tuple(found) + subj.ids)
     if obj is None:
         return failed(Unanswerable("vague"))
-    if subj is not None and obj.description is not None:
-        return which_related(i, subj, obj, rel, seeing)
     found = query(i, [Statement("?x", rel, obj.id)], "?x")
+    if not found and rel == i.vocab.desire_predicate:
+        # "who wants the scissors?": who desires a situation the thing is involved in
+        found = query(i, [Statement("?x", rel, "?s"), Statement("?s", i.language.actions.fallback_predicate,
+                                                                  obj.id)], "?x")
     act = "relation_to" if found else "relation_to_none"
     return answer(Speech(act, ids=obj.ids, group=obj.group, predicate=rel, values=tuple(found)), found,
                   tuple(found) + obj.ids)
@@ -260,10 +334,65 @@ def which_related(i: Interpreter, subj: Grounding, obj: Grounding, rel: str, see
         set(i.k.find([Statement(who, rel, "?x")], "?x", models=[i.k.robot]))
     if seeing:
         related |= set(i.k.find([Statement("?x", "isVisible", "true")], "?x", models=[who]))
-    found = [x for x in candidates if x in related]
+    found = things(i, [x for x in candidates if x in related])
     act = "relation_of" if found else "relation_of_none_kind"
     return answer(Speech(act, ids=(who,), predicate=rel, values=tuple(found), words=(desc.cls or "",)), found,
                   tuple(found) or (who,))
+
+
+def model_of(i: Interpreter, agent: str) -> list[str]:
+    """The model holding what an agent knows: the robot's own, or the robot's model of that agent."""
+    return [i.k.robot] if agent == i.k.robot else [agent]
+
+
+def knowledge(r: Reading, i: Interpreter, subj: Grounding, desc: Optional[Grounding],
+              about: Optional[Grounding]) -> Outcome:
+    """"What do you know?", "who do you know?", "which humans do you know?", "what does Tom know about the box?":
+    an agent knows what its model holds (thesis 3.2), the robot its own model."""
+    who, rel = subj.id, i.vocab.knowing_predicate
+    model = model_of(i, who)
+    if about is not None:
+        facts = known_facts(i, about.id, model)
+        act = "about" if facts else "about_none"
+        return answer(Speech(act, ids=(who,) + about.ids, group=about.group, facts=tuple((f, False) for f in facts),
+                             predicate=rel), [], about.ids, about)
+    if desc is not None:
+        patterns = [p.bind(desc.description.var, "?x") for p in desc.description.patterns]
+        found = _keep(i, desc, i.k.find(patterns, "?x", models=model))
+    else:
+        person = (r.sentence.aim or "").lower() == "person"
+        kind = i.vocab.agent_class if person else None
+        patterns = [Statement("?x", "rdf:type", kind)] if kind else \
+            [Statement("?x", "rdf:type", "?c"), Statement("?c", "rdf:type", "owl:Class")]
+        found = i.k.find(patterns, "?x", models=model)
+        if not person:
+            excluded: set = set()
+            for cls in i.vocab.generic_excluded_classes:
+                excluded.update(i.k.find([Statement("?x", "rdf:type", cls)], "?x", models=model))
+            found = [x for x in found if x not in excluded]
+    found = [x for x in things(i, found) if x != who and isinstance(x, str) and ":" not in x]
+    if desc is not None and not found:
+        return answer(Speech("relation_of_none_kind", ids=(who,), predicate=rel, words=(desc.cls or "",)), [], (who,))
+    act = "relation_of" if found else "relation_of_none"
+    return answer(Speech(act, ids=(who,), predicate=rel, values=tuple(found)), found, tuple(found))
+
+
+def known_facts(i: Interpreter, thing: str, model: list[str]) -> list[Statement]:
+    """What a model holds about a thing that can be said: its kinds, its places (the most specific relation to
+    each place), its features and relations, and who perceives or owns it; no label, no schema statement and
+    nothing about the situations the dialogue made."""
+    hidden = set(i.language.phrases.unspeakable_classes)
+    out = [Statement(thing, "rdf:type", c) for c in i.k.classes_of(thing, direct=True, models=model)
+           if c not in hidden]
+    stmts = i.k.about(thing, models=model)
+    gone = i.k.situations([t for st in stmts for t in (st.s, st.o)], i.vocab.situation_class)
+    stmts = [st for st in stmts if st.s not in gone and st.o not in gone and st.s != st.o
+             and st.p != "rdf:type" and ":" not in st.p]
+    places = i.vocab.location_predicates
+    out += [Statement(thing, p, o) for p, o in most_specific_places(i, stmts, thing)]
+    relations = set(i.vocab.relation_verbs.values())
+    out += [st for st in stmts if st.p not in places and (st.s == thing or st.p in relations) and st not in out]
+    return out
 
 
 def identity(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -284,11 +413,77 @@ def identity(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         [c for c in i.k.classes_of(ident, direct=True, models=[i.k.robot])
          if c not in i.language.phrases.unspeakable_classes]
     label = i.k.label(ident)
+    # "what is the kettle?": its class only repeats the question, its super-classes say what it is
+    supers = tuple(c for c in i.k.superclasses(classes[0], direct=True) if c != "owl:Thing") \
+        if len(classes) == 1 and g.group.noun and not g.group.proper and not g.group.pronoun else ()
     speech = Speech("identity", ids=(ident,), group=g.group, values=tuple(sorted(classes)),
-                    words=(label,) if label else ())
-    out = answer(speech, sorted(classes), g.ids)
+                    words=(label,) if label else (), each=supers)
+    # "who is Lena?" asks for a person: the answer is who (said with her label and class); "what is this?" its kind
+    person = (r.sentence.aim or "").lower() == "person"
+    out = answer(speech, list(g.ids) if person else sorted(classes), g.ids)
     return Outcome(out.kind, out.speech, answer=out.answer, mentions=out.mentions, active=out.active,
                    topic_class=g.cls or (sorted(classes)[0] if classes else None), topic_noun=g.group.noun)
+
+
+def featured(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"What is orange?", "what is big and heavy?": the things that have the features (not the adjective's category)."""
+    key, group = forms.identity_target(r.sentence, vg, i.vocab)
+    g = r.g(key)
+    if g is None or not g.features:
+        return failed(Unanswerable("about"))
+    patterns = [Statement("?x", p, v) for p, v in g.features]
+    # "what is visible?": what the speaker sees (SPARK's isVisible in their model, or their "sees")
+    visible = Statement(*i.vocab.visible_patterns[0].format(x="?x", speaker=i.k.speaker).split(" ", 2)) \
+        if i.vocab.visible_patterns else None
+    if visible in patterns:
+        patterns.remove(visible)
+        seen = seen_by(i, i.k.speaker, i.vocab.perception_predicate)
+        found = [x for x in (query(i, patterns, "?x") if patterns else seen) if x in seen]
+    else:
+        found = query(i, patterns, "?x")
+    said = " and ".join(a for a, _ in group.adjectives)
+    if not found:
+        return answer(Speech("featured_none", words=(said,)), [])
+    return answer(Speech("which", ids=tuple(found), words=(said,), values=(False,)), found, found)
+
+
+def seen_by(i: Interpreter, who: str, sees: str) -> list:
+    """What an agent sees: ``who sees ?x`` (its model, else the robot's) and what is visible in its own model
+    (SPARK's ``isVisible``); never the speaker or the robot themselves."""
+    found = query(i, [Statement(who, sees, "?x")], "?x") if who != i.k.robot else \
+        i.k.find([Statement(who, sees, "?x")], "?x", models=[i.k.robot])
+    visible = i.k.find([Statement("?x", "isVisible", "true")], "?x", models=[who])
+    return [x for x in things(i, list(found) + list(visible)) if x not in (i.k.speaker, i.k.robot)]
+
+
+def people(i: Interpreter, found) -> list:
+    """Those of the things that are agents (a "who" question), in the speaker's or the robot's model."""
+    agent = i.vocab.agent_class
+    if not agent or not found:
+        return []
+    known = set(i.k.find([Statement("?x", "rdf:type", agent)], "?x")) | \
+        set(i.k.find([Statement("?x", "rdf:type", agent)], "?x", models=[i.k.robot]))
+    return [x for x in found if x in known]
+
+
+def things(i: Interpreter, found) -> list:
+    """Individuals a person can be told about, each once: no situation the dialogue made (an order's generated
+    id); what was learnt ("there is a cup on the table" made ``cup_3f2a1c``) stays."""
+    found = list(dict.fromkeys(found))
+    gone = i.k.situations(found, i.vocab.situation_class)
+    return [x for x in found if x not in gone]
+
+
+def scene(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
+    """"What is here?", "what is there?": what the speaker sees, else what the robot sees."""
+    sees = i.vocab.perception_predicate
+    for who in (i.k.speaker, i.k.robot):
+        found = seen_by(i, who, sees)
+        if (r.sentence.aim or "").lower() == "person":
+            found = people(i, found)                # "who is here?"
+        if found:
+            return answer(Speech("relation_of", ids=(who,), predicate=sees, values=tuple(found)), found, found)
+    return answer(Speech("relation_of_none", ids=(i.k.robot,), predicate=sees), [])
 
 
 def how_many(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
@@ -313,10 +508,17 @@ def how_many(r: Reading, i: Interpreter, vg: VerbalGroup) -> Outcome:
         if who is not None:
             if not who.ok:
                 return failed(who.cause)
-            # perception lives in the perceiver's model: check the relation in either model
-            related = set(i.k.find([Statement(who.id, rel, "?x")], "?x")) | \
-                set(i.k.find([Statement(who.id, rel, "?x")], "?x", models=[i.k.robot]))
-            found = [x for x in found if x in related]
+            if rel == i.vocab.knowing_predicate:
+                # "how many tools do you know?": what the knower's model holds
+                found = _keep(i, counted, things(i, i.k.find([p.bind(desc.var, "?x") for p in desc.patterns] +
+                                                              patterns, "?x", models=model_of(i, who.id))))
+            else:
+                # perception lives in the perceiver's model: check the relation in either model
+                related = set(i.k.find([Statement(who.id, rel, "?x")], "?x")) | \
+                    set(i.k.find([Statement(who.id, rel, "?x")], "?x", models=[i.k.robot]))
+                if rel == i.vocab.perception_predicate:
+                    related |= set(seen_by(i, who.id, rel))
+                found = [x for x in found if x in related]
     who_id = who.id if who is not None else None
     speech = Speech("count", ids=tuple(found), count=len(found), words=(counted.group.noun or "thing",),
                     values=(desc.cls, who_id), predicate=rel if who_id else None, each=tuple(said))

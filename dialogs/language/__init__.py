@@ -68,6 +68,7 @@ class Phrases:
     relations: dict
     features: dict
     plurals: dict
+    past_tense: dict
     numbers: tuple
     perspective_swap: dict
     unspeakable_classes: tuple
@@ -77,6 +78,7 @@ class Phrases:
     truncated_input: str
     answer_not_understood: str
     internal_error: str
+    help_reply: str
     social_replies: dict
     neutral_determiners: frozenset      # "this bowl" is repeated "the bowl"
     modes: Any = None                   # the dialogue modes' lines (``modes.yaml``: a ModePhrases)
@@ -119,12 +121,13 @@ def load_language(data_dir: Union[str, Path, None] = None,
         frozenset(d for d, q in words.determiner_quantifiers.items() if q == "some")
     phrases = Phrases(locations=dict(p.locations), places=dict(p.places),
                       vague_place_classes=tuple(p.vague_place_classes), relations=dict(p.relations),
-                      features=dict(p.features),
-                      plurals=dict(p.plurals), numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
+                      features=dict(p.features), plurals=dict(p.plurals), past_tense=dict(p.past_tense),
+                      numbers=tuple(p.numbers), perspective_swap=dict(p.perspective_swap),
                       unspeakable_classes=tuple(p.unspeakable_classes), list_cap=p.list_cap,
                       empty_group=p.empty_group, empty_group_plain=p.empty_group_plain,
                       truncated_input=p.truncated_input, answer_not_understood=p.answer_not_understood,
-                      internal_error=p.internal_error, social_replies=dict(p.social_replies), neutral_determiners=neutral,
+                      internal_error=p.internal_error, help_reply=" ".join(p.help_reply.split()),
+                      social_replies=dict(p.social_replies), neutral_determiners=neutral,
                       modes=modes.phrases)
     if not isinstance(actions, ActionLibrary):
         # a DataFileError when malformed; $DIALOGS_ACTIONS names another library for every command

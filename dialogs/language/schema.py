@@ -150,6 +150,18 @@ class GroundingFile(_Strict):
     location_root: str
     capability_verbs: Words
     relation_verbs: dict[str, str]
+    knowing_predicate: str
+    perception_predicate: str
+    desire_predicate: str
+    about_prepositions: Words
+    implied_location_predicates: Words
+    chained_location_predicates: Words
+    embedding_verbs: Words
+    describing_verbs: Words
+    asking_verbs: Words
+    help_verbs: Words
+    situation_class: str
+    any_action_verbs: Words
     goal_verbs: dict[str, Literal["any", "conditional"]]
     goal_object_action: str
     theme_predicate: str
@@ -169,6 +181,7 @@ class PhrasesFile(_Strict):
     relations: dict[str, Annotated[list[str], Field(min_length=2, max_length=2)]]   # [third person, base]
     features: dict[str, str]
     plurals: dict[str, str]
+    past_tense: dict[str, str]
     numbers: Words
     perspective_swap: dict[str, str]
     unspeakable_classes: Words
@@ -178,6 +191,7 @@ class PhrasesFile(_Strict):
     truncated_input: str
     answer_not_understood: str
     internal_error: str
+    help_reply: str
     social_replies: dict[SentenceType, str]
 
 

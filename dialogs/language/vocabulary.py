@@ -50,13 +50,26 @@ class Vocabulary:
     contrast_conjunctions: frozenset        # "not red *but* blue": asserted instead
     denying_conjunctions: frozenset         # "neither red *nor* blue": denied too
     relation_verbs: dict
+    knowing_predicate: str
+    perception_predicate: str
+    desire_predicate: str
+    agent_class: str
+    about_prepositions: tuple
+    implied_location_predicates: tuple
+    chained_location_predicates: frozenset
+    embedding_verbs: frozenset
+    describing_verbs: frozenset
+    asking_verbs: frozenset
+    agent_prepositions: frozenset
+    aim_words: dict                         # wh-word -> aim (parser.yaml), for embedded questions
+    help_verbs: frozenset
+    situation_class: str
+    any_action_verbs: frozenset
     goal_verbs: dict
     goal_object_action: str
     theme_predicate: str
     personal_pronouns: frozenset
-    agent_prepositions: frozenset
     max_created: int
-    agent_class: str
     tense_times: dict
     capability_verbs: frozenset
     request_modals: frozenset
@@ -159,13 +172,26 @@ def build_vocabulary(words: WordsFile, grounding: GroundingFile, parser: ParserF
         contrast_conjunctions=lower(g.contrast_conjunctions),
         denying_conjunctions=lower(g.denying_conjunctions),
         relation_verbs={k.lower(): v for k, v in g.relation_verbs.items()},
+        knowing_predicate=g.knowing_predicate,
+        perception_predicate=g.perception_predicate,
+        desire_predicate=g.desire_predicate,
+        agent_class=g.agent_class,
+        about_prepositions=tuple(str(x).lower() for x in g.about_prepositions),
+        implied_location_predicates=tuple(g.implied_location_predicates),
+        chained_location_predicates=frozenset(g.chained_location_predicates),
+        embedding_verbs=lower(g.embedding_verbs),
+        describing_verbs=lower(g.describing_verbs),
+        asking_verbs=lower(g.asking_verbs),
+        agent_prepositions=lower(g.agent_prepositions),
+        aim_words={k.lower(): v for k, v in parser.aims.words.items()},
+        help_verbs=lower(g.help_verbs),
+        situation_class=g.situation_class,
+        any_action_verbs=lower(g.any_action_verbs),
         goal_verbs=dict(g.goal_verbs),
         goal_object_action=g.goal_object_action,
         theme_predicate=g.theme_predicate,
         personal_pronouns=lower(g.personal_pronouns),
-        agent_prepositions=lower(g.agent_prepositions),
         max_created=g.max_created,
-        agent_class=g.agent_class,
         tense_times=dict(g.tense_times),
         capability_verbs=lower(g.capability_verbs),
         request_modals=lower(g.request_modals),

@@ -50,6 +50,7 @@ class _Parts:
     complements: list[NominalGroup] = field(default_factory=list)
     relatives: list[Sentence] = field(default_factory=list)
     compounds: list = field(default_factory=list)
+    singular: bool = False      # a plural-looking noun that is a singular word ("atlas")
 
 
 @dataclass
@@ -274,6 +275,9 @@ class _Builder:
                 self._adjective_modifier(c, g)
             elif dep == "compound":
                 g.compounds.append(c)
+                # "the blue flower pot": spaCy hangs the adjective on the first word of the compound noun
+                g.adjectives.extend(self.adjective(a) for a in self.kids(c, "amod")
+                                    if a.i < c.i and ordinal_value(a.text, self.lex) is None)
             elif dep in ("prep", "relcl", "acl"):
                 self._clause_modifier(c, g)
         return g
@@ -327,25 +331,10 @@ class _Builder:
                 or (n.pos_ == "NOUN" and n.text[:1].isupper() and not g.compounds
                     and (not self._sentence_initial(n)
                          or (n.lower_ not in word_index("noun") and n.lemma_.lower() not in word_index("noun")))):
-            proper = True            # "Jido", "Xavier Brossard", "Jido-E", "Toto" (tagged NN mid-sentence)
-            start = g.compounds[0].i if g.compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in g.compounds) else n.i
-            if start != n.i:
-                noun = self.doc[start:n.i + 1].text
-            else:
-                noun = " ".join([c.text for c in g.compounds] + [n.text])
-            if noun.endswith(".") and n.i == len(self.doc) - 1 and len(noun) > 2:
-                noun = noun[:-1]     # "Give me Jido-E.": the tokenizer kept the final dot
+            proper, noun = True, self._name(n, g)   # "Jido", "Xavier Brossard", "Jido-E", "Toto" (tagged NN)
         elif n.pos_ == "NUM" or (n.like_num and n.pos_ != "NOUN"):
-            v = word_value(n.text, self.lex) if word_value(n.text, self.lex) is not None else _to_int(n.text)
-            o = ordinal_value(n.text, self.lex)
-            noun = None
-            if o is not None and v is None:
-                g.ordinal = o
-            elif low == "one":
-                noun, pronoun = "one", True
-            else:
-                g.number = v
-                g.det = g.det or low
+            noun = self._number(n, g)
+            pronoun = noun is not None
         elif n.dep_ == "acomp" and not g.det and not g.compounds and (
                 (n.pos_ in VERB_POS and (low in lex.compound_adjectives or low in word_index("adj")))
                 or (n.pos_ == "NOUN" and low in lex.compound_adjectives)):
@@ -379,6 +368,9 @@ class _Builder:
             proper, noun = True, n.text         # "Jido" alone, tagged as a common noun
         else:
             lemma = n.lemma_.lower() if n.pos_ != "PROPN" else (self._generic_plural_at_start(n) or low)
+            nouns = word_index("noun")
+            if lemma != low and lemma not in nouns and low in nouns:
+                lemma, g.singular = low, True      # "atlas" is no plural of "atla": the word as typed
             if g.compounds:   # "video tape", "coffee-cup", "Jido robot": the compound words as written
                 noun = "".join(t.text_with_ws if t.pos_ == "PROPN" else t.text_with_ws.lower()
                                for t in self.doc[g.compounds[0].i:n.i]) + lemma
@@ -386,6 +378,30 @@ class _Builder:
                 noun = lemma
             pronoun = noun in lex.pronoun_nouns
         return noun, proper, pronoun, quantifier
+
+    def _name(self, n, g: "_Parts") -> str:
+        """The proper name headed by ``n``, with the capitalised compounds before it ("Xavier Brossard")."""
+        start = g.compounds[0].i if g.compounds and all(c.pos_ == "PROPN" or c.text[:1].isupper() for c in g.compounds) else n.i
+        if start != n.i:
+            noun = self.doc[start:n.i + 1].text
+        else:
+            noun = " ".join([c.text for c in g.compounds] + [n.text])
+        if noun.endswith(".") and n.i == len(self.doc) - 1 and len(noun) > 2:
+            noun = noun[:-1]     # "Give me Jido-E.": the tokenizer kept the final dot
+        return noun
+
+    def _number(self, n, g: "_Parts") -> Optional[str]:
+        """A number heading a group goes into ``g`` (its number or ordinal); "one" is the pronoun it returns."""
+        v = word_value(n.text, self.lex) if word_value(n.text, self.lex) is not None else _to_int(n.text)
+        o = ordinal_value(n.text, self.lex)
+        if o is not None and v is None:
+            g.ordinal = o
+        elif n.lower_ == "one":
+            return "one"
+        else:
+            g.number = v
+            g.det = g.det or n.lower_
+        return None
 
     def _quantifier(self, n, g: "_Parts", proper: bool) -> str:
         """The quantifier of a group from its determiner, number and plural."""
@@ -396,7 +412,7 @@ class _Builder:
             return "all"
         if g.det in lex.determiner_quantifiers:
             return lex.determiner_quantifiers[g.det]
-        if n.tag_ in ("NNS", "NNPS") and not proper and (g.det is None or g.det in ("the", "these", "those")
+        if n.tag_ in ("NNS", "NNPS") and not g.singular and not proper and (g.det is None or g.det in ("the", "these", "those")
                                                          or g.det in lex.possessive_determiners):
             return "all"      # generic "cats", or definite plural "the bottles", "my keys"
         return "one"

@@ -162,7 +162,7 @@ def _misread_name(tok, lex: Lexicon) -> bool:
     if pos is None or low in word_index(pos) or tok.lemma_.lower() in word_index(pos):
         return False
     # a noun read as a verb is the tagger's noun/verb confusion, which the rules handle ("Artifact.")
-    return not (pos == "verb" and (verb_bases(low) or low in word_index("noun")))
+    return not (pos == "verb" and (verb_bases(low) or low in word_index("noun") or noun_singular(low)))
 
 
 def _misread_names(doc, nlp, lex: Lexicon):
@@ -307,28 +307,26 @@ def _relabel_copula_questions(doc, lex: Lexicon):
             changed = True
         elif compounds and adjective and s.i == words[-1].i:
             # "Is the banana yellow?": "banana" is the subject, "yellow" the predicate
-            noun = compounds[-1]
-            heads[noun.i], labels[noun.i] = root.i, "nsubj"
-            for c in s.children:
-                if c.i < noun.i:
-                    heads[c.i] = noun.i
+            _subject_from_compound(heads, labels, s, compounds[-1], root)
             heads[s.i], labels[s.i], tags[s.i], pos[s.i] = root.i, "acomp", "JJ", "ADJ"
             changed = True
         elif compounds and s.i == words[-1].i and s.pos_ == "NOUN" and compounds[-1].pos_ == "NOUN" \
                 and compounds[-1].i == s.i - 1:
             # "Are cats animals?", "Are teacups tableware?": a copula question needs a predicate, so the
             # compound "cats animals" is the subject "cats" and the predicate "animals"
-            noun = compounds[-1]
-            heads[noun.i], labels[noun.i] = root.i, "nsubj"
-            for c in s.children:
-                if c.i < noun.i:
-                    heads[c.i] = noun.i
+            _subject_from_compound(heads, labels, s, compounds[-1], root)
             heads[s.i], labels[s.i] = root.i, "attr"
             changed = True
         elif subj:
             appos = [c for c in s.children if c.dep_ == "appos" and c.i > s.i and c.pos_ in ("NOUN", "PROPN")]
+            late = [c for c in s.children if c.dep_ == "amod" and c.i > s.i]
             if appos:           # "is Jerry a human?": the apposition is the predicate
                 heads[appos[0].i], labels[appos[0].i] = root.i, "attr"
+                changed = True
+            elif late and late[-1].i == words[-1].i:
+                # "is the box heavy?": an adjective after its noun is the copula's predicate
+                for c in late:
+                    heads[c.i], labels[c.i] = root.i, "acomp"
                 changed = True
     if not changed and not subj and len(attrs) == 1 and not any(t.tag_ in ("WP", "WDT", "WRB") for t in words):
         # "Is the blue bottle on the table?": spaCy gives no subject, only an attribute
@@ -339,6 +337,14 @@ def _relabel_copula_questions(doc, lex: Lexicon):
     if not changed:
         return doc
     return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
+
+
+def _subject_from_compound(heads, labels, s, noun, root) -> None:
+    """Make the compound ``noun`` of ``s`` the copula's subject, with the words before it (its determiner)."""
+    heads[noun.i], labels[noun.i] = root.i, "nsubj"
+    for c in s.children:
+        if c.i < noun.i:
+            heads[c.i] = noun.i
 
 
 def _adjective_word(t, lex: Lexicon) -> bool:
@@ -444,8 +450,8 @@ def _relabel_question_subjects(doc, lex: Lexicon):
         heads[d.i], labels[d.i], pos[d.i] = n.i, "det", "DET"
         labels[n.i] = "nsubj"
         labels[owner.i] = "attr"
-    elif len(subj) == 1 and not attrs and not acomps:
-        s = subj[0]
+    elif not acomps and ((len(subj) == 1 and not attrs) or (not subj and len(attrs) == 1 and owner is attrs[0])):
+        s = (subj or attrs)[0]          # "is the cushion Kai's": spaCy may make the possessor either
         first = min(s.subtree, key=lambda t: t.i)
         case = [c for c in s.children if c.dep_ == "case"]
         noun = next((c for c in s.children if c.dep_ == "compound" and c.i < s.i and c.pos_ in ("NOUN", "PROPN")
@@ -502,18 +508,23 @@ def _relabel_copula_contrasts(doc):
     return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
 
 
-def _relabel_wh_determiners(doc):
-    """ "which mug is on my left?" typed in lower case: spaCy hangs "which" on the verb; it is the noun's
-    determiner."""
+def _relabel_wh_determiners(doc, lex: Lexicon):
+    """ "which humans do you know?", "which mug is white": spaCy hangs a lower-case "which" elsewhere (the verb's
+    object, a preposition's) beside the noun; the wh-word is the noun's determiner, and the noun is the asked
+    object when the verb has another subject ("you"), else the subject."""
     words = [t for t in doc if not t.is_punct]
     if len(words) < 3:
         return doc
     wh, noun = words[0], words[1]
-    if wh.tag_ != "WDT" or wh.dep_ not in ("dep", "attr") or noun.pos_ not in ("NOUN", "PROPN") \
-            or noun.head.i != wh.head.i or noun.dep_ != "nsubj":
+    if wh.lower_ not in lex.wh_words or wh.tag_ != "WDT" or wh.dep_ == "det" or noun.pos_ not in ("NOUN", "PROPN"):
         return doc
+    verb = noun.head
+    if noun.dep_ != "nsubj" or wh.head.i == noun.i:
+        return doc                  # (the wh-word may hang anywhere: "which/pobj mug is next to the kettle")
     heads, labels, tags, pos, lemmas = _arrays(doc)
     heads[wh.i], labels[wh.i], pos[wh.i] = noun.i, "det", "DET"
+    if any(c.dep_ == "nsubj" and c.i > noun.i for c in verb.children):
+        labels[noun.i] = "dobj" if wh.dep_ in ("dep", "pobj", "nsubj") else wh.dep_
     return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
 
 
@@ -765,6 +776,150 @@ def _adjectival_participles(doc):
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
+# ------------------------------------------------------------------ lower-case names and do-support (chat typing)
+_OPEN_CLASS = ("PROPN", "NOUN", "VERB", "ADJ", "ADV")
+
+
+def _english(word: str) -> bool:
+    """A word English knows (as a lemma of an open class, an irregular verb form, or a regular plural of a noun)."""
+    return any(word in word_index(pos) for pos in ("noun", "verb", "adj", "adv")) or bool(verb_bases(word)) \
+        or noun_singular(word) is not None
+
+
+def _capitalise_unknown_words(doc, nlp, lex: Lexicon):
+    """ "does carl know ben?", "what did carl eat?": a lower-case word English does not know is a name typed in
+    lower case, which spaCy misreads (a compound, a verb); parse the sentence with it capitalised, as a name."""
+    closed = lex.wh_words | lex.articles | lex.possessive_determiners | lex.pronoun_nouns | lex.modals | \
+        lex.polite_words | frozenset(lex.indefinite_pronouns) | lex.possessive_pronouns | lex.addressees
+    unknown = [t for t in doc if t.is_alpha and t.is_lower and len(t) > 1 and t.pos_ in _OPEN_CLASS
+               and t.lower_ not in closed and not _english(t.lower_) and not _english(t.lemma_.lower())]
+    if not unknown:
+        return doc
+    marks = {t.i for t in unknown}
+    masked = "".join((t.text.capitalize() if t.i in marks else t.text) + t.whitespace_ for t in doc)
+    new = nlp(masked)
+    if len(new) != len(doc):
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(new)
+    for i in marks:
+        lemmas[i] = doc[i].text
+    # the words as typed (a lower-case name stays lower-case), on the tree of the capitalised one
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _bare_word_subject(doc, lex: Lexicon):
+    """ "is marco a librarian", "is olaf a gardener": a lower-case name after the opening "is" and before a
+    determiner is the subject, but spaCy reads it as a verb, an attribute or an adjective (and the name "Tom"
+    in its place fares no better); the copula is the root, the name its subject, the determined group its
+    attribute (a common noun when English knows the word as one, else a name)."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 4:
+        return doc
+    be, x, det = words[0], words[1], words[2]
+    if be.lemma_.lower() != "be" or be.tag_ not in ("VBZ", "VBP", "VBD") or be.i != 0:
+        return doc
+    closed = lex.wh_words | lex.articles | lex.possessive_determiners | lex.pronoun_nouns | \
+        frozenset(lex.indefinite_pronouns) | lex.possessive_pronouns
+    if not x.is_alpha or not (x.is_lower or x.pos_ == "PROPN") or x.lower_ in closed \
+            or x.pos_ in ("PRON", "DET", "PART", "ADP") or x.lower_ == "there":
+        return doc
+    attr = det.head
+    if (det.lower_ not in lex.articles and det.lower_ not in lex.possessive_determiners) \
+            or attr.i <= det.i or attr.pos_ not in ("NOUN", "PROPN"):
+        return doc
+    if x.dep_ == "nsubj" and x.head.i == be.i:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t in doc:
+        if t.head.i in (x.i, attr.i) and t.i not in (x.i, attr.i) and t.i != det.i:
+            heads[t.i] = be.i                   # what hung on the misread name now hangs on the copula
+    heads[be.i], deps[be.i], pos[be.i] = be.i, "ROOT", "AUX"
+    heads[x.i], deps[x.i] = be.i, "nsubj"
+    heads[attr.i], deps[attr.i] = be.i, "attr"
+    known = x.is_lower and x.lower_ in word_index("noun")
+    tags[x.i], pos[x.i], lemmas[x.i] = ("NN", "NOUN", x.lower_) if known else ("NNP", "PROPN", x.text)
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _relabel_verb_compounds(doc):
+    """ "what did carl eat?": spaCy makes the lower-case name a compound of the verb; a noun compounded to a verb
+    that has no subject is its subject."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    for t in doc:
+        v = t.head
+        if t.dep_ == "compound" and t.pos_ in ("PROPN", "NOUN") and v.pos_ == "VERB" and t.i < v.i \
+                and not any(c.dep_ in ("nsubj", "nsubjpass") for c in v.children):
+            labels[t.i] = "nsubj"
+            for c in t.children:
+                if c.dep_ in ("aux", "auxpass", "neg"):
+                    heads[c.i] = v.i            # "did" hung on the name belongs to the verb
+            changed = True
+    if not changed:
+        return doc
+    return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_wh_pronoun_determiners(doc):
+    """ "Who did Ida give the rake to?": spaCy makes "who" the determiner of the name (and hangs "did" on it);
+    "who" is the verb's questioned complement, "did" the verb's auxiliary."""
+    words = [t for t in doc if not t.is_punct]
+    if len(words) < 4 or words[0].tag_ not in ("WP",) or words[0].dep_ != "det":
+        return doc
+    wh, noun = words[0], words[0].head
+    verb = noun.head
+    if noun.dep_ != "nsubj" or verb.pos_ not in ("VERB", "AUX"):
+        return doc
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    stranded = any(c.dep_ in ("prep", "dative") and c.pos_ == "ADP" and not list(c.children) for c in verb.children)
+    heads[wh.i], labels[wh.i] = verb.i, "dative" if stranded else "dobj"
+    for c in noun.children:
+        if c.dep_ in ("aux", "auxpass", "neg"):
+            heads[c.i] = verb.i
+    return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
+
+
+def _relabel_do_support_nouns(doc):
+    """ "what did Ida wash?", "what did Olaf fix?": spaCy reads the verb as a noun ("Ida wash", "Olaf fix"); a
+    word with the auxiliary "do" is a verb, and the name before it its subject."""
+    heads, labels, tags, pos, lemmas = _arrays(doc)
+    changed = False
+    words = [t for t in doc if not t.is_punct]
+    do = words[1] if len(words) == 4 and words[0].tag_ in ("WP", "WDT") else None
+    if do is not None and do.dep_ == "ROOT" and do.lemma_.lower() == "do" and words[3].head.i == do.i \
+            and words[3].pos_ == "NOUN" and words[2].head.i == words[3].i:
+        # "what did Ida prune?": "did" the root, "Ida prune" its subject; the last word is the verb
+        verb = words[3]
+        for t in doc:
+            if t.head.i == do.i and t.i != verb.i:
+                heads[t.i] = verb.i
+        heads[verb.i], labels[verb.i] = verb.i, "ROOT"
+        heads[do.i], labels[do.i], pos[do.i] = verb.i, "aux", "AUX"
+        labels[words[0].i] = "dobj"
+        tags[verb.i], pos[verb.i], lemmas[verb.i] = "VB", "VERB", verb.lower_
+        labels[words[2].i] = "nsubj"
+        changed = True
+    for t in doc:
+        if t.pos_ not in ("NOUN", "ADJ") or not any(c.dep_ == "aux" and c.lemma_.lower() == "do"
+                                                    for c in t.children):
+            continue
+        subject = next((c for c in t.children if c.dep_ in ("compound", "amod", "nmod") and c.i < t.i
+                        and c.pos_ in ("PROPN", "NOUN", "ADJ")), None)
+        if subject is None or any(c.dep_ == "nsubj" for c in t.children):
+            continue
+        tags[t.i], pos[t.i], lemmas[t.i] = "VB", "VERB", t.lower_
+        labels[subject.i] = "nsubj"
+        if subject.pos_ == "ADJ":
+            tags[subject.i], pos[subject.i] = ("NNP", "PROPN") if subject.text[:1].isupper() else ("NN", "NOUN")
+        changed = True
+    if not changed:
+        return doc
+    return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
+
+
+_PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
+
+
 def noun_singular(word: str) -> Optional[str]:
     """The singular of a regular plural that English knows as a noun ("racks" -> "rack"), else None."""
     nouns = word_index("noun")
@@ -777,13 +932,15 @@ def noun_singular(word: str) -> Optional[str]:
 def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
-        doc = _misread_names(_protect_names(doc, nlp, lex), nlp, lex)
+        doc = _misread_names(_protect_names(_capitalise_unknown_words(doc, nlp, lex), nlp, lex), nlp, lex)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
     doc = _adjectival_participles(_irregular_pasts(doc))
-    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(doc, lex)))
+    doc = _relabel_wh_determiners(_relabel_wh_relatives(_relabel_noun_roots(doc, lex)), lex)
     doc = _relabel_copula_contrasts(doc)
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc)))
+    doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
+    doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

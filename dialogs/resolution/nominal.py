@@ -275,11 +275,14 @@ class Resolver:
             anchor = self.owner(owner) or self.k.speaker
         else:
             anchor = self.k.speaker                            # no anchor said: the speaker's perspective
-        return self.place_at(predicate, anchor) if individuals else Place(predicate, anchor)
+        implicit = not group.complements and not owner
+        if not individuals:
+            return Place(predicate, anchor, implicit=implicit)
+        return self.place_at(predicate, anchor, implicit)
 
-    def place_at(self, predicate: str, anchor: str) -> Place:
+    def place_at(self, predicate: str, anchor: str, implicit: bool = False) -> Place:
         """The place standing in ``predicate`` to ``anchor``, with the scene's place individuals there."""
-        return Place(predicate, anchor, tuple(self._places_at(predicate, anchor)))
+        return Place(predicate, anchor, tuple(self._places_at(predicate, anchor)), implicit)
 
     def _places_at(self, predicate: str, anchor: str) -> list[str]:
         """Individuals standing in ``predicate`` to ``anchor`` that are places, not things (at most a few queries)."""
@@ -444,7 +447,23 @@ class Resolver:
             typed = words[-1].strip(".,!?;:").lower() if words else ""
             if typed != noun.lower() and typed.startswith(noun.lower()) and is_word_name(typed):
                 cls = self.k.find_class(typed)
-        return cls
+        return cls or self._typed_compound(group)
+
+    def _typed_compound(self, group: NominalGroup) -> Optional[str]:
+        """A class named by the words typed before the noun and the noun ("the first aid kit": the parser reads
+        "first" as an ordinal, the KB knows FirstAidKit), the longest such name first."""
+        words = (group.text or "").split()
+        last = (group.noun or "").split()[-1:] if group.noun else []
+        if not last or last[0] not in words or len(words) < 2:
+            return None
+        end = len(words) - words[::-1].index(last[0])
+        start = 1 if words[0].lower() in self.vocab.articles or words[0].lower() in self.vocab.demonstrative_determiners \
+            or words[0].lower() in self.vocab.possessive_determiners else 0
+        for k in range(start, end - len(group.noun.split())):
+            cls = self.k.find_class(" ".join(words[k:end]))
+            if cls:
+                return cls
+        return None
 
     def adjective(self, adj: str) -> tuple[str, str]:
         """An adjective as (predicate, value): colours → hasColor, sizes → hasSize, ... else hasFeature."""
@@ -543,13 +562,15 @@ class Resolver:
     # ---------------------------------------------------------- finding and narrowing
     def _find(self, desc: _Desc) -> list[str]:
         """Candidates of a description in the speaker's model, sorted (deterministic); those that what it
-        excludes holds for are left out (one more query per negative relative)."""
+        excludes holds for are left out (one more query per negative relative), and never a situation an order
+        made (``give_39e68b``, this session's or another's)."""
         found = self.k.find(desc.patterns, desc.var, constraints=desc.constraints or None)
         for excluded in desc.excluded:
             if found:
                 ruled_out = set(self.k.find(desc.patterns + excluded, desc.var, constraints=desc.constraints or None))
                 found = [f for f in found if f not in ruled_out]
-        return sorted(self.keep_individuals(desc, found), key=str)
+        gone = self.k.situations(found, self.vocab.situation_class)
+        return sorted((f for f in self.keep_individuals(desc, found) if f not in gone), key=str)
 
     def _restrict_to_choices(self, group: NominalGroup, candidates: list[str]) -> list[str]:
         """Keep the candidates a clarification already settled for this group."""
@@ -572,6 +593,8 @@ class Resolver:
         """What the speaker focuses on / points at / looks at, among the candidates."""
         for pred in self.vocab.focus_predicates:
             found = self.k.values(self.k.speaker, pred)
+            gone = self.k.situations(found, self.vocab.situation_class)
+            found = [f for f in found if f not in gone]
             if candidates is not None:
                 found = [f for f in found if f in candidates]
             if found:
@@ -593,7 +616,7 @@ class Resolver:
             return self._ref(group, narrowed[:group.number], cls, plural=True)
         if len(candidates) == 1:
             return self._ref(group, candidates, cls)
-        if group.ordinal and group.ordinal <= len(candidates):
+        if group.ordinal and group.ordinal <= len(candidates) and not (cls and cls == self._typed_compound(group)):
             return self._ref(group, (candidates[group.ordinal - 1],), cls)
         if desc.demonstrative:
             focus = self._focus(candidates)

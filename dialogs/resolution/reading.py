@@ -388,13 +388,29 @@ class Reader:
         elif form == "there":
             self.places(key, vg)
             self.described(sentence, prefix)
+            for i, g in enumerate(sentence.subject):
+                if not g.noun and g.adjectives:
+                    self.features(f"{prefix}subject.{i}", g)      # "what is hot and on the counter?"
         elif form == "which":
             self.described(sentence, prefix)
             self.attributes(key, vg)
         elif form == "identity":
             self.identity(sentence, vg)
+        elif form == "featured":
+            key, group = forms.identity_target(sentence, vg, vocab)
+            word = group.adjectives[0][0] if len(group.adjectives) == 1 else ""
+            if (sentence.aim or "").lower() == "person" and word and self.r.k.find_instances_named(word):
+                # "who is carl": a lower-case name the tagger took for an adjective
+                self.unit.form = "identity"
+                self.ground(key, replace(group, noun=word, adjectives=()))
+            else:
+                self.features(key, group)           # "what is orange?": the things that are
         elif form == "relation":
             self.relation_question(sentence, vg, key, prefix)
+        elif form in ("action", "doings"):
+            self.situation(sentence, vg, key, prefix)
+        elif form == "asked":
+            self.subjects(sentence, prefix)
 
     def described(self, sentence: Sentence, prefix: str) -> None:
         """The questioned group's own description ("which *tape* is on the table?")."""
@@ -456,19 +472,39 @@ class Reader:
         self.places(key, vg)
 
     def relation_question(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
-        """"what do you see?", "who sees the bottle?", "which bottles can I see?"."""
-        subj = next((i for i, g in enumerate(sentence.subject) if not forms.is_wh(g, self.vocab)), None)
+        """"what do you see?", "who sees the bottle?", "which tape does Tom see?", "which bottles can I see?",
+        "what do you know about the box?": the perceiver or knower, what describes the asked things, the rest."""
+        vocab = self.vocab
+        subj = next((i for i, g in enumerate(sentence.subject) if not forms.is_wh(g, vocab)), None)
+        if subj is not None:
+            self.ground(f"{prefix}subject.{subj}", sentence.subject[subj])
         objects = [(f"{key}.direct_objects.{i}", g) for i, g in enumerate(vg.direct_objects)]
         objects += [(f"{key}.indirect.{j}.groups.{i}", g) for j, ic in enumerate(vg.indirect)
                     for i, g in enumerate(ic.groups)]
-        obj = next(((k, g) for k, g in objects if not forms.is_wh(g, self.vocab)), None)
-        if subj is not None:
-            self.ground(f"{prefix}subject.{subj}", sentence.subject[subj])
-        if obj is not None:
-            if subj is not None and (sentence.aim or "") in ("choice", "thing"):
-                self.describe(obj[0], forms.strip_wh(obj[1], self.vocab))
+        asked = subj is not None and (sentence.aim or "") in ("choice", "thing")
+        for k, g in objects:
+            if forms.is_wh(g, vocab):
+                if g.noun and g.noun.lower() not in vocab.wh_words:
+                    self.describe(k, forms.strip_wh(g, vocab))      # "which tape does Tom see?"
+            elif asked and not g.det and not g.proper and not g.pronoun and ".direct_objects." in k:
+                self.describe(k, forms.strip_wh(g, vocab))          # "which bottles can I see?" (no determiner)
             else:
-                self.ground(*obj)
+                self.ground(k, g)
+
+    def situation(self, sentence: Sentence, vg: VerbalGroup, key: str, prefix: str) -> None:
+        """"who gave the atlas to Lena?", "did you take the dictionary?", "what did you do?": the groups that
+        describe an action of the KB (the questioned ones described, if they say what they are)."""
+        for i, g in enumerate(sentence.subject):
+            if not forms.is_wh(g, self.vocab):
+                self.ground(f"{prefix}subject.{i}", g)
+        groups = [(f"{key}.direct_objects.{i}", g) for i, g in enumerate(vg.direct_objects)]
+        groups += [(f"{key}.indirect.{j}.groups.{i}", g) for j, ic in enumerate(vg.indirect)
+                   for i, g in enumerate(ic.groups)]
+        for k, g in groups:
+            if not forms.is_wh(g, self.vocab):
+                self.ground(k, g)
+            elif g.noun and g.noun.lower() not in self.vocab.wh_words:
+                self.describe(k, forms.strip_wh(g, self.vocab))        # "which book did Marco give?"
 
     # ------------------------------------------------------------ polar questions
     def polar(self, sentence: Sentence, prefix: str) -> None:
@@ -506,7 +542,18 @@ class Reader:
                 self.ground(f"{prefix}subject.{i}", g, exclude)
             self.attributes(key, vg, exclude)
             return
-        self.unit.form = "relation"
-        self.subjects(sentence, prefix)
-        self.relation_objects(vg, key)
+        if verb in vocab.relation_verbs:
+            self.unit.form = "relation"
+            self.subjects(sentence, prefix)
+            for i, g in enumerate(vg.direct_objects):
+                if forms.is_indefinite(g, vocab) and vocab.relation_verbs[verb] != vocab.knowing_predicate:
+                    self.describe(f"{key}.direct_objects.{i}", g)       # "do you see a mug?", "anything"
+                else:
+                    self.ground(f"{key}.direct_objects.{i}", g)
+            for j, ic in enumerate(vg.indirect):
+                for i, g in enumerate(ic.groups):
+                    self.ground(f"{key}.indirect.{j}.groups.{i}", g)
+        else:
+            self.unit.form = "action"              # "did you take the dictionary?"
+            self.situation(sentence, vg, key, prefix)
 

@@ -26,13 +26,18 @@ Ground = Callable[[str, NominalGroup, tuple, tuple], Grounding]
 Complement = tuple[str, Optional[str], NominalGroup, str]
 
 
-def _roles(action, slot: str, prep: Optional[str]) -> list[LibraryRole]:
+def roles_of(action, slot: str, prep: Optional[str]) -> list[LibraryRole]:
     """The roles a complement may fill, in the library's order; a bare dative falls back on the "to" roles
     ("give me" = "give to me")."""
     roles = [r for r in action.roles if r.accepts(slot, prep)]
     if not roles and slot == "bare_indirect":
         roles = [r for r in action.roles if r.accepts("indirect", "to")]
     return roles
+
+
+def role_of(action, slot: str, prep: Optional[str]) -> Optional[LibraryRole]:
+    """The first role a complement may fill (None when it fills none)."""
+    return next(iter(roles_of(action, slot, prep)), None)
 
 
 def slot_of(prep: Optional[str]) -> str:
@@ -65,7 +70,7 @@ def ground_action(vg: VerbalGroup, key: str, performer: str, ground: Ground, k: 
     if missing and not vg.direct_objects and not any(r.accepts(s, p) and r.predicate == missing.predicate
                                                      for r in action.roles for s, p, _, _ in found):
         raise Ungrounded(MissingObject(vg.verb))
-    roles = [(c, _roles(action, c[0], c[1])) for c in found]
+    roles = [(c, roles_of(action, c[0], c[1])) for c in found]
     # where the theme is ("from the box") is grounded first: it narrows down the theme
     roles.sort(key=lambda r: not any(x.locates for x in r[1]))
     near: list[str] = []

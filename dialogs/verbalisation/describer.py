@@ -18,6 +18,9 @@ from dialogs.statements import is_generated
 from dialogs.verbalisation.english import English, indefinite, join, words_of
 
 
+_BE_CLAUSE = re.compile(r"(.+? (?:is|are|am)(?: not)? )(.+)")
+
+
 class Lexical(Protocol):
     """What the verbaliser may ask about KB terms (answers come from the speaker's model, then the robot's)."""
 
@@ -29,6 +32,7 @@ class Lexical(Protocol):
     def superclasses(self, cls: str) -> list[str]: ...
     def find_class(self, noun: str) -> Optional[str]: ...
     def values(self, term: str, predicate: str) -> list: ...
+    def instances(self, cls: str) -> list[str]: ...
 
 
 class Describer:
@@ -99,8 +103,10 @@ class Describer:
             return f"{self.name(anchor, 'possessive')} {noun}"
         return f"the {noun} of {self.name(anchor)}"
 
-    def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object") -> str:
-        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle").
+    def names(self, ids: Sequence[str], conjunction: str = "and", role: str = "object",
+              among: Sequence[str] = ()) -> str:
+        """Several individuals: "the banana and Jido-E"; namesakes told apart ("the blue bottle and the red bottle"),
+        also from the others ``among`` which they were chosen ("the green binder", of two binders).
 
         More than ``list_cap`` of them are counted, with a few examples, instead of listed."""
         cap = self.en.phrases.list_cap
@@ -110,13 +116,45 @@ class Describer:
             return f"{self.en.number(len(ids))} things, among them {examples}"
         plain = [self.name(i, role) for i in ids]
         said = list(plain)
+        others = [o for o in dict.fromkeys(among) if o not in ids]
+        other_names = [self.name(o, role) for o in others]
         for i, text in enumerate(plain):
-            namesakes = [ids[j] for j, t in enumerate(plain) if t == text]
+            namesakes = [ids[j] for j, t in enumerate(plain) if t == text] + \
+                [others[j] for j, t in enumerate(other_names) if t == text]
             if len(namesakes) > 1 and text.startswith("the "):
                 feature = self.own_feature(ids[i], namesakes)
                 if feature:
                     said[i] = f"the {feature} {text[4:]}"
-        return join(said, conjunction)
+        # namesakes nothing tells apart are counted: "the toolbox and two wrenches"
+        out: list[str] = []
+        for text in said:
+            same = said.count(text)
+            if same > 1 and text.startswith("the "):
+                if text not in out and f"{self.en.number(same)} {self.en.plural(text[4:])}" not in out:
+                    out.append(f"{self.en.number(same)} {self.en.plural(text[4:])}")
+            else:
+                out.append(text)
+        return join(out, conjunction)
+
+    def kin(self, cls: Optional[str]) -> list[str]:
+        """The things of a class, to tell one of them apart (none when there are too many to name them all)."""
+        found = self.k.instances(cls) if cls else []
+        return found if len(found) <= self.en.phrases.list_cap else []
+
+    def apart(self, ids: Sequence[str], role: str = "object") -> str:
+        """Things the robot answers with, each named apart from the others of its kind ("the red marker")."""
+        ids = list(ids)
+        if len(ids) > self.en.phrases.list_cap:
+            return self.names(ids, role=role)
+        kinds = dict.fromkeys(c for c in (self.most_specific_class(i) for i in ids if isinstance(i, str)) if c)
+        return self.names(ids, role=role, among=[x for c in kinds for x in self.kin(c)])
+
+    def distinct(self, ident, role: str = "object") -> str:
+        """A thing named apart from the others of its kind in the speaker's world ("the red marker", when there
+        are two markers), for things the robot names by itself rather than in the speaker's words."""
+        if not isinstance(ident, str) or ident in (self.k.speaker, self.k.robot):
+            return self.name(ident, role)
+        return self.names([ident], role=role, among=self.kin(self.most_specific_class(ident)))
 
     def own_feature(self, ident: str, namesakes: Sequence[str], generic: bool = True) -> Optional[str]:
         """A feature value of ``ident`` that none of its namesakes has ("blue"); ``generic``: also the catch-all
@@ -168,6 +206,9 @@ class Describer:
         noun = (group.noun or "").strip()
         if not noun or noun.lower() in self.substitutes and ident is not None:
             return self.name(ident, role) if ident is not None else "it"     # "the one", "the things"
+        kind = self.most_specific_class(ident) if ident is not None and not self.k.find_class(noun) else None
+        if kind and self.class_name(kind).endswith(" " + noun.lower()):
+            noun = self.class_name(kind)            # "the first aid kit": the parser kept "aid kit" as the noun
         if ident is not None and not group.adjectives and not self.k.find_class(noun) \
                 and noun.lower() not in self.en.phrases.places.values():
             # "jerry", "toto": a name typed in lower case; its label, else the name as a name
@@ -191,24 +232,76 @@ class Describer:
             return " ".join([det] + [self.en.swap(w) for w in typed[1:]])
         return said
 
-    def fact(self, stmt, negative: bool = False, names: Optional[dict] = None) -> Optional[str]:
-        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable);
-        ``names``: how to say some of the terms ("the red pen")."""
+    def fact(self, stmt, negative: bool = False, names: Optional[dict] = None, among: Sequence[str] = (),
+             subjects: Sequence[str] = (), objects: Sequence[str] = ()) -> Optional[str]:
+        """One statement as a clause: "the bottle is on the table", "I see the cup" (None when unspeakable).
+
+        ``names``: how to say some of the terms ("the red pen", chosen by the context); ``subjects``: several
+        subjects of the same fact ("the red mug and the white mug are on the counter"); ``among``: the other
+        things of the sentence, from which namesakes are told apart ("the red mug")."""
         s, p, o = stmt
-        subject = (names or {}).get(s) or self.name(s, "subject")
-        be = "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
+        names = names or {}
+        subjects = list(subjects) or [s]
+        subject = names[s] if subjects == [s] and s in names else self.names(subjects, role="subject", among=among)
+        plural = len(subjects) > 1
+        be = "are" if plural else "am" if s == self.k.robot else "are" if s == self.k.speaker else "is"
         be = be + " not" if negative else be
+        objects = list(objects) or [o]
+        thing = self.names(objects, among=list(among) + subjects) if isinstance(o, str) else self.name(o)
         if p == "rdf:type":
-            return f"{subject} {be} {indefinite(self.class_name(o))}"
+            kind = self.class_name(o)
+            return f"{subject} {be} {self.en.plural(kind) if plural else indefinite(kind)}"
         where = self.en.location(p)
         if where:
-            return f"{subject} {be} {where} {self.name(o)}"
+            return f"{subject} {be} {where} {thing}"
         if p in self.en.features:
             return f"{subject} {be} {self.value(o)}"
         if self.en.is_relation(p):
-            third = s not in (self.k.speaker, self.k.robot)
+            third = plural is False and s not in (self.k.speaker, self.k.robot)
             verb = self.en.relation(p, third_person=third)
             if negative:
                 verb = f"{'doesn' if third else 'don'}'t {self.en.relation(p, third_person=False)}"
-            return f"{subject} {verb} {self.name(o)}"
+            return f"{subject} {verb} {thing}"
         return None
+
+    def facts(self, facts: Sequence[tuple], among: Sequence[str] = (), apart: bool = False) -> list[str]:
+        """(statement, negative) pairs as clauses, the facts that differ only by their subject said once, and
+        namesakes told apart ("the red mug is on the left of the white mug"), also from those ``among`` (and,
+        ``apart``, from all the things of their kinds)."""
+        ids = [t for stmt, _ in facts for t in (stmt[0], stmt[2]) if isinstance(t, str)] + list(among)
+        if apart:           # told apart from every other thing of their kinds ("the white mug")
+            kinds = dict.fromkeys(c for c in (self.most_specific_class(x[2]) for x, _ in facts
+                                              if isinstance(x[2], str) and not x[2].startswith('"')
+                                              and (self.en.location(x[1]) or self.en.is_relation(x[1]))) if c)
+            ids += [x for c in list(kinds)[:self.en.phrases.list_cap] for x in self.kin(c)]
+        by_object: dict = {}
+        for stmt, negative in facts:
+            by_object.setdefault((stmt[1], stmt[2], negative), []).append(stmt)
+        # facts left with one subject that differ only by their object: "I see the box and the toolbox"
+        by_subject: dict = {}
+        for (p, o, negative), stmts in by_object.items():
+            subjects = tuple(dict.fromkeys(x[0] for x in stmts))
+            key = (subjects, p, negative) if len(subjects) == 1 and p not in ("rdf:type",) and \
+                isinstance(o, str) and (self.en.is_relation(p) or self.en.location(p)) else (subjects, p, o, negative)
+            by_subject.setdefault(key, []).append(stmts[0])
+        out: list[str] = []
+        for key, stmts in by_subject.items():
+            subjects, negative = list(key[0]), key[-1]
+            objects = list(dict.fromkeys(x[2] for x in stmts))
+            clause = self.fact(stmts[0], negative, among=ids, subjects=subjects,
+                               objects=objects if len(objects) > 1 else ())
+            if clause and clause not in out:
+                out.append(clause)
+        return self.merged(out)
+
+    @staticmethod
+    def merged(clauses: list[str]) -> list[str]:
+        """"the cup is red", "the cup is on the table" → "the cup is red and on the table" (same subject, "be")."""
+        out: list[tuple[Optional[str], list[str]]] = []
+        for clause in clauses:
+            m = _BE_CLAUSE.match(clause)
+            if m and out and out[-1][0] == m.group(1):
+                out[-1][1].append(m.group(2))
+            else:
+                out.append((m.group(1), [m.group(2)]) if m else (None, [clause]))
+        return [prefix + join(parts) if prefix else parts[0] for prefix, parts in out]

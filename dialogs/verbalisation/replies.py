@@ -37,9 +37,12 @@ def _be(s: d.Speech, w: Describer) -> str:
     return "are" if len(s.ids) > 1 else "is"
 
 
-def _places(places, w: Describer) -> str:
-    """"on the table and next to the toolbox"."""
-    return join([f"{w.en.location(p) or 'at'} {w.name(o)}" for p, o in places])
+def _places(places, w: Describer, among=()) -> str:
+    """"on the table and next to the toolbox", "at your left" (a place individual, by its relation: see
+    ``Describer.name``); a place named like one of ``among`` (the thing located) told apart from it ("left of
+    the green pot")."""
+    return join([f"{w.en.location(p) or 'at'} {w.names([o], among=among) if among else w.name(o)}"
+                 for p, o in places])
 
 
 # ------------------------------------------------------------------ acknowledgements
@@ -61,7 +64,12 @@ def _action(a: d.SaidAction, w: Describer) -> str:
         subject = "I'll" if a.will else "I won't"
     else:
         subject = f"{w.name(who, 'subject')} {'will' if a.will else 'won' + chr(39) + 't'}"
-    words = [subject, a.verb]
+    return f"{subject} {action_words(a, w)}"
+
+
+def action_words(a: d.SaidAction, w: Describer, verb: Optional[str] = None) -> str:
+    """The verb (``verb``: a form of it) and its complements: "give you the banana", "put the cup on the table"."""
+    words = [verb or a.verb]
     datives = [p for p in a.parts if p[0] == "bare_indirect"]
     objects = [p for p in a.parts if p[0] == "direct_object"]
     others = [p for p in a.parts if p[0] == "indirect"]
@@ -75,12 +83,34 @@ def _action(a: d.SaidAction, w: Describer) -> str:
 
 def _said(w: Describer, ids, group, among=()) -> str:
     """A role filler as the robot repeats it: the speaker's words, or, when the context chose it among
-    others the words also fit, its distinguishing feature ("the red stapler")."""
+    others the words also fit, its distinguishing feature ("the red stapler"); read back from the KB (no
+    words of the speaker), named apart from its namesakes."""
     if len(ids) > 1:
-        return join([w.name(i) for i in ids])
+        return w.names(list(ids))
     if ids and len(among) > 1:
         return w.distinguished(ids[0], among, group)
+    if ids and not (group.noun or group.adjectives or group.pronoun):
+        return w.distinct(ids[0])
     return w.group(group, ids[0]) if ids else w.group(group)
+
+
+def _third(ident, w: Describer) -> bool:
+    return ident not in (w.k.speaker, w.k.robot)
+
+
+def deed(a: d.SaidAction, w: Describer, tense: str = "past") -> str:
+    """An action as a fact: "Marco gave Lena the atlas", "Jonas gives Marco the calculator", "I didn't take it"."""
+    who = w.name(a.performer, "subject")
+    if not a.will:
+        aux = "didn't" if tense == "past" else ("doesn't" if _third(a.performer, w) else "don't")
+        return f"{who} {aux} {action_words(a, w)}"
+    verb = w.en.past(a.verb) if tense == "past" else w.en.present(a.verb, _third(a.performer, w))
+    return f"{who} {action_words(a, w, verb)}"
+
+
+def infinitive(a: d.SaidAction, w: Describer) -> str:
+    """An action as what someone wants or asked for: "me to give you the hammer"."""
+    return f"{w.name(a.performer, 'object')} to {action_words(a, w)}"
 
 
 def _fact(s: d.Speech, w: Describer) -> str:
@@ -119,8 +149,9 @@ def clash(c: d.Clash, w: Describer) -> str:
 # ------------------------------------------------------------------ answers
 def _where(s: d.Speech, w: Describer) -> str:
     if len(s.ids) == 1:
-        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w)}."
-    known = [f"{w.name(x, 'subject')} is {_places(places, w)}" for x, places in s.each if places]
+        return f"{_who(s, w)} {_be(s, w)} {_places(s.each[0][1], w, s.ids)}."
+    known = [f"{w.names([x], role='subject', among=s.ids)} is {_places(places, w, s.ids)}"
+             for x, places in s.each if places]
     unknown = [x for x, places in s.each if not places]
     text = capitalise(join(known)) + "."
     if unknown:
@@ -153,7 +184,8 @@ def _feature_unknown(s: d.Speech, w: Describer) -> str:
 
 def _features(s: d.Speech, w: Describer) -> str:
     """"The toolbox is red and Lord of the Robots is blue." (each thing)."""
-    known = [f"{w.name(x, 'subject')} is {join([w.value(v) for v in vs])}" for x, vs in s.each if vs]
+    ids = [x for x, _ in s.each]
+    known = [f"{w.names([x], role='subject', among=ids)} is {join([w.value(v) for v in vs])}" for x, vs in s.each if vs]
     unknown = [x for x, vs in s.each if not vs]
     text = capitalise(join(known)) + "." if known else ""
     if unknown:
@@ -163,15 +195,18 @@ def _features(s: d.Speech, w: Describer) -> str:
 
 
 def _place_phrase(said, w: Describer) -> str:
-    return join([f"{prep} {w.group(group, ident)}" for prep, group, ident in said])
+    return join([f"{prep} {w.group(group, ident) if ident else w.group(group)}" for prep, group, ident in said])
 
 
 def _there(s: d.Speech, w: Describer) -> str:
-    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
+    """"The green binder is at the left." (``each``: the others of the kind asked about, to tell them apart)."""
+    names = w.names(list(s.ids), among=list(s.each)) if s.each else w.apart(s.ids)
+    return f"{capitalise(names)} {'are' if len(s.ids) > 1 else 'is'} {_place_phrase(s.values, w)}."
 
 
 def _there_none(s: d.Speech, w: Describer) -> str:
-    return f"I don't know of anything {_place_phrase(s.values, w)}."
+    anyone = "anyone" if s.words and s.words[0] == "person" else "anything"
+    return f"I don't know of {anyone} {_place_phrase(s.values, w)}."
 
 
 def _stranded(s: d.Speech, w: Describer) -> str:
@@ -186,17 +221,21 @@ def _stranded_none(s: d.Speech, w: Describer) -> str:
 
 def _which(s: d.Speech, w: Describer) -> str:
     said = [indefinite(text) if article else text for text, article in zip(s.words, s.values)]
-    return f"{capitalise(w.names(list(s.ids)))} {'are' if len(s.ids) > 1 else 'is'} {join(said)}."
+    return f"{capitalise(w.apart(s.ids))} {'are' if len(s.ids) > 1 else 'is'} {join(said)}."
 
 
 def _which_none(s: d.Speech, w: Describer) -> str:
     return f"I don't know any {s.words[0]} like that."
 
 
+def _featured_none(s: d.Speech, w: Describer) -> str:
+    return f"As far as I know, nothing is {s.words[0]}."
+
+
 def _relation_of(s: d.Speech, w: Describer) -> str:
     who = s.ids[0]
     third = who not in (w.k.speaker, w.k.robot)
-    return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {w.names(list(s.values))}."
+    return f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} {w.apart(s.values)}."
 
 
 def _relation_of_none(s: d.Speech, w: Describer) -> str:
@@ -229,6 +268,8 @@ def _identity(s: d.Speech, w: Describer) -> str:
     """"It is a banana.", "Tom is a human.", "You are Tom, a human."."""
     ident, group, classes = s.ids[0], s.group, list(s.values)
     name = s.words[0] if s.words else None
+    if name and name == str(ident):
+        name = None                     # "myself" labelled "myself": the label says nothing more
     pronoun = group.pronoun or not group.noun
     who = "It" if pronoun else capitalise(w.group(group, ident, role="subject"))
     if group.proper and not name and group.noun:
@@ -245,6 +286,8 @@ def _identity(s: d.Speech, w: Describer) -> str:
         name = None                     # "the cardboard box" labelled "cardboard box": nothing to add
     if name and not group.proper:
         return f"{who} {be} {name}" + (f", {kinds}." if kinds else ".")
+    if s.each and said and any(k.endswith(said) for k in kind_names):
+        return f"{who} {be} a kind of {join([w.class_name(c) for c in s.each], 'and')}."
     if kinds:
         return f"{who} {be} {kinds}."
     return f"I don't know what {who.lower() if pronoun else who} {be}."
@@ -280,10 +323,78 @@ def _capability(s: d.Speech, w: Describer) -> str:
 def _polar(s: d.Speech, w: Describer) -> str:
     value = s.values[0]
     text = {"yes": "Yes.", "no": "No.", "unknown": "I don't know."}[value]
-    clauses = [w.fact(stmt, negative) for stmt, negative in s.facts]
+    clauses = w.facts(s.facts, among=s.each) if all(w.fact(stmt, neg) for stmt, neg in s.facts) else [None]
+    clauses += [deed(a, w, s.words[0] if s.words else "past") for a in s.actions]
     if clauses and all(clauses) and value != "unknown":
         text = f"{text[:-1]}, {join(clauses)}."
     return text
+
+
+def _done(s: d.Speech, w: Describer) -> str:
+    """"Marco gave Lena the atlas." (the actions that answer a question about actions)."""
+    return capitalise(join([deed(a, w, s.values[0]) for a in s.actions])) + "."
+
+
+def _done_none(s: d.Speech, w: Describer) -> str:
+    return f"I don't know {s.words[0]}."
+
+
+def _doings(s: d.Speech, w: Describer) -> str:
+    """"I took the dictionary. You asked me to bring you the drill and to put the washer in the box."."""
+    who = s.ids[0]
+    texts = []
+    if s.actions:
+        texts.append(capitalise(join([deed(a, w) for a in s.actions])) + ".")
+    by: dict = {}
+    for desirer, a in s.each:
+        by.setdefault(desirer, []).append(a)
+    for desirer, acts in by.items():
+        asked = join([("" if n == 0 else "to ") + action_words(a, w) for n, a in enumerate(acts)])
+        performer = acts[0].performer
+        texts.append(f"{capitalise(w.name(desirer, 'subject'))} asked {w.name(performer, 'object')} to {asked}.")
+    if texts:
+        return " ".join(texts)
+    if s.values and s.values[0] == "asked":
+        return f"{capitalise(w.name(who, 'subject'))} {'haven' if who == w.k.speaker else 'hasn'}'t asked me anything."
+    if who == w.k.robot:
+        return "I haven't done anything yet."
+    return f"I don't know what {w.name(who, 'subject')} did."
+
+
+def _wanted(s: d.Speech, w: Describer) -> str:
+    """"You want me to give you the hammer." / "Lena wants the washer and me to bring her the box."."""
+    who = s.ids[0]
+    verb = w.en.relation(s.predicate, _third(who, w))
+    wants = [w.name(x) for x in s.values] + [infinitive(a, w) for a in s.actions]
+    return f"{capitalise(w.name(who, 'subject'))} {verb} {join(wants)}."
+
+
+def _about(s: d.Speech, w: Describer) -> str:
+    """"The toolbox is on the table and Lord of the Robots is next to the toolbox." (what a model holds)."""
+    who = s.ids[0]
+    # "the toolbox is a toolbox" says nothing: a kind already in the thing's name is left out
+    facts = [(x, neg) for x, neg in s.facts if x.p != "rdf:type" or
+             not w.name(x.s).lower().endswith(w.class_name(x.o).lower())]
+    clauses = w.facts(facts, apart=True)
+    if not clauses:
+        return _about_none(s, w)
+    text = capitalise(join(clauses[:w.en.phrases.list_cap])) + "."
+    if who != w.k.robot:
+        third = _third(who, w)
+        text = f"{capitalise(w.name(who, 'subject'))} {w.en.relation(s.predicate, third)} that {inner(text[:-1])}."
+    return text
+
+
+def _about_none(s: d.Speech, w: Describer) -> str:
+    who = s.ids[0]
+    thing = w.group(s.group, s.ids[1]) if s.group is not None and len(s.ids) > 1 else "it"
+    if who == w.k.robot:
+        return f"I don't know anything about {thing}."
+    return f"I don't know what {w.name(who, 'subject')} {w.en.relation(s.predicate, _third(who, w))} about {thing}."
+
+
+def _help(s: d.Speech, w: Describer) -> str:
+    return w.en.phrases.help_reply
 
 
 # ------------------------------------------------------------------ social
@@ -407,11 +518,13 @@ ACTS: dict[str, Callable[[d.Speech, Describer], str]] = {
     "where": _where, "where_unknown": _where_unknown, "owner": _owner, "owner_unknown": _owner_unknown,
     "feature": _feature, "feature_unknown": _feature_unknown, "features": _features,
     "there": _there, "there_none": _there_none, "stranded": _stranded, "stranded_none": _stranded_none,
-    "which": _which, "which_none": _which_none,
+    "which": _which, "which_none": _which_none, "featured_none": _featured_none,
     "relation_of": _relation_of, "relation_of_none": _relation_of_none,
     "relation_of_none_kind": _relation_of_none_kind,
     "relation_to": _relation_to, "relation_to_none": _relation_to_none,
     "identity": _identity, "kind": _kind, "count": _count, "capability": _capability, "polar": _polar,
+    "done": _done, "done_none": _done_none, "doings": _doings, "wanted": _wanted, "about": _about,
+    "about_none": _about_none, "help": _help,
     "social": _social, "silent": _silent, "failure": _failure,
     **MODE_ACTS,                # the dialogue modes' acts (verbalisation/modes.py)
 }

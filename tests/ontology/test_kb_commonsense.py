@@ -112,3 +112,17 @@ def test_a_box_holding_two_things_with_oro_owl(kb_with_oro):
     kb_with_oro.add(["book1 rdf:type Book", "book1 isIn cardBoardBox"])
     result = kb_with_oro.check_consistency()
     assert result["consistent"], result["explanation"]
+
+
+@pytest.mark.parametrize("said,other", [("isLeftOf", "leftOf"), ("isRightOf", "rightOf"),
+                                        ("isFrontOf", "inFrontOf"), ("isBehind", "behind")])
+def test_relative_position_names_imply_the_agent_dependent_relations(kb, said, other):
+    """Issue 10 grounds places with the agent-dependent relations isLeftOf...; the other spellings of the
+    thesis are their subproperties, so a perception module writing either is read by the same questions."""
+    kb.add([f"lamp_9 {said} laptop_9"])
+    assert kb.exist("lamp_9 hasRelativePosition laptop_9")
+    assert not kb.exist(f"lamp_9 {other} laptop_9")
+    kb.remove([f"lamp_9 {said} laptop_9"])
+    kb.add([f"globe_9 {other} desk_9"])
+    assert kb.exist(f"globe_9 {said} desk_9")
+    kb.remove([f"globe_9 {other} desk_9"])

@@ -131,3 +131,85 @@ def test_repair_keeps_words_and_text(parse):
     s = r.sentences[0]
     assert s.text == "does Tom like bottle_2?"
     assert s.verbs[0].verb == "like" and s.verbs[0].direct_objects[0].noun == "bottle_2"
+
+
+def test_noun_lemma_unknown_to_english_keeps_the_word_as_typed(nlp, parse):
+    # spaCy: "atlas" tagged NNS with the lemma "atla", which English does not know
+    assert nlp("Is the atlas on the shelf?")[2].lemma_ == "atla"
+    g = parse("Is the atlas on the shelf?").sentences[0].subject[0]
+    assert g.noun == "atlas" and g.quantifier == "one"
+    assert parse("give me the atlases").sentences[0].verbs[0].direct_objects[0].noun == "atlas"
+
+
+@pytest.mark.parametrize("text,subject,obj", [("is marco a librarian", "marco", "librarian"), ("is olaf a gardener", "olaf", "gardener"),
+                                              ("is lena a student", "lena", "student"),
+                                              ("is priya a human", "priya", "human")])
+def test_lower_case_name_after_the_opening_copula_is_the_subject(nlp, parse, text, subject, obj):
+    # spaCy: the name is a verb ("marco/VB ROOT"), an attribute or an adjective
+    assert nlp(text)[1].dep_ != "nsubj"
+    s = parse(text).sentences[0]
+    assert s.type == "yes_no_question" and s.subject[0].noun == subject
+    assert s.verbs[0].verb == "be" and s.verbs[0].direct_objects[0].noun == obj
+
+
+@pytest.mark.parametrize("text,noun,adjective", [("is the box heavy?", "box", "heavy"),
+                                                 ("is the cardboard box heavy?", "cardboard box", "heavy")])
+def test_adjective_after_its_noun_in_a_copula_question_is_the_predicate(nlp, parse, text, noun, adjective):
+    # spaCy: "heavy/amod" of the subject noun, so the question would have no predicate
+    assert any(t.dep_ == "amod" and t.i > t.head.i for t in nlp(text))
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == noun and not s.subject[0].adjectives
+    assert s.verbs[0].direct_objects[0].adjectives[0][0] == adjective
+
+
+def test_lower_case_which_is_the_determiner_of_the_asked_noun(nlp, parse):
+    # spaCy: "which/dobj" and "humans/nsubj", a second subject beside "you"
+    raw = _raw(nlp, "which humans do you know?")
+    assert raw["which"][1] == "dobj" and raw["humans"][1] == "nsubj"
+    s = parse("which humans do you know?").sentences[0]
+    assert s.subject[0].noun == "you"
+    g = s.verbs[0].direct_objects[0]
+    assert g.det == "which" and g.noun == "human"
+
+
+@pytest.mark.parametrize("text,tense", [("what did carl eat?", "past simple"), ("which mug is white", None)])
+def test_lower_case_names_and_wh_words_keep_their_roles(parse, text, tense):
+    # spaCy: "carl/compound" of "eat" with "did" hung on it; "which/dep" of "is" beside "mug/nsubj"
+    s = parse(text).sentences[0]
+    assert s.subject and s.subject[0].noun in ("carl", "mug")
+    if tense:
+        assert s.verbs[0].tense == tense
+    else:
+        assert s.subject[0].det == "which"
+
+
+@pytest.mark.parametrize("text,subject,verb", [("what did Ida wash?", "Ida", "wash"),
+                                               ("what did Olaf fix?", "Olaf", "fix"),
+                                               ("what did Ida prune?", "Ida", "prune")])
+def test_a_word_with_the_auxiliary_do_is_a_verb(nlp, parse, text, subject, verb):
+    # spaCy: "wash/NN" with "Ida/compound"; or "did/ROOT" with the subject "Ida prune"
+    assert any(t.lower_ == verb and t.pos_ == "NOUN" for t in nlp(text))
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == subject and s.verbs[0].verb == verb and s.verbs[0].tense == "past simple"
+
+
+def test_who_read_as_the_determiner_of_the_subject(nlp, parse):
+    # spaCy: "Who/det" of "Ida", and "did" hung on "Ida"
+    assert _raw(nlp, "Who did Ida give the rake to?")["Who"][1] == "det"
+    s = parse("Who did Ida give the rake to?").sentences[0]
+    assert s.subject[0].noun == "Ida" and s.subject[0].det is None and s.verbs[0].tense == "past simple"
+    assert s.verbs[0].indirect[0].prep == "to" and not s.verbs[0].indirect[0].groups
+
+
+def test_an_adjective_of_a_compound_noun_is_the_groups(nlp, parse):
+    # spaCy: "blue/amod" of "flower", itself a compound of "pot"
+    assert _raw(nlp, "where is the blue flower pot?")["blue"][1] == "amod"
+    g = parse("where is the blue flower pot?").sentences[0].subject[0]
+    assert g.noun == "flower pot" and g.adjectives == (("blue", ()),)
+
+
+@pytest.mark.parametrize("text,subject", [("does carl know ben?", "carl"), ("what did carl eat?", "carl")])
+def test_a_lower_case_word_english_does_not_know_is_parsed_as_a_name(nlp, parse, text, subject):
+    # spaCy: "carl/compound", "know/compound" of "ben/ROOT": no verb at all
+    s = parse(text).sentences[0]
+    assert s.subject[0].noun == subject and s.verbs and s.verbs[0].verb in ("know", "eat")

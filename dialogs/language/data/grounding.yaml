@@ -16,7 +16,8 @@ generic_nouns: [thing, things, object, objects, stuff]
 # Generic groups ("the things", "everything", "something"): their description says almost nothing, so they
 # stand for individuals only (never classes), minus the ontology's values and the agents; a word listed in
 # `generic_classes` stands for that class instead ("someone" -> an Agent).
-generic_excluded_classes: [Intangible, Agent]   # colours, sizes, materials, postures; people and robots
+generic_excluded_classes: [Intangible, Agent, Situation]   # colours, sizes, materials, postures; people and
+                                                            # robots; actions and desires
 generic_classes:
   someone: Agent
   somebody: Agent
@@ -34,6 +35,7 @@ personal_pronouns: [he, him, she, her, himself, herself]
 max_created: 100
 # The preposition of the performer of a passive verb ("the cup was taken *by* Tom")
 agent_prepositions: [by]
+# The class of those who act and perceive: "who" asks for them, and they receive what is given
 agent_class: Agent
 
 # pronouns standing for several things at once ("give me all the red cups. put them on the table")
@@ -167,6 +169,43 @@ relation_verbs:
   like: likes
   know: knows
   belong: belongsTo                   # "the book belongs to me", "who does the book belong to?"
+
+# Knowing (thesis 3.2, one model per agent): an agent knows what its model holds, so "do you know Lena?",
+# "what books do you know?" and "what do you know about the box?" are answered from the knower's model,
+# not only from statements with this predicate. `about_prepositions` introduce what the question is about.
+knowing_predicate: knows
+# The KB predicates of perceiving and of desiring ("what do you see?", "what does Tom want?", "who wants X?")
+perception_predicate: sees
+desire_predicate: desires
+about_prepositions: [about, of]
+
+# "where is X?": places X only has through a chain (the mug on the counter is above what is under the
+# counter) are said only when nothing more specific is known
+implied_location_predicates: [isAbove, isBelow]
+
+# Places that chain (the tape in the box in the garage is in the garage too): an answer keeps the nearest
+chained_location_predicates: [isIn, isAbove, isBelow]
+
+# "tell me about the kettle", "describe the kettle": what the robot knows about it (as "what do you know about
+# the kettle?"); the thing is the "about" complement, else the object
+describing_verbs: [describe, tell, say]
+
+# "what did I ask you (to do)?", "what did Kim ask for?": the orders and wishes of the subject
+asking_verbs: [ask, tell, order, request]
+
+
+# "do you know where the ladle is?", "can you tell me what you see?": a question embedded in one of these
+# verbs (with no object of its own) is asked for itself
+embedding_verbs: [know, tell, say]
+
+# "help" alone (no object, no complement): a request for the short help reply; "help me" stays an order
+help_verbs: [help, assist]
+
+# What an order creates and an action is (thesis figure 5.5): a situation is never a candidate, an answer or a
+# word of a reply; it is said as the action it is ("you asked me to bring you the drill").
+situation_class: Situation
+# "what did you do?", "what is Tom doing?": a verb standing for any action of its subject
+any_action_verbs: [do]
 
 # Verbs expressing a desire of the subject: their secondary verb (or object) is what is desired.
 # The value says in which tense the verb is a desire ("I'd like" but not "I like").

@@ -285,14 +285,23 @@ class EmbeddedKB(KB):
             self._journal.sync(seq)
 
     def _state(self) -> dict:
-        """What a snapshot holds: each model's closure, asserted triples and rules (a model still
-        sharing the base's content is just named), and whether new models start from the ontologies."""
+        """What a snapshot holds: each model's closure, asserted triples and rules, and whether new
+        models start from the ontologies. A model still sharing the base's content is just named;
+        one layered over it keeps only its changes (a dict), so an agent's model costs what it adds
+        in the snapshot too."""
         models = {}
+        base = self._base.store
         for name, model in self._models.items():
-            if model.store is self._base.store:
+            rules = [r.text for r in model.user_rules]
+            changes = None if model.store is base else model.changes(base)
+            if model.store is base and not rules:
                 models[name] = None
+            elif changes is not None:
+                added, removed, asserted, unasserted = changes
+                models[name] = {"added": added, "removed": removed, "asserted": list(asserted),
+                                "expiries": list(asserted.values()), "unasserted": unasserted, "rules": rules}
             else:
-                models[name] = (list(model.store), dict(model.store.asserted), [r.text for r in model.user_rules])
+                models[name] = (list(model.store), dict(model.store.asserted), rules)
         return {"initial": self._base is self._initial, "models": models}
 
     def _load_state(self, state: dict) -> None:
@@ -301,7 +310,12 @@ class EmbeddedKB(KB):
         self._models = {}
         for name, content in state["models"].items():
             model = self._new_model(name)
-            if content is not None:
+            if isinstance(content, dict):
+                c = content
+                model.load_changes(triples_of(c["added"]), triples_of(c["removed"]),
+                                   dict(zip(triples_of(c["asserted"]), c["expiries"])),
+                                   triples_of(c["unasserted"]), [parse_rule(r) for r in c["rules"]])
+            elif content is not None:
                 closure, asserted, rules = content
                 expiries = list(asserted.values())
                 model.load(triples_of(closure), dict(zip(triples_of(asserted), expiries)),

@@ -18,7 +18,7 @@ from kb_client.api import KbError
 from kb_client.query import join, order_atoms, solve
 from kb_client.rules import (COMPILE_PREDICATES, COMPILE_TYPES, OWL_RL_RULES, Compiled,
                              compile_tbox)
-from kb_client.store import MemoryStore, Store
+from kb_client.store import KeyIndex, LayeredStore, MemoryStore, Store
 from kb_client.terms import RDF_TYPE, RDFS_LABEL, literal_value
 
 TBOX_PREFIXES = ("rdfs:", "owl:", "rdf:")
@@ -89,15 +89,24 @@ class Model:
     """A store's triples (asserted, with expiry, and inferred), the rule set and lookup indexes.
 
     The reasoner: it reads and writes the closure through the :class:`Store` protocol only.
+    A clone shares its source's store until either is written; then the writer's store is layered
+    over the shared one (:meth:`Store.derive`), which is never written again, so a model costs what
+    it adds. Once its changes outgrow ``flatten_at`` times the shared base, a model's store is made
+    one :class:`MemoryStore` (faster to read); the store object may thus change at the start of a
+    public edit (never during one).
     """
+
+    #: changes (added + removed triples) relative to the base, as a share of the base's size, past
+    #: which a layered store is flattened (None: never)
+    flatten_at = 1.0
 
     def __init__(self, name: str, store: Store = None) -> None:
         self.name = name
         self.store = store if store is not None else MemoryStore()
         self.user_rules: tuple = ()
         self.compiled = Compiled()
-        self.labels: dict = {}              # lower-case label -> set of subjects
-        self.ids: dict = {}                 # lower-case id / local name -> set of terms
+        self.labels = KeyIndex()            # lower-case label -> set of subjects
+        self.ids = KeyIndex()               # lower-case id / local name -> set of terms
         self.version = 0
         self._shared = False
         self._journal = None
@@ -121,20 +130,21 @@ class Model:
         new.name = name
         new._shared = True
         self._shared = True
-        new._journal = None
-        new._cands = {}
-        new._hcands = {}
+        new._journal = None   # the rule caches stay shared: see _add
         return new
 
     def _own(self) -> None:
-        """Copy shared structures before the first write."""
+        """Before a write: layer over shared structures (first write after a clone), or flatten a
+        layered store whose changes outgrew its base."""
         if self._shared:
-            self.store = self.store.copy()
-            self.labels = {k: set(v) for k, v in self.labels.items()}
-            self.ids = {k: set(v) for k, v in self.ids.items()}
-            self._cands = {}
-            self._hcands = {}
+            self.store = self.store.derive()
+            self.labels = self.labels.derive()
+            self.ids = self.ids.derive()
             self._shared = False
+        store = self.store
+        if type(store) is LayeredStore and self.flatten_at is not None \
+                and store.changes() > self.flatten_at * len(store.base):
+            self.store = store.flattened()
 
     # --------------------------------------------------------- rule index
     def _index_rules(self) -> None:
@@ -182,7 +192,11 @@ class Model:
         return False
 
     def _candidates(self, p: str, o):
-        """Rules (with a join plan) that a triple with predicate p (and class o) may fire."""
+        """Rules (with a join plan) that a triple with predicate p (and class o) may fire.
+
+        Cached per (p, o). The cache depends on the rules and on the triples the guards read (TBox
+        predicates of rule bodies, guard classes): a clone shares its source's cache until it
+        changes such a triple, which gives it a new cache of its own (``_add``, ``_remove``)."""
         key = (p, o)
         cands = self._cands.get(key)
         if cands is not None:
@@ -263,11 +277,11 @@ class Model:
         if j is not None and t not in j:
             j[t] = False
         if p in self._sig_preds or (p == RDF_TYPE and o in self._sig_types):
-            self._cands.clear()
+            self._cands = {}   # a new dict, not cleared: a clone may share the old one
         if p in COMPILE_PREDICATES or (p == RDF_TYPE and o in COMPILE_TYPES):
             self._tbox_dirty = True
         if p == RDFS_LABEL and o[0] == '"':
-            self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
+            self.labels.add(str(literal_value(o)).strip().lower(), s)
         for x in (s, p, o):
             if x[0] != '"':
                 self._index_id(x)
@@ -276,14 +290,14 @@ class Model:
         """Make a resource findable by its id (and local name), case-insensitively."""
         ids = self.ids
         k = x.lower()
-        e = ids.get(k)
+        e = ids.get(k, None)
         if e is None:
-            ids[k] = {x}
+            ids.add(k, x)
             if ":" in x or x[0] == "<":
                 local = x.rstrip(">").replace("#", "/").rsplit("/", 1)[-1].rsplit(":", 1)[-1]
-                ids.setdefault(local.lower(), set()).add(x)
+                ids.add(local.lower(), x)
         elif x not in e:
-            e.add(x)
+            ids.add(k, x)
 
     def _remove(self, t: tuple) -> None:
         """Delete a triple and keep the journal, rule caches and label index in step."""
@@ -294,13 +308,11 @@ class Model:
         if j is not None and t not in j:
             j[t] = True
         if p in self._sig_preds or (p == RDF_TYPE and o in self._sig_types):
-            self._cands.clear()
+            self._cands = {}   # a new dict, not cleared: a clone may share the old one
         if p in COMPILE_PREDICATES or (p == RDF_TYPE and o in COMPILE_TYPES):
             self._tbox_dirty = True
         if p == RDFS_LABEL and o[0] == '"':
-            subjects = self.labels.get(str(literal_value(o)).strip().lower())
-            if subjects is not None:
-                subjects.discard(s)
+            self.labels.discard(str(literal_value(o)).strip().lower(), s)
 
     # ------------------------------------------------------------ journal
     @contextmanager
@@ -526,7 +538,7 @@ class Model:
         """Replace the content by a saved closure (a snapshot): indexes rebuilt, nothing re-derived."""
         self._shared = False
         self.store = MemoryStore()
-        self.labels, self.ids = {}, {}
+        self.labels, self.ids = KeyIndex(), KeyIndex()
         self.user_rules = tuple(rules)
         store, terms = self.store, set()
         for t in closure:
@@ -537,13 +549,44 @@ class Model:
                 self._index_id(x)
         for s, _, o in store.match(None, RDFS_LABEL, None):
             if o[0] == '"':
-                self.labels.setdefault(str(literal_value(o)).strip().lower(), set()).add(s)
+                self.labels.add(str(literal_value(o)).strip().lower(), s)
         for t, expiry in asserted.items():
             self.store.set_asserted(t, expiry)
+        self._loaded()
+
+    def _loaded(self) -> None:
+        """After a load: rules compiled from the new content, caches dropped."""
         self.compiled = compile_tbox(self.store)
         self._tbox_dirty = False
         self._index_rules()
         self.version += 1
+
+    def changes(self, base: Store):
+        """What this model changed relative to ``base``, if its store is layered over it (else None):
+        (added, removed, asserted -> expiry, un-asserted), the closure's triples included, as a
+        snapshot keeps them."""
+        store = self.store
+        if type(store) is not LayeredStore or store.base is not base:
+            return None
+        return (store.plus.match(None, None, None), store.minus.match(None, None, None),
+                dict(store.asserted.own), list(store.asserted.gone))
+
+    def load_changes(self, added, removed, asserted: dict, unasserted, rules) -> None:
+        """Apply saved :meth:`changes` to a fresh clone of the same base (a snapshot): the closure
+        is loaded, nothing re-derived."""
+        self._own()
+        store = self.store
+        for t in removed:
+            self._remove(t)
+        for t in added:
+            if t not in store:
+                self._add(t)
+        for t in unasserted:
+            store.unassert(t)
+        for t, expiry in asserted.items():
+            store.set_asserted(t, expiry)
+        self.user_rules = tuple(rules)
+        self._loaded()
 
     def clear(self) -> None:
         """Remove everything (facts, rules) from this model."""
@@ -551,6 +594,6 @@ class Model:
         self.store = MemoryStore()
         self.user_rules = ()
         self.compiled = Compiled()
-        self.labels, self.ids = {}, {}
+        self.labels, self.ids = KeyIndex(), KeyIndex()
         self._index_rules()
         self.version += 1

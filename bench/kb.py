@@ -8,6 +8,9 @@ inference, lookup by label, event delivery latency and resident memory.
 
 ``run_workload(kb, n)`` takes any KB object (embedded or remote).
 
+Then agent models (issue 12, point 3): the memory and time of 1,000 agent models each given
+50 statements (as many speakers telling the robot about the scene), in a KB of their own.
+
 Then the journal (``persist=DIR``): acknowledgement latency of one write (fsync'ed),
 and start-up after 100,000 journaled statements (goal < 5 s), against pyoxigraph's
 RocksDB store holding the same statements (``--no-journal`` skips this part).
@@ -148,6 +151,7 @@ def main(argv=None) -> int:
                     help="also run it against a knowledge_core 2.8.10 server and print the ratios")
     ap.add_argument("--peer-repeats", type=int, default=30, help="repeats for the (slow) peer")
     ap.add_argument("--peer-sizes", default="1000", help="scene sizes also run on the peer")
+    ap.add_argument("--agents", type=int, default=1000, help="agent models for the memory row (0: skip it)")
     ap.add_argument("--no-journal", action="store_true", help="skip the journal / pyoxigraph measurements")
     ap.add_argument("--journal-statements", type=int, default=100_000)
     args = ap.parse_args(argv)
@@ -162,9 +166,56 @@ def main(argv=None) -> int:
             print(row(run_workload(kb, n, args.repeats)), flush=True)
         finally:
             kb.close()
+    if args.agents:
+        agents_main(args.agents)
     if not args.no_journal:
         journal_main(args.journal_statements)
     return 0
+
+
+# ---------------------------------------------------------------- agent models (issue 12, point 3)
+def agent_statements(agent: int, own_objects: bool, n: int = 50) -> list:
+    """n statements an agent's model is given: about the scene's objects, or about objects of its own."""
+    if not own_objects:
+        return scene(n // 4 + 1)[:n]
+    return [s.replace("obj_", f"obj_{agent}_") for s in scene(n // 4 + 1)[:n]]
+
+
+def agent_models(n_models: int, own_objects: bool) -> dict:
+    """Create ``n_models`` agent models (50 statements each) in a fresh KB: RSS growth (MiB), per model
+    (KiB), time per model (ms); then RSS once they are all removed."""
+    import gc
+    kb = kb_client.connect("embedded")
+    try:
+        kb.add(scene(13) + [f"human_{i} rdf:type Human" for i in range(3)])   # the robot's scene
+        kb.add(agent_statements(-1, own_objects), models=["warm_up"])
+        gc.collect()
+        before = rss_mib()
+        t = time.perf_counter()
+        for i in range(n_models):
+            kb.add(agent_statements(i, own_objects), models=[f"agent_{i}"])
+        elapsed = time.perf_counter() - t
+        gc.collect()
+        after = rss_mib()
+        for i in range(n_models):
+            kb.remove_model(f"agent_{i}")
+        gc.collect()
+        return {"growth": after - before, "per_model": (after - before) * 1024 / n_models,
+                "ms": elapsed * 1000 / n_models, "removed": rss_mib() - before}
+    finally:
+        kb.close()
+
+
+def agents_main(n_models: int) -> None:
+    """Print the agent-model rows."""
+    print(f"\n{n_models:,} agent models given 50 statements each (RSS of this process; "
+          "each model is layered over the ontologies' closure, which they share)")
+    print("%34s %11s %12s %10s %16s" % ("statements", "RSS MiB", "KiB / model", "ms / model",
+                                        "MiB once removed"))
+    for own, name in ((False, "about the scene's objects"), (True, "about objects of its own")):
+        r = agent_models(n_models, own)
+        print("%34s %11.1f %12.1f %10.2f %16.1f" % (name, r["growth"], r["per_model"], r["ms"], r["removed"]),
+              flush=True)
 
 
 # ---------------------------------------------------------------- the journal (issue 12, point 6)

@@ -1,8 +1,8 @@
 """EmbeddedKB: the in-process knowledge base (ORO semantics, knowledge_core method names).
 
 One :class:`~kb_client.model.Model` (the reasoner over a :class:`~kb_client.store.Store`)
-per agent, all cloned (copy-on-write) from a base model holding the initial ontologies
-and their closure. A single lock serialises calls; lifespans are ``expiry.Expiry``'s
+per agent, all cloned from a base model holding the initial ontologies and their closure:
+a model's store is layered over the base's, so it costs what it adds. A single lock serialises calls; lifespans are ``expiry.Expiry``'s
 business and subscriptions ``events.Events``'s, each with its own thread.
 """
 

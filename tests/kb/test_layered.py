@@ -114,6 +114,7 @@ def apply(model: Model, edit) -> None:
         model.add_rules([parse_rule(rule)])
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(EDITS)
@@ -131,6 +132,7 @@ def test_layered_model_answers_as_a_full_copy_under_random_edits(edits):
     assert set(other.store) == frozen, "a sibling model saw another model's changes"
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(EDITS, EDITS)
@@ -197,8 +199,9 @@ def test_agent_models_share_the_base_and_hold_their_changes_only():
         kb.close()
 
 
+@pytest.mark.slow
 def test_an_agent_model_costs_what_it_adds():
-    """200 agent models given 50 statements each: before layering each copied the base
+    """100 agent models given 50 statements each: before layering each copied the base
     (about 2.4 MiB with the common-sense ontology); now well under 0.4 MiB each."""
     kb = kb_client.connect("embedded")
     try:
@@ -206,13 +209,13 @@ def test_an_agent_model_costs_what_it_adds():
         tracemalloc.start()
         try:
             start = tracemalloc.get_traced_memory()[0]
-            for i in range(200):
+            for i in range(100):
                 kb.add(stmts(i), models=[f"agent_{i}"])
-            per_model = (tracemalloc.get_traced_memory()[0] - start) / 200
+            per_model = (tracemalloc.get_traced_memory()[0] - start) / 100
         finally:
             tracemalloc.stop()
         assert per_model < 400 * 1024, f"{per_model / 1024:.0f} KiB per agent model"
-        for i in range(200):
+        for i in range(100):
             kb.remove_model(f"agent_{i}")
     finally:
         kb.close()

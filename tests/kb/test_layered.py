@@ -257,6 +257,60 @@ def test_layered_and_copied_kbs_answer_alike(monkeypatch):
     assert ours == theirs
 
 
+KB_POOL = ["cup_1 rdf:type Cup", "cup_1 isOn table_1", "cup_1 hasColor red", "cup_1 hasColor blue",
+           "table_1 rdf:type Table", "cup_2 rdf:type Cup", "cup_2 isIn cup_1", 'cup_2 rdfs:label "blue mug"',
+           "cup_2 hasColor blue", "bob rdf:type Human", "bob owl:sameAs robert", "robert hasPosture standing",
+           "Cup rdfs:subClassOf Furniture", "Cup rdfs:subClassOf DrinkingVessel",   # a base fact
+           "myself rdf:type Robot", "Table rdfs:label \"table\"", "Cup rdfs:label \"cup\"",       # base facts
+           "isOn rdfs:subPropertyOf isAt", "cup_1 rdf:type Table"]
+KB_EDITS = st.lists(st.tuples(st.sampled_from(["add", "remove", "update", "safe_add", "check"]),
+                              st.lists(st.sampled_from(KB_POOL), min_size=1, max_size=3)),
+                    min_size=1, max_size=8)
+
+
+def kb_session(edits) -> list:
+    """The answers an agent's model gives along the edits (on a fresh KB)."""
+    kb = kb_client.connect("embedded")
+    try:
+        kb.create_model("alice")
+        out = []
+        for kind, stmts_ in edits:
+            if kind == "add":
+                kb.add(stmts_, models=["alice"])
+            elif kind == "remove":
+                kb.remove(stmts_, models=["alice"])
+            elif kind == "update":
+                kb.update(stmts_, models=["alice"])
+            elif kind == "safe_add":
+                out.append(kb.revise(stmts_, {"method": "safe_add", "models": ["alice"]}))
+            else:
+                out.append(kb.check(stmts_, models=["alice"]))
+            store = kb._models["alice"].store
+            out.append((set(store), dict(store.asserted.items())))
+            out.append([kb.find(["?x isAt ?y"], models=["alice"]), kb.find(["?x rdf:type Artifact"], models=["alice"]),
+                        kb.about("cup_1", models=["alice"]), kb.about("Cup", models=["alice"])])
+            out.append(kb.lookup("cup", models=["alice"]) + kb.lookup("blue mug", models=["alice"]))
+            out.append(kb.classesof("cup_1", models=["alice"]))
+            out.append(kb.check_consistency(models=["alice"]))
+        return out
+    finally:
+        kb.close()
+
+
+@pytest.mark.slow
+@settings(max_examples=40, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(KB_EDITS)
+def test_a_layered_agent_model_answers_as_a_copied_one_through_the_kb(edits):
+    """add, remove (base facts too), update of functional properties, safe_add and check on an agent's
+    model over the common-sense ontology: the same answers as when the model holds a full copy."""
+    ours = kb_session(edits)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(Model, "flatten_at", -1.0)
+        theirs = kb_session(edits)
+    assert ours == theirs
+
+
 def test_a_snapshot_keeps_an_agent_models_changes_only(tmp_path):
     path = str(tmp_path / "kb")
     kb = kb_client.connect("embedded", persist=path)

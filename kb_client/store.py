@@ -8,11 +8,11 @@ protocol, so another store (an on-disk one, for persistence) can go behind it.
 dict-of-dict-of-set indexes with per-predicate counts, so every pattern shape
 is one or two dict lookups.
 
-:class:`LayeredStore` is what an agent's model holds: a frozen base store (the
-ontologies and their closure, shared by every model) plus the model's own
-additions and removals (two small :class:`MemoryStore`), so a model costs what
-it adds to the base, not a copy of it. A store becomes a base by
-:meth:`derive`: from then on it is never written again.
+:class:`LayeredStore` is what an agent's model holds: a frozen base
+:class:`MemoryStore` (the ontologies and their closure, shared by every model)
+plus the model's own additions and removals (two small :class:`DeltaStore`), so
+a model costs what it adds to the base, not a copy of it. A store becomes a
+base by :meth:`derive`: from then on it is never written again.
 """
 
 from __future__ import annotations
@@ -49,6 +49,9 @@ class Store(Protocol):
 
     def estimate(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> int:
         """Cheap estimate of the number of matches (the join planner's statistics)."""
+
+    def count(self, s: Optional[str], p: Optional[str], o: Optional[str]) -> int:
+        """Exact number of matches."""
 
     def properties(self, s: str) -> Mapping:
         """predicate -> set of values, for one subject; do not mutate."""
@@ -490,7 +493,7 @@ class LayeredAsserted(Mapping):
         if self.gone:
             self.gone.discard(t)
 
-    def pop(self, t) -> bool:
+    def discard(self, t) -> bool:
         """Un-assert t; False if it was not asserted."""
         if self.own.pop(t, None) is not None:
             if t in self.base:
@@ -550,7 +553,7 @@ class LayeredStore:
 
     def unassert(self, t: Triple) -> bool:
         """Forget that t was asserted; False if it was not."""
-        return self.asserted.pop(t)
+        return self.asserted.discard(t)
 
     # ------------------------------------------------------------ reading
     def __len__(self) -> int:

@@ -1,6 +1,6 @@
 """Blind parser cases, written from the parse format alone (issue 11) and kept unchanged: ``blind/*.yaml``
 (round 1, 200 cases), ``blind2/*.yaml`` (round 2, 84 cases, written by someone else) and ``blind3/*.yaml``
-(round 3, 84 cases, by a third writer).
+(round 3, 84 cases, by a third writer) and ``blind4/*.yaml`` (round 4, 84 cases, a fourth writer).
 
 Same format and matching as ``cases/`` (``parser_matcher.py``). A case is never edited to make it
 pass. Those the parser does not pass are marked ``xfail`` (strict, so a fix shows) with the reason:
@@ -17,7 +17,7 @@ import pytest
 from parser_matcher import check_case, load_cases
 
 HERE = Path(__file__).parent
-SETS = {"blind": 200, "blind2": 84, "blind3": 84}           # folder -> number of cases
+SETS = {"blind": 200, "blind2": 84, "blind3": 84, "blind4": 84}           # folder -> number of cases
 GROUPS = {"complements", "coordination", "modality", "phrasal", "questions", "short", "vocatives"}
 CASES = [(s, f.stem, c) for s in SETS for f in sorted((HERE / s).glob("*.yaml")) for c in load_cases(f)]
 
@@ -36,6 +36,13 @@ NOT_YET = {
     ("blind2", "phrasal", "I ran into Carla at the station."): _PREPOSITIONAL_VERB,
     ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
     ("blind3", "vocatives", "Sofia, are you ready?"): _NAME_OR_TITLE,
+    ("blind4", "phrasal", "I ran into the director at the market."): _PREPOSITIONAL_VERB,
+    ("blind4", "complements", "The ship sails to Lisbon at dawn."): "round 4 first run: 'sails' read as a compound noun",
+    ("blind4", "complements", "the parade starts at 10 am"): "round 4 first run: 'am' of a time read as an object",
+    ("blind4", "coordination", "Get me a wrench, a jack and a torch."): "round 4 first run: the list after 'get me' is lost",
+    ("blind4", "coordination", "Nadia, you and Ivan will guard the gate."): "round 4 first run: leading name not a vocative",
+    ("blind4", "short", "Sorry about the noise."): "round 4 first run: an apology with its complement split in two",
+    ("blind4", "vocatives", "please sweep the stage Mila"): "round 4 first run: trailing name without a comma",
 }
 AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 

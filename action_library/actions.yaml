@@ -2,7 +2,8 @@
 #
 # For each action:
 #   concept:   the KB class of the action (`?act rdf:type <concept>`)
-#   synonyms:  other verbs (lemmas) meaning the same action
+#   synonyms:  other verbs (lemmas) meaning the same action; only those that do: "push" is not
+#              "move", "throw away" is not "throw" (a verb not listed keeps its own class, below)
 #   roles:     how the verb's complements become thematic roles
 #     - slot:      subject | direct_object | indirect | bare_indirect (a dative without preposition: "give *me*")
 #       preps:     for `indirect`, the prepositions introducing it ([] or absent: any)
@@ -27,6 +28,7 @@ actions:
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
       - {slot: indirect, preps: [from, "off", "out of"], predicate: hasSource, range: SpatialThing, optional: true, locates: true}
       - {slot: indirect, preps: [for], predicate: receivedBy, range: Agent, optional: true}
+      - {slot: bare_indirect, predicate: receivedBy, range: Agent, optional: true}
   put:
     concept: Put
     synonyms: [place, drop, set, lay, store, put down, set down]
@@ -54,7 +56,7 @@ actions:
       - {slot: indirect, preps: [from, "out of"], predicate: hasSource, range: SpatialThing, optional: true, locates: true}
   move:
     concept: Move
-    synonyms: [push, pull, slide]
+    synonyms: [relocate, shift]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing, optional: true}
@@ -142,7 +144,7 @@ actions:
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}
   throw:
     concept: Throw
-    synonyms: [toss, discard, throw away, throw out]
+    synonyms: [toss, fling, hurl]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: GraspableObject}
@@ -155,7 +157,7 @@ actions:
       - {slot: direct_object, predicate: receivedBy, range: Agent, optional: true}
   find:
     concept: Find
-    synonyms: [search, seek, locate, look for, search for, find out]
+    synonyms: [search, seek, locate, look for, search for]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}

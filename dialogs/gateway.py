@@ -171,7 +171,9 @@ class Gateway:
                     continue
                 classes = [i for i, kind in self.lookup_any(text) if kind == "class"]
                 if classes:
-                    return classes[0]
+                    # a class of that very id before one that has it as a label: a scene's own Pillow
+                    # before the ontology's Cushion labelled "pillow"
+                    return min(classes, key=lambda c: c.lower() != text.lower())
         return self._class_by_id(key)
 
     def _class_by_id(self, noun: str) -> Optional[str]:

@@ -106,3 +106,12 @@ def word_index(pos: str) -> frozenset[str]:
         words = tables.get_table("lemma_index").get(pos, []) if tables.has_table("lemma_index") else []
         _word_index[pos] = frozenset(words)
     return _word_index[pos]
+
+
+def noun_singular(word: str) -> Optional[str]:
+    """The singular of a regular plural that English knows as a noun ("racks" -> "rack"), else None."""
+    nouns = word_index("noun")
+    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
+        if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
+            return word[: -len(suffix)] + repl
+    return None

@@ -30,7 +30,7 @@ import re
 from typing import Optional
 
 from dialogs.language.lexicon import Lexicon
-from dialogs.nlp import load_entities, verb_bases, word_index
+from dialogs.nlp import load_entities, noun_singular, verb_bases, word_index
 
 log = logging.getLogger(__name__)
 
@@ -807,6 +807,24 @@ def _capitalise_unknown_words(doc, nlp, lex: Lexicon):
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
+def _lower_initial_verb(doc, nlp):
+    """ "Guide Maria to the dock.", "Escort Tom to the door.": spaCy reads a capitalised verb before a name as
+    the name's first word, and the sentence has no verb. An order is what such a sentence meant when, with
+    the first word lower-cased, spaCy reads that word as the root verb in its base form ("Lead" may already
+    be tagged a verb, still a compound of the name)."""
+    words = [t for t in doc if not t.is_punct]
+    first = words[0] if words else None
+    if len(words) < 3 or first.i != 0 or not first.is_title or first.pos_ not in ("PROPN", "VERB") \
+            or first.dep_ != "compound" or first.lower_ not in word_index("verb") \
+            or any(t.pos_ in ("VERB", "AUX") for t in doc[1:]):
+        return doc
+    new = nlp(first.text.lower() + doc.text[len(first.text):])
+    if len(new) != len(doc) or new[0].dep_ != "ROOT" or new[0].tag_ != "VB":
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(new)
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
 def _bare_word_subject(doc, lex: Lexicon):
     """ "is marco a librarian", "is olaf a gardener": a lower-case name after the opening "is" and before a
     determiner is the subject, but spaCy reads it as a verb, an attribute or an adjective (and the name "Tom"
@@ -861,21 +879,35 @@ def _relabel_verb_compounds(doc):
 
 
 def _relabel_wh_pronoun_determiners(doc):
-    """ "Who did Ida give the rake to?": spaCy makes "who" the determiner of the name (and hangs "did" on it);
-    "who" is the verb's questioned complement, "did" the verb's auxiliary."""
+    """ "Who did Ida give the rake to?": spaCy makes "who" the determiner of the name (and hangs "did" on it),
+    or a subject ("who did omar give the pot to", with "omar" a second subject; "who did the nurse show the
+    chart to?", with "the nurse" an object of "did"). After "who did", the group before the verb is the
+    subject; "who" is the verb's questioned complement, "did" its auxiliary."""
     words = [t for t in doc if not t.is_punct]
-    if len(words) < 4 or words[0].tag_ not in ("WP",) or words[0].dep_ != "det":
+    if len(words) < 4 or words[0].tag_ != "WP" or words[0].dep_ not in ("det", "nsubj"):
         return doc
-    wh, noun = words[0], words[0].head
-    verb = noun.head
-    if noun.dep_ != "nsubj" or verb.pos_ not in ("VERB", "AUX"):
+    wh, do = words[0], words[1]
+    verb = next((t for t in words[2:] if t.pos_ == "VERB" and t.tag_ == "VB"), None)   # do-support: a base form
+    if do.lemma_.lower() != "do" or verb is None or verb.i < 3:
+        return doc
+    # the subject: the nominal word before the verb that the words after "do" hang on
+    noun = next((t for t in reversed(words[2:verb.i]) if t.pos_ in ("NOUN", "PROPN", "PRON")
+                 and not (t.head.i > do.i and t.head.i < verb.i)), None)
+    if noun is None:
         return doc
     heads, labels, tags, pos, lemmas = _arrays(doc)
-    stranded = any(c.dep_ in ("prep", "dative") and c.pos_ == "ADP" and not list(c.children) for c in verb.children)
+    stranded = [c for c in verb.children if c.dep_ in ("prep", "dative") and c.pos_ in ("ADP", "PART")
+                and not list(c.children) and c.i > noun.i]
     heads[wh.i], labels[wh.i] = verb.i, "dative" if stranded else "dobj"
-    for c in noun.children:
-        if c.dep_ in ("aux", "auxpass", "neg"):
-            heads[c.i] = verb.i
+    heads[noun.i], labels[noun.i] = verb.i, "nsubj"
+    heads[do.i], labels[do.i], pos[do.i] = verb.i, "aux", "AUX"
+    for t in doc:
+        if t.head.i in (wh.i, do.i) and t.i not in (wh.i, do.i, noun.i, verb.i):
+            heads[t.i] = verb.i           # what hung on the misread wh-word or "did" belongs to the verb
+    for c in stranded:
+        pos[c.i], tags[c.i], labels[c.i] = "ADP", "IN", "prep" if c.dep_ == "dative" and c.lower_ != "to" else c.dep_
+    if verb.dep_ != "ROOT":
+        heads[verb.i], labels[verb.i] = verb.i, "ROOT"
     return _rebuilt(doc, doc, heads, labels, tags, pos, lemmas)
 
 
@@ -920,19 +952,11 @@ def _relabel_do_support_nouns(doc):
 _PREDICATE_DEPS = {"acomp", "attr", "prep", "advmod", "oprd", "dobj", "npadvmod"}
 
 
-def noun_singular(word: str) -> Optional[str]:
-    """The singular of a regular plural that English knows as a noun ("racks" -> "rack"), else None."""
-    nouns = word_index("noun")
-    for suffix, repl in (("ies", "y"), ("es", ""), ("s", "")):
-        if word.endswith(suffix) and len(word) > len(suffix) + 1 and word[: -len(suffix)] + repl in nouns:
-            return word[: -len(suffix)] + repl
-    return None
-
-
 def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     """The doc with spaCy's known misparses repaired (``nlp`` is needed for surrogate parses)."""
     if nlp is not None:
         doc = _misread_names(_protect_names(_capitalise_unknown_words(doc, nlp, lex), nlp, lex), nlp, lex)
+        doc = _lower_initial_verb(doc, nlp)
         doc = _surrogate_verbs(doc, nlp, lex)
         doc = _retag_one_word(doc, nlp)
     doc = _adjectival_participles(_irregular_pasts(doc))

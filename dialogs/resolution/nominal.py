@@ -20,6 +20,7 @@ from dialogs.document import (Description, EmptyGroup, Grounding, NotFound, Plac
                               UnclearReference, UnknownConcept, UnknownName)
 from dialogs.gateway import Gateway
 from dialogs.language.vocabulary import Vocabulary
+from dialogs.nlp import noun_singular
 from dialogs.parser.model import NominalGroup, Sentence
 from dialogs.resolution.context import RECENT_SENTENCES, DialogueContext
 from dialogs.statements import (
@@ -439,7 +440,7 @@ class Resolver:
 
     def noun_class(self, group: NominalGroup) -> Optional[str]:
         """The class the head noun names, also by the word as typed when the lemma names none ("my thermos",
-        lemmatised "thermo")."""
+        lemmatised "thermo"; "syringes", lemmatised "syrinx", is the regular plural of a class the KB knows)."""
         noun = (group.noun or "").strip()
         cls = self.k.find_class(noun) if noun else None
         if cls is None and noun and not group.proper:
@@ -447,6 +448,9 @@ class Resolver:
             typed = words[-1].strip(".,!?;:").lower() if words else ""
             if typed != noun.lower() and typed.startswith(noun.lower()) and is_word_name(typed):
                 cls = self.k.find_class(typed)
+            singular = noun_singular(typed) if typed != noun.lower() and " " not in noun else None
+            if cls is None and singular and singular != noun.lower():
+                cls = self.k.find_class(singular)
         return cls or self._typed_compound(group)
 
     def _typed_compound(self, group: NominalGroup) -> Optional[str]:

@@ -38,3 +38,10 @@
 - {text: "bring me kai's remote", s: [{type: imperative, verbs: [{verb: bring, direct_objects: [{noun: remote, complements: [{noun: kai}]}], indirect: [{prep: null, groups: ["me"]}]}]}]}
 - {text: "is the blue cushion kai's", s: [{type: yes_no_question, subject: ["the blue cushion"], verbs: [{verb: be, direct_objects: [{noun: null, complements: [{noun: kai}]}]}]}]}
 - {text: "hand me the plant on kai's left", s: [{type: imperative, verbs: [{verb: hand, direct_objects: [{noun: plant, relatives: [{verbs: [{verb: be, indirect: [{prep: "on", groups: [{noun: left, complements: [{noun: kai}]}]}]}]}]}]}]}]}
+- {text: "Escort Tom to the door.", why: "a capitalised verb before a name is read as the name's first word: the order it is",
+   s: [{type: imperative, verbs: [{verb: escort, direct_objects: ["Tom"], indirect: [{prep: to, groups: ["the door"]}]}]}]}
+- {text: "Lead Ana to the lift", s: [{type: imperative, verbs: [{verb: lead, direct_objects: ["Ana"], indirect: [{prep: to}]}]}]}
+- {text: "Mark Twain.", why: "a name alone stays a name", s: [{type: statement, verbs: []}]}
+- {text: "who did yuki sell the bike to", why: "'who' a second subject of the verb: the questioned complement, the stranded 'to' its preposition",
+   s: [{type: w_question, aim: person, subject: ["yuki"], verbs: [{verb: sell, direct_objects: ["the bike"], indirect: [{prep: to, groups: []}]}]}]}
+- {text: "Who did the baker send the bread to?", s: [{type: w_question, aim: person, subject: ["the baker"], verbs: [{verb: send, direct_objects: ["the bread"], indirect: [{prep: to, groups: []}]}]}]}

@@ -219,8 +219,10 @@ class Resolver:
             return self._anaphora(group)
         if kind == "demonstrative" and (group.pronoun or not group.adjectives):
             focus = self._focus(None)
-            if len(focus) == 1:
+            if len(focus) == 1 and not self._spoken_of_besides(focus[0]):
                 return replace(self._ref(group, focus, self._class_of(focus[0])), by="pointed at")
+            if len(focus) == 1:
+                return self._anaphora(group)      # pointed at one thing, just spoke of another: asked
             if len(focus) > 1:
                 return self._select(group, _Desc(OBJ, demonstrative=True), focus)
             return self._anaphora(group)
@@ -326,6 +328,12 @@ class Resolver:
             raise Ungrounded(UnclearReference(noun))
         return Grounding(group=group, ids=(last,), cls=self._class_of(last),
                          by="pointed at" if last in pointed else "last mentioned")
+
+    def _spoken_of_besides(self, pointed: str) -> bool:
+        """Did the last sentence name a thing other than the pointed one ("the hose is tangled", then "give
+        me that" pointing at a sack)? Then "that" has two plausible antecedents (issue 10)."""
+        fits = self._fits(personal=False)
+        return any(i != pointed and fits(i) for i in self.context.named if i in self.context.last_sentence)
 
     def _fits(self, personal: bool):
         """A test of plausible antecedents: not the speaker or the robot; an agent for "him"/"her", a thing

@@ -138,7 +138,7 @@ actions:
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}
   clean:
     concept: Clean
-    synonyms: [wipe, tidy, clear, clean up, tidy up]
+    synonyms: [wipe, clean up]
     roles:
       - {slot: subject, predicate: performedBy, range: Agent, default: robot}
       - {slot: direct_object, predicate: actsOnObject, range: SpatialThing}

@@ -724,6 +724,29 @@ def _split_time_compounds(doc):
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
+def _relabel_misread_objects(doc):
+    """ "Tidy up the shelf, please.", "Haul the blue trailer.": spaCy may read a verb's determined group as an
+    adverbial noun after the particle (like "this morning") or as an apposition of the verb; with no object,
+    it is the verb's object unless the model's entity recogniser reads it as a date or a time (asked only
+    for such sentences)."""
+    found = [t for t in doc if t.pos_ == "NOUN" and t.head.pos_ == "VERB" and t.head.i < t.i
+             and (t.dep_ == "appos" or (t.dep_ == "npadvmod"
+                                        and any(c.dep_ == "prt" and c.i < t.i for c in t.head.children)))
+             and not any(c.dep_ in ("dobj", "obj") for c in t.head.children)
+             and any(c.dep_ in ("det", "poss") and c.i < t.i for c in t.children)]
+    if not found:
+        return doc
+    load_entities()(doc)
+    times = {t.i for e in doc.ents if e.label_ in _TIME_ENTITIES for t in e}
+    found = [t for t in found if t.i not in times]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for t in found:
+        deps[t.i] = "dobj"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
 def _irregular_pasts(doc):
     """ "The two alarms rang at the same moment": an irregular past tagged as a present (VBP) is its own
     lemma; the lemmatizer's exception table knows its base ("ring"), and a form other than the base is a past."""
@@ -808,14 +831,14 @@ def _capitalise_unknown_words(doc, nlp, lex: Lexicon):
 
 
 def _lower_initial_verb(doc, nlp):
-    """ "Guide Maria to the dock.", "Escort Tom to the door.": spaCy reads a capitalised verb before a name as
-    the name's first word, and the sentence has no verb. An order is what such a sentence meant when, with
+    """ "Guide Maria to the dock.", "Escort Tom to the door.", "Tow the red car.": spaCy reads a capitalised
+    verb as a name (or the first word of the name after it), and the sentence has no verb. An order is what such a sentence meant when, with
     the first word lower-cased, spaCy reads that word as the root verb in its base form ("Lead" may already
     be tagged a verb, still a compound of the name)."""
     words = [t for t in doc if not t.is_punct]
     first = words[0] if words else None
     if len(words) < 3 or first.i != 0 or not first.is_title or first.pos_ not in ("PROPN", "VERB") \
-            or first.dep_ != "compound" or first.lower_ not in word_index("verb") \
+            or (first.dep_, first.pos_) == ("ROOT", "VERB") or first.lower_ not in word_index("verb") \
             or any(t.pos_ in ("VERB", "AUX") for t in doc[1:]):
         return doc
     new = nlp(first.text.lower() + doc.text[len(first.text):])
@@ -964,7 +987,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_copula_contrasts(doc)
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
-    doc = _split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc)))
+    doc = _relabel_misread_objects(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -45,3 +45,9 @@
 - {text: "who did yuki sell the bike to", why: "'who' a second subject of the verb: the questioned complement, the stranded 'to' its preposition",
    s: [{type: w_question, aim: person, subject: ["yuki"], verbs: [{verb: sell, direct_objects: ["the bike"], indirect: [{prep: to, groups: []}]}]}]}
 - {text: "Who did the baker send the bread to?", s: [{type: w_question, aim: person, subject: ["the baker"], verbs: [{verb: send, direct_objects: ["the bread"], indirect: [{prep: to, groups: []}]}]}]}
+- {text: "Haul the blue trailer.", why: "a capitalised verb read as a name, the group after it an apposition",
+   s: [{type: imperative, verbs: [{verb: haul, direct_objects: ["the blue trailer"]}]}]}
+- {text: "Rose Tyler.", why: "a name whose first word is also a verb's past stays a name", s: [{type: statement, verbs: []}]}
+- {text: "Fold up the blanket, please.", why: "the group after a particle is the object, not an adverbial noun",
+   s: [{type: imperative, verbs: [{verb: fold up, direct_objects: ["the blanket"]}]}]}
+- {text: "Wake up the next morning", why: "unless it is a time", s: [{verbs: [{verb: wake up, direct_objects: []}]}]}

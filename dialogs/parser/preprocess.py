@@ -31,7 +31,8 @@ class Preprocessed:
 
 _QUOTES = {"\u2019": "'", "\u2018": "'", "`": "'", "\u00b4": "'", "\u201c": " ", "\u201d": " ", '"': " "}
 _DROP = re.compile(r"[*#~^|<>\[\]{}()\\]+")
-_WORD = re.compile(r"[\w']+(?:-[\w']+)*|[^\w\s]", re.UNICODE)
+# a clock time ("9:30") and a dotted abbreviation ("a.m.", "e.g.") are one word each
+_WORD = re.compile(r"\d{1,2}:\d{2}(?!\d)|(?<!\w)(?:[A-Za-z]\.){2,}|[\w']+(?:-[\w']+)*|[^\w\s]", re.UNICODE)
 _SENT_END = re.compile(r"([.!?;]+)(?=\s|$)")
 
 

@@ -65,6 +65,9 @@ EXPANSIONS = [
     ("please give me the cup", "please give me the cup"),
     ("hello 😀", "hello"),
     ("a\x00b", "a b"),
+    ("we leave at 9:30", "we leave at 9:30"),          # a clock time is one word
+    ("it opens at 9 a.m.", "it opens at 9 a.m."),      # so is a dotted abbreviation
+    ("ratio 10:300", "ratio 10: 300"),                 # no clock time
 ]
 
 
@@ -78,6 +81,7 @@ def test_sentence_splitting(lexicon):
         "Hello.", "Give me the cup!", "Is it red?", "yes;", "ok"]
     assert split_sentences("Mr. Smith is here. Yes.", lexicon) == ["Mr. Smith is here.", "Yes."]
     assert split_sentences("It costs 3.5 euros.", lexicon) == ["It costs 3.5 euros."]
+    assert split_sentences("We leave at 9 a.m. tomorrow.", lexicon) == ["We leave at 9 a.m. tomorrow."]
     assert split_sentences("line one\nline two", lexicon) == ["line one", "line two"]
 
 

@@ -95,4 +95,4 @@ typos:
   i: "I"
 
 # Abbreviations whose final dot does not end a sentence.
-abbreviations: [mr, mrs, ms, dr, prof, vs, etc, e.g, i.e, approx, jr, sr]
+abbreviations: [mr, mrs, ms, dr, prof, vs, etc, e.g, i.e, approx, jr, sr, a.m, p.m]

@@ -301,3 +301,5 @@
    s: [{type: imperative, vocative: {noun: robot}, subject: [], verbs: [{verb: carry, direct_objects: ["Ines"], indirect: [{prep: to}]}]}]}
 - {text: "spark fetch me the pliers", why: "a bare noun subject of a base form is the addressee, even a word English uses as an adverb",
    s: [{type: imperative, vocative: {noun: spark}, subject: [], verbs: [{verb: fetch}]}]}
+- {text: "we leave at 9:30 a.m. tomorrow", why: "a clock time stays one word, the sentence one",
+   s: [{type: statement, verbs: [{verb: leave, direct_objects: [], adverbs: [tomorrow], indirect: [{prep: at}]}]}]}

@@ -630,23 +630,24 @@ def _relabel_predicate_nouns(doc, lex: Lexicon):
 
 # ------------------------------------------------------------------ lists and compounds
 _NOUN_TAGS = ("NN", "NNS")
+_ON_THE_VERB = ("npadvmod", "conj", "dobj")     # how spaCy may hang the second item of an object list
 
 
 def _relabel_split_lists(doc):
-    """ "Put a fork, a spoon and a knife on the tray": spaCy hangs "a spoon" on the verb (npadvmod) with
-    "a knife" its conjunct; after an object and a comma, such a group is the next item of the object list."""
+    """ "Put a fork, a spoon and a knife on the tray", "Get me a wrench, a jack and a torch": spaCy hangs
+    "a spoon" on the verb (npadvmod, a noun conjunct of the verb, a second object) with "a knife" its
+    conjunct; after an object and a comma, such a group is the next item of the object list."""
     found = []
     for t in doc:
-        if t.dep_ not in ("npadvmod", "appos") or t.pos_ not in ("NOUN", "PROPN") or t.i < 2:
+        on_verb = t.dep_ in _ON_THE_VERB and t.head.pos_ in ("VERB", "AUX")
+        if not (on_verb or t.dep_ == "appos") or t.pos_ not in ("NOUN", "PROPN") or t.i < 2:
             continue
         comma = doc[t.left_edge.i - 1] if t.left_edge.i > 0 else None
         if comma is None or comma.text != ",":
             continue
-        if t.dep_ == "npadvmod" and t.head.pos_ not in ("VERB", "AUX"):
-            continue
         prev = doc[comma.i - 1]
         obj = next((o for o in t.head.children if o.dep_ in ("dobj", "pobj") and o.right_edge.i == prev.i
-                    and o.i < t.i), None) if t.dep_ == "npadvmod" else (
+                    and o.i < t.i), None) if on_verb else (
             t.head if t.head.dep_ in ("dobj", "pobj", "nsubj", "nsubjpass") else None)   # "Anna, Tom and you"
         listed = any(c.dep_ == "cc" for c in t.children) and any(c.dep_ == "conj" for c in t.children)
         # "Mary, Jane and I": the apposition before the last item of its head's list is an item too

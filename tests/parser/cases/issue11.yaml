@@ -301,5 +301,11 @@
    s: [{type: imperative, vocative: {noun: robot}, subject: [], verbs: [{verb: carry, direct_objects: ["Ines"], indirect: [{prep: to}]}]}]}
 - {text: "spark fetch me the pliers", why: "a bare noun subject of a base form is the addressee, even a word English uses as an adverb",
    s: [{type: imperative, vocative: {noun: spark}, subject: [], verbs: [{verb: fetch}]}]}
+# round 4 (blind4 misses), sentences of our own
+- {text: "Get us a table, two chairs and a lamp.", why: "the second item of a list hung on the verb as its conjunct",
+   s: [{type: imperative, verbs: [{verb: get, direct_objects: ["a table", {noun: chair, number: 2, conjunction: and}, {noun: lamp, conjunction: and}],
+        indirect: [{prep: null, groups: ["us"]}]}]}]}
+- {text: "Buy us a cake, some candles and a card.", why: "the second item of a list read as a second object",
+   s: [{type: imperative, verbs: [{verb: buy, direct_objects: ["a cake", {noun: candle, conjunction: and}, {noun: card, conjunction: and}]}]}]}
 - {text: "we leave at 9:30 a.m. tomorrow", why: "a clock time stays one word, the sentence one",
    s: [{type: statement, verbs: [{verb: leave, direct_objects: [], adverbs: [tomorrow], indirect: [{prep: at}]}]}]}

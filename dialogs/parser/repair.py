@@ -725,6 +725,33 @@ def _split_time_compounds(doc):
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
+def _clock_times(doc):
+    """ "the parade starts at 10 am", "opens at 7 am": spaCy leaves the word after the number of a time
+    outside its group (hung on the verb as a punctuation or an object, or as a second object of the
+    preposition). When the entity recogniser reads the number and that word as one date or time, the word
+    heads the preposition's group with the number as its count, as spaCy parses "at 10 am." itself."""
+    found = [(n, doc[n.i + 1]) for n in doc[:-1] if n.like_num and n.dep_ == "pobj" and _outside(doc[n.i + 1], n)]
+    if not found:
+        return doc
+    load_entities()(doc)
+    spans = [range(e.start, e.end) for e in doc.ents if e.label_ in _TIME_ENTITIES]
+    found = [(n, t) for n, t in found if any(n.i in s and t.i in s for s in spans)]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for n, t in found:
+        heads[t.i], deps[t.i], tags[t.i], pos[t.i], lemmas[t.i] = n.head.i, "pobj", "NN", "NOUN", t.lower_
+        heads[n.i], deps[n.i] = t.i, "nummod"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _outside(t, n) -> bool:
+    """Is ``t``, the word after the number ``n``, hung outside the number's group ("at 10 am", "at 9 a.m."), and
+    no time of its own ("meet me at 5 tomorrow": "tomorrow" is the verb's noun adverb)?"""
+    return t.text.replace(".", "").isalpha() and t.head.i != n.i and t.dep_ not in ("ROOT", "npadvmod") \
+        and not list(t.children)
+
+
 def _irregular_pasts(doc):
     """ "The two alarms rang at the same moment": an irregular past tagged as a present (VBP) is its own
     lemma; the lemmatizer's exception table knows its base ("ring"), and a form other than the base is a past."""
@@ -941,7 +968,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_copula_contrasts(doc)
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
-    doc = _split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc)))
+    doc = _clock_times(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

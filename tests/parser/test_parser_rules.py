@@ -213,3 +213,14 @@ def test_a_lower_case_word_english_does_not_know_is_parsed_as_a_name(nlp, parse,
     # spaCy: "carl/compound", "know/compound" of "ben/ROOT": no verb at all
     s = parse(text).sentences[0]
     assert s.subject[0].noun == subject and s.verbs and s.verbs[0].verb in ("know", "eat")
+
+
+@pytest.mark.parametrize("text", ["the train arrives at 11 am", "the store opens at 7 am"])
+def test_the_word_after_the_number_of_a_clock_time_is_the_groups(nlp, parse, text):
+    # spaCy: "am" hung on the verb (punct) or beside the number as a second object of "at"
+    doc = nlp(text)
+    assert doc[-1].head.i != doc[-2].i
+    v = parse(text).sentences[0].verbs[0]
+    assert v.direct_objects == () and v.indirect[0].prep == "at"
+    g = v.indirect[0].groups
+    assert len(g) == 1 and g[0].noun == "am" and g[0].number == int(doc[-2].text)

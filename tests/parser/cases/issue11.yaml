@@ -307,5 +307,11 @@
         indirect: [{prep: null, groups: ["us"]}]}]}]}
 - {text: "Buy us a cake, some candles and a card.", why: "the second item of a list read as a second object",
    s: [{type: imperative, verbs: [{verb: buy, direct_objects: ["a cake", {noun: candle, conjunction: and}, {noun: card, conjunction: and}]}]}]}
+- {text: "the train arrives at 11 am", why: "the word after the number of a clock time is no object",
+   s: [{type: statement, verbs: [{verb: arrive, direct_objects: [], indirect: [{prep: at, groups: [{noun: am, number: 11}]}]}]}]}
+- {text: "the shop opens at 9 a.m.", why: "a dotted a.m. is one word of the time, not a sentence end nor an adverb",
+   s: [{type: statement, verbs: [{verb: open, direct_objects: [], adverbs: [], indirect: [{prep: at, groups: [{number: 9}]}]}]}]}
 - {text: "we leave at 9:30 a.m. tomorrow", why: "a clock time stays one word, the sentence one",
    s: [{type: statement, verbs: [{verb: leave, direct_objects: [], adverbs: [tomorrow], indirect: [{prep: at}]}]}]}
+- {text: "meet me at 5 tomorrow", why: "a time word after the number is its own adverb",
+   s: [{type: imperative, verbs: [{verb: meet, adverbs: [tomorrow], indirect: [{prep: at, groups: [{number: 5}]}]}]}]}

@@ -752,6 +752,39 @@ def _outside(t, n) -> bool:
         and not list(t.children)
 
 
+def _verbs_read_as_plurals(doc, nlp):
+    """ "The ship sails to Lisbon at dawn", "the phone rings at night": in a sentence without any verb, spaCy
+    may read a third-person verb after a singular noun as the plural head of a compound noun ("ship sails").
+    A group has no time of its own: when a complement of that plural is a date or a time (the entity
+    recogniser run on the complement alone, as the whole sentence hides it), the sentence tells an event.
+    The plural is then the verb (its singular, which English knows as a verb, is the lemma) and the noun
+    before it the subject; "the coffee cups on the table" stays a group."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None) if nlp is not None else None
+    if root is None or root.tag_ != "NNS" or not root.is_alpha or root.i == 0 \
+            or any(t.pos_ in ("VERB", "AUX") for t in doc):
+        return doc
+    subject, base = doc[root.i - 1], noun_singular(root.lower_)
+    if subject.head.i != root.i or subject.dep_ != "compound" or subject.tag_ not in ("NN", "NNP") \
+            or base is None or base not in word_index("verb"):
+        return doc
+    after = [c for c in root.children if c.i > root.i and c.dep_ in ("prep", "npadvmod")]
+    entities = load_entities()
+    if not any(e.label_ in _TIME_ENTITIES for c in after for e in entities(nlp.make_doc(_span_text(c))).ents):
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    tags[root.i], pos[root.i], lemmas[root.i] = "VBZ", "VERB", base
+    heads[subject.i], deps[subject.i] = root.i, "nsubj"
+    for c in root.children:
+        if c.i < subject.i:
+            heads[c.i] = subject.i          # "the" of "the ship", the words of a longer compound
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _span_text(tok) -> str:
+    """The words of the subtree of ``tok`` as typed."""
+    return tok.doc[tok.left_edge.i:tok.right_edge.i + 1].text
+
+
 def _irregular_pasts(doc):
     """ "The two alarms rang at the same moment": an irregular past tagged as a present (VBP) is its own
     lemma; the lemmatizer's exception table knows its base ("ring"), and a form other than the base is a past."""
@@ -882,6 +915,9 @@ def _relabel_verb_compounds(doc):
             for c in t.children:
                 if c.dep_ in ("aux", "auxpass", "neg"):
                     heads[c.i] = v.i            # "did" hung on the name belongs to the verb
+            for c in v.children:
+                if c.i < t.i and c.dep_ in ("det", "poss", "amod", "nummod"):
+                    heads[c.i] = t.i            # "the bus leaves at 9:30": "the" hung on the verb is the noun's
             changed = True
     if not changed:
         return doc
@@ -969,6 +1005,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _clock_times(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
+    doc = _verbs_read_as_plurals(doc, nlp)
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

@@ -215,6 +215,18 @@ def test_a_lower_case_word_english_does_not_know_is_parsed_as_a_name(nlp, parse,
     assert s.subject[0].noun == subject and s.verbs and s.verbs[0].verb in ("know", "eat")
 
 
+def test_a_third_person_verb_read_as_a_compound_plural_with_a_time(nlp, parse):
+    # spaCy: "bell/compound" of "rings/NNS", the root; no verb at all
+    assert _raw(nlp, "The bell rings at noon.")["rings"] == ("NNS", "ROOT")
+    s = parse("The bell rings at noon.").sentences[0]
+    assert s.subject[0].noun == "bell" and s.verbs[0].verb == "ring" and s.verbs[0].tense == "present simple"
+    assert [i.prep for i in s.verbs[0].indirect] == ["at"]
+    # a group has no time: with a place only, the compound plural stays one group
+    assert _raw(nlp, "The coffee cups on the table.")["cups"] == ("NNS", "ROOT")
+    s = parse("The coffee cups on the table.").sentences[0]
+    assert s.fragment == "nominal" and s.subject[0].noun == "coffee cup" and not s.verbs
+
+
 @pytest.mark.parametrize("text", ["the train arrives at 11 am", "the store opens at 7 am"])
 def test_the_word_after_the_number_of_a_clock_time_is_the_groups(nlp, parse, text):
     # spaCy: "am" hung on the verb (punct) or beside the number as a second object of "at"

@@ -315,3 +315,9 @@
    s: [{type: statement, verbs: [{verb: leave, direct_objects: [], adverbs: [tomorrow], indirect: [{prep: at}]}]}]}
 - {text: "meet me at 5 tomorrow", why: "a time word after the number is its own adverb",
    s: [{type: imperative, verbs: [{verb: meet, adverbs: [tomorrow], indirect: [{prep: at, groups: [{number: 5}]}]}]}]}
+- {text: "The bell rings at noon.", why: "a verb read as the plural of a compound noun: a time complement tells an event",
+   s: [{type: statement, subject: ["the bell"], verbs: [{verb: ring, tense: present simple, indirect: [{prep: at, groups: ["noon"]}]}]}]}
+- {text: "The phone rings every night.", why: "the same with a time noun adverb",
+   s: [{type: statement, subject: ["the phone"], verbs: [{verb: ring, adverbs: [every night]}]}]}
+- {text: "The coffee cups on the table.", why: "a compound plural with a place stays a group",
+   s: [{fragment: nominal, subject: [{noun: coffee cup, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}]}]}

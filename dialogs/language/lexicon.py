@@ -57,6 +57,7 @@ class Lexicon:
     dative_verbs: frozenset[str]
     dative_pronouns: frozenset[str]
     speaker_pronouns: frozenset[str]         # "i", "we": the subject pronouns of the speaker
+    hearer_pronouns: frozenset[str]          # "you": the subject pronoun of the one addressed
     tag_words: frozenset[str]
     polite_words: frozenset[str]
     surrogate_verbs: dict[str, str]          # verb spaCy misreads -> synonym it parses well
@@ -124,6 +125,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         dative_verbs=s(parser.dative_verbs),
         dative_pronouns=s(parser.dative_pronouns),
         speaker_pronouns=s(d.pronoun.lower() for d in words.possessive_determiners.values() if d.owner == "speaker"),
+        hearer_pronouns=s(d.pronoun.lower() for d in words.possessive_determiners.values() if d.owner == "robot"),
         tag_words=s(parser.tag_words),
         polite_words=s(words.polite_words),
         surrogate_verbs=dict(parser.surrogate_verbs),

@@ -292,7 +292,8 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             after = after[1:]
         ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
             (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix) or _title(prefix, lex)
-        if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])):
+        if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])
+                                    or _named_then_you(prefix, after[0], lex)):
             skip.update(t.i for t in polite)
             heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
@@ -398,6 +399,14 @@ def _own_subject(prefix, first) -> bool:
     ids = {t.i for t in prefix}
     return not any(c.dep_ == "conj" for c in subj.children) and subj.head.i not in ids and \
         not any(t.head.i == subj.i or t.dep_ == "conj" for t in prefix)
+
+
+def _named_then_you(prefix, first, lex: Lexicon) -> bool:
+    """ "Nadia, you and Ivan will guard the gate": the name before a subject list that opens with "you" is the
+    addressee (``repair._relabel_addressed_lists`` hangs it beside the subject)."""
+    if len(prefix) != 1 or first.lower_ not in lex.hearer_pronouns or first.dep_ not in SUBJECT_DEPS:
+        return False
+    return first.head.i == prefix[0].head.i and first.head.pos_ in VERB_POS and prefix[0].dep_ not in SUBJECT_DEPS
 
 
 def _starts_clause(tok, lex: Lexicon) -> bool:

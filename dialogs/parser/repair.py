@@ -665,6 +665,29 @@ def _relabel_split_lists(doc):
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
+def _relabel_addressed_lists(doc, lex: Lexicon):
+    """ "Nadia, you and Ivan will guard the gate": spaCy lists the name with the subjects. Right after one
+    name and its comma, "you" is the one just named, so the name is the addressee and "you and Ivan" the
+    subject; "Anna, Tom and you will cook" stays a list of three ("you" comes last, after a third person)."""
+    words = [t for t in doc if not t.is_space]
+    if len(words) < 5 or words[1].text != ",":
+        return doc
+    name, you = words[0], words[2]
+    if name.pos_ != "PROPN" or name.dep_ not in ("nsubj", "nsubjpass") or name.head.pos_ not in ("VERB", "AUX") \
+            or you.lower_ not in lex.hearer_pronouns:
+        return doc
+    listed = you.dep_ == "conj" and you.head.i == name.i
+    if not (listed or (you.dep_ == name.dep_ and you.head.i == name.head.i)):    # "Sam, you and the kids are"
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    heads[you.i], deps[you.i] = name.head.i, name.dep_
+    heads[name.i], deps[name.i] = name.head.i, "npadvmod"
+    for c in name.children:
+        if c.i > you.i:
+            heads[c.i] = you.i          # "and Ivan" follows "you"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
 def _relabel_split_compounds(doc):
     """ "Move the shoe rack", "Leave the car key": two nouns read as two objects (the second maybe tagged
     as a verb) are one compound noun headed by the last one: "the shoe rack"."""
@@ -1005,6 +1028,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _clock_times(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
+    doc = _relabel_addressed_lists(doc, lex)
     doc = _verbs_read_as_plurals(doc, nlp)
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)

@@ -236,3 +236,14 @@ def test_the_word_after_the_number_of_a_clock_time_is_the_groups(nlp, parse, tex
     assert v.direct_objects == () and v.indirect[0].prep == "at"
     g = v.indirect[0].groups
     assert len(g) == 1 and g[0].noun == "am" and g[0].number == int(doc[-2].text)
+
+
+def test_a_name_then_you_and_a_list_is_the_addressee(nlp, parse):
+    # spaCy: "Omar/nsubj" with "you/conj" and "Lina/conj": one subject list of three
+    raw = _raw(nlp, "Omar, you and Lina will cook tonight.")
+    assert raw["Omar"][1] == "nsubj" and raw["you"][1] == "conj"
+    s = parse("Omar, you and Lina will cook tonight.").sentences[0]
+    assert s.vocative.noun == "Omar" and [g.noun for g in s.subject] == ["you", "Lina"]
+    assert s.subject[0].conjunction is None and s.subject[1].conjunction == "and"
+    s = parse("Omar, Lina and you will cook tonight.").sentences[0]
+    assert s.vocative is None and [g.noun for g in s.subject] == ["Omar", "Lina", "you"]

@@ -321,3 +321,9 @@
    s: [{type: statement, subject: ["the phone"], verbs: [{verb: ring, adverbs: [every night]}]}]}
 - {text: "The coffee cups on the table.", why: "a compound plural with a place stays a group",
    s: [{fragment: nominal, subject: [{noun: coffee cup, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}]}]}
+- {text: "Omar, you and Lina will cook tonight.", why: "a name, its comma, then a subject list opening with you: the name is addressed",
+   s: [{type: statement, vocative: {noun: Omar}, subject: ["you", {noun: Lina, conjunction: and}], verbs: [{verb: cook, tense: future simple}]}]}
+- {text: "Maya, you and Leo will wash the car.", why: "the same when spaCy hangs the name beside the subject",
+   s: [{type: statement, vocative: {noun: Maya}, subject: ["you", "Leo"], verbs: [{verb: wash, direct_objects: ["the car"]}]}]}
+- {text: "Maya, Leo and you will wash the car.", why: "'you' last, after a third person: a list of three",
+   s: [{type: statement, vocative: null, subject: ["Maya", "Leo", "you"]}]}

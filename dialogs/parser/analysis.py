@@ -69,13 +69,29 @@ def _social_kind(words, lex: Lexicon) -> Optional[str]:
     """The social kind of a turn: a social phrase, or a social word followed by a social phrase of the
     same kind, which says one thing ("yes, of course", "no, not at all"); else None. A phrase that points
     at something stays apart: "no, not that one" is a refusal and a negated group."""
-    kind = lex.social.get(_phrase(words))
+    kind = lex.social.get(_phrase(words)) or _with_complement(words, lex)
     if kind or not 2 <= len(words) <= _SOCIAL_RUN_WORDS:
         return kind
     first = lex.social.get(words[0].lower_)
     if first and not any(t.lower_ in lex.pronoun_nouns for t in words[1:]) and _social_kind(words[1:], lex) == first:
         return first
     return None
+
+
+def _with_complement(words, lex: Lexicon) -> Optional[str]:
+    """ "Sorry about the noise", "thanks for the coffee", "thank you for your help", "hello from the kitchen": a
+    social phrase of a kind that takes no object (``addressable_social``), with a prepositional complement
+    hung on it that ends the turn, says that one thing; its kind, else None."""
+    prep = next((k for k, t in enumerate(words) if k and t.pos_ == "ADP" and t.dep_ == "prep"), None)
+    if prep is None:
+        return None
+    kind = lex.social.get(_phrase(words[:prep]))
+    aside = {t.i for t in words[prep].subtree if t.dep_ == "appos" for t in t.subtree}   # "..., Jido": addressed
+    inside = {t.i for t in words[prep].subtree} - aside
+    if kind not in lex.addressable_social or words[prep].head.i not in {t.i for t in words[:prep]} \
+            or any(t.i not in inside for t in words[prep:]):
+        return None
+    return kind
 
 
 def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:

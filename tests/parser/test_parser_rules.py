@@ -247,3 +247,14 @@ def test_a_name_then_you_and_a_list_is_the_addressee(nlp, parse):
     assert s.subject[0].conjunction is None and s.subject[1].conjunction == "and"
     s = parse("Omar, Lina and you will cook tonight.").sentences[0]
     assert s.vocative is None and [g.noun for g in s.subject] == ["Omar", "Lina", "you"]
+
+
+@pytest.mark.parametrize("text,kind", [("Thanks for the tea.", "gratitude"), ("Sorry for the wait.", "apology"),
+                                       ("Thank you for your patience.", "gratitude"),
+                                       ("Hello from the garden!", "greeting")])
+def test_a_social_phrase_with_its_complement_is_one_turn(nlp, parse, text, kind):
+    # spaCy: the preposition hung on the social word
+    doc = nlp(text)
+    assert any(t.dep_ == "prep" and t.head.i <= 1 for t in doc)
+    sentences = parse(text).sentences
+    assert [s.type for s in sentences] == [kind]

@@ -327,3 +327,8 @@
    s: [{type: statement, vocative: {noun: Maya}, subject: ["you", "Leo"], verbs: [{verb: wash, direct_objects: ["the car"]}]}]}
 - {text: "Maya, Leo and you will wash the car.", why: "'you' last, after a third person: a list of three",
    s: [{type: statement, vocative: null, subject: ["Maya", "Leo", "you"]}]}
+- {text: "Thanks for the tea.", why: "a social phrase with its complement is one social turn", s: [{type: gratitude}]}
+- {text: "Thank you for your patience.", s: [{type: gratitude}]}
+- {text: "Sorry for the wait, Jido.", why: "with a trailing addressee", s: [{type: apology, vocative: {noun: Jido}}]}
+- {text: "Sorry, I broke the cup.", why: "an apology before a clause of its own stays apart",
+   s: [{type: apology}, {type: statement, verbs: [{verb: break}]}]}

@@ -40,6 +40,7 @@ class Lexicon:
     location_verbs: frozenset[str]
     imperative_verbs: frozenset[str]
     bare_infinitive_verbs: frozenset[str]
+    naming_verbs: frozenset[str]             # "name the cat Tom": an object with its name or predicate after it
     linking_verbs: frozenset[str]
     direction_words: frozenset[str]
     indefinite_pronouns: dict[str, str]
@@ -108,6 +109,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         location_verbs=s(parser.location_verbs),
         imperative_verbs=s(parser.imperative_verbs),
         bare_infinitive_verbs=s(parser.bare_infinitive_verbs),
+        naming_verbs=s(parser.naming_verbs),
         linking_verbs=s(parser.linking_verbs),
         direction_words=s(parser.direction_words),
         indefinite_pronouns=dict(words.indefinite_pronouns),

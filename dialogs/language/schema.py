@@ -72,6 +72,7 @@ class ParserFile(_Strict):
     location_verbs: Words
     imperative_verbs: Words
     bare_infinitive_verbs: Words
+    naming_verbs: Words
     linking_verbs: Words
     direction_words: Words
     phrasal_verbs: Words

@@ -13,7 +13,7 @@ from bisect import bisect_right
 from dataclasses import replace
 from typing import Callable, Optional
 
-from dialogs.nlp import word_index
+from dialogs.nlp import load_entities, word_index
 from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder
 from dialogs.language.lexicon import Lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
@@ -360,7 +360,31 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             skip.update(t.i for t in tail)
             skip.add(last.i)
             return g, [g]
+    if _trailing_name(doc, rest, lex):          # "please sweep the stage Mila"
+        g = _addressee_group(rest[-1:], lex)
+        skip.add(rest[-1].i)
+        return g, [g]
     return None, []
+
+
+def _trailing_name(doc, rest, lex: Lexicon) -> bool:
+    """ "please sweep the stage Mila", "follow me Tom": a name without comma closing a complete order (the verb
+    has its complement before it) that spaCy hangs on the verb, where it has no other role, addresses
+    someone. Not after a verb of giving, whose name there may be the recipient ("give the cup Mila"), nor
+    after a verb of naming ("name the cat Tom"), nor a date ("clean the kitchen Monday")."""
+    name = rest[-1]
+    verb = name.head
+    if len(rest) < 3 or name.pos_ != "PROPN" or not name.is_alpha or any(not c.is_punct for c in name.children) \
+            or name.dep_ not in ("npadvmod", "dobj") or verb.dep_ != "ROOT" or verb.tag_ != "VB":
+        return False
+    lemma = verb.lemma_.lower()
+    if lemma in lex.dative_verbs or lemma in lex.naming_verbs or any(c.dep_ in SUBJECT_DEPS for c in verb.children):
+        return False
+    before = [c for c in verb.children if verb.i < c.i < name.i and c.dep_ in ("dobj", "prep", "prt", "advmod")]
+    if not before or (name.dep_ == "dobj" and not any(c.dep_ == "dobj" for c in before)):
+        return False                        # "follow Mila": the name is the object
+    load_entities()(doc)
+    return not any(e.label_ in ("DATE", "TIME") and e.start <= name.i < e.end for e in doc.ents)
 
 
 def _title(tokens, lex: Lexicon) -> bool:

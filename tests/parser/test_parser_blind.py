@@ -37,7 +37,6 @@ NOT_YET = {
     ("blind3", "phrasal", "I ran into my old teacher at the station."): _PREPOSITIONAL_VERB,
     ("blind3", "vocatives", "Sofia, are you ready?"): _NAME_OR_TITLE,
     ("blind4", "phrasal", "I ran into the director at the market."): _PREPOSITIONAL_VERB,
-    ("blind4", "vocatives", "please sweep the stage Mila"): "round 4 first run: trailing name without a comma",
 }
 AGAINST_SPEC: dict[tuple[str, str, str], str] = {}
 

@@ -249,6 +249,22 @@ def test_a_name_then_you_and_a_list_is_the_addressee(nlp, parse):
     assert s.vocative is None and [g.noun for g in s.subject] == ["Omar", "Lina", "you"]
 
 
+@pytest.mark.parametrize("text,vocative", [("wash the car Leo", "Leo"), ("put the box on the shelf Tom", "Tom"),
+                                           ("follow me Leo", "Leo"), ("follow Leo", None),
+                                           ("give the plate Leo", None), ("name the kitten Rex", None),
+                                           ("clean the garage Friday", None)])
+def test_a_trailing_name_without_comma_closing_a_complete_order(nlp, parse, text, vocative):
+    # spaCy: the name hung on the verb (npadvmod or a second dobj); it is addressed after a complete order,
+    # but the object of "follow", the recipient of a verb of giving, a name given, a date are not
+    last = nlp(text)[-1]
+    assert last.head.dep_ == "ROOT" and last.dep_ in ("npadvmod", "dobj")
+    s = parse(text).sentences[0]
+    assert s.type == "imperative" and (s.vocative.noun if s.vocative else None) == vocative
+    if vocative:
+        v = s.verbs[0]
+        assert vocative.lower() not in v.adverbs and all(g.noun != vocative for g in v.direct_objects)
+
+
 @pytest.mark.parametrize("text,kind", [("Thanks for the tea.", "gratitude"), ("Sorry for the wait.", "apology"),
                                        ("Thank you for your patience.", "gratitude"),
                                        ("Hello from the garden!", "greeting")])

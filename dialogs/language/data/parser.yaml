@@ -166,6 +166,11 @@ imperative_verbs: [give, put, take, get, bring, show, look, move, place, hide, p
 # ("let the man go", "make him laugh", "help me carry it").
 bare_infinitive_verbs: [let, make, help, have, see, watch, hear, bid]
 
+# Verbs whose object may be followed by its name or a predicate noun ("name the cat Tom", "call the dog
+# Rex", "make Ana the captain"): a name after their object is no vocative ("sweep the stage Mila" has one).
+naming_verbs: [name, call, nickname, dub, christen, rename, baptise, baptize, title, label, term, elect,
+               appoint, crown, declare, make, consider, proclaim, nominate, vote]
+
 # Linking verbs: an adjective after them is an attribute, not an adverb.
 linking_verbs: [be, seem, look, become, get, stay, remain, feel, appear, sound, smell, taste, turn, keep, grow]
 

@@ -332,3 +332,11 @@
 - {text: "Sorry for the wait, Jido.", why: "with a trailing addressee", s: [{type: apology, vocative: {noun: Jido}}]}
 - {text: "Sorry, I broke the cup.", why: "an apology before a clause of its own stays apart",
    s: [{type: apology}, {type: statement, verbs: [{verb: break}]}]}
+- {text: "wash the car Leo", why: "a name closing a complete order, without comma, is addressed",
+   s: [{type: imperative, vocative: {noun: Leo}, verbs: [{verb: wash, direct_objects: ["the car"], adverbs: []}]}]}
+- {text: "put the box on the shelf Tom", s: [{type: imperative, vocative: {noun: Tom}, verbs: [{verb: put, direct_objects: ["the box"], indirect: [{prep: on}]}]}]}
+- {text: "follow Leo", why: "the name is the order's object", s: [{type: imperative, vocative: null, verbs: [{verb: follow, direct_objects: ["Leo"]}]}]}
+- {text: "give the plate Leo", why: "after a verb of giving the name may be the recipient: no vocative",
+   s: [{type: imperative, vocative: null}]}
+- {text: "name the kitten Rex", why: "after a verb of naming the name is the object's: no vocative", s: [{type: imperative, vocative: null}]}
+- {text: "clean the garage Friday", why: "a date is no addressee", s: [{type: imperative, vocative: null, verbs: [{verb: clean, adverbs: [friday]}]}]}

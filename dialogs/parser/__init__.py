@@ -48,14 +48,19 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   of what?"); "What a mess!" is an ``exclamation``.
 - "Patrick and you, give me...": the vocative is the first group; an imperative
   addressed to several groups lists them all as its subject. "Anna, Tom and you
-  will cook" is a subject list; "Nico, I need your help" (a clause with its own
+  will cook" is a subject list, but "Nadia, you and Ivan will guard the gate" (a
+  name, its comma, then a subject list that opens with "you": the one just named)
+  has the vocative Nadia and the subject "you and Ivan"; "Nico, I need your help" (a clause with its own
   subject after the comma), "captain raise the sails", "waiter, bring me ...",
   "Please Mia, close ...", "Robot please fetch ..." and "Tell me a story, grandma"
   have a vocative; a capitalised word English does not know is a name ("Tiko bring
   me ..."); a word English also uses as an adverb is none ("Today, bring me ..."),
   unless spaCy reads it as the noun subject of a base form ("bolt bring me ...");
   "Robot guide Lena to the yard" (spaCy: one noun "robot guide") is the vocative
-  and an order.
+  and an order. A name without comma closing a complete order is a vocative
+  ("please sweep the stage Mila", "follow me Tom"), but not the object ("follow
+  Tom"), nor after a verb of giving, where it may be the recipient ("give the cup
+  Mila"), or of naming ("name the cat Tom"), nor a date ("clean it Monday").
 - Coordination: an adjective list joined by "and" is one adjective-only group
   ("the mug is red, big and heavy"); "or" gives one group per adjective.
   Coordinated ordinals, numbers or "or"-adjectives before one noun give one group
@@ -64,7 +69,11 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
 - Time phrases are one adverb as typed ("tomorrow evening", "two weeks ago"),
   never a direct object nor the head of a compound ("deliver the parcel tomorrow":
   spaCy's entity recogniser tells the date); with a preposition they are an
-  indirect complement of the verb ("at 9 am", "at the same moment", "for a while").
+  indirect complement of the verb ("at 9 am", "at the same moment", "for a while"),
+  the word after the number heading the group ("at 10 am": noun ``am``, number 10;
+  "9:30" and "a.m." are one word each). A time complement tells an event: "The
+  ship sails to Lisbon at dawn" has the verb ``sail`` (spaCy: the compound noun
+  "ship sails"), while "the coffee cups on the table" stays a group.
 - A state is no passive: present-tense "be" + a participle with no "by" agent and
   no complement is "be" with an adjective-only group, the participle as typed
   ("the calculator is broken", "is it broken?", like "is blue"); "the cup was taken
@@ -74,7 +83,8 @@ Conventions where the spec leaves a choice (the JSON is ``shared/spec/parse-form
   sentence parses with a name in its place ("Raj will wash the van", "pls follow
   raj", "give it to marco", "Milo stop the music").
 - A social phrase followed only by adverbs of it is that social turn ("see you
-  tomorrow", "thanks again").
+  tomorrow", "thanks again"); so is one of a kind that takes no object with its
+  prepositional complement ("Sorry about the noise", "thanks for the coffee").
 - A place after the object describes the object when the robot has to find it:
   after a verb of giving, an order verb or in the speaker's present need ("give me
   the bottle on the table", "open the box on the table", "we need the glass in the

@@ -8,7 +8,10 @@ Two kinds of repair:
   read as one compound; "What is Tom pointing at?" with "Tom" a compound of the
   verb; "Mugs are tableware." with the noun tagged as an adjective; "rang" tagged
   as a present; "the parcel tomorrow" read as a compound; "is broken" read as a
-  passive where it says a state);
+  passive where it says a state; "a wrench, a jack and a torch" with the second
+  item hung on the verb; "at 10 am" with "am" outside the group; "The ship sails
+  at dawn" read as the compound noun "ship sails"; "Nadia, you and Ivan" read as
+  one list of three subjects);
 - parsing a *surrogate* sentence where a word that confuses the small model is
   replaced by one it handles ("does Tom like Jerry?" with "like" read as a
   preposition is parsed as "does Tom enjoy Jerry?"; an id such as "bottle_2",

@@ -40,6 +40,7 @@ class Lexicon:
     location_verbs: frozenset[str]
     imperative_verbs: frozenset[str]
     bare_infinitive_verbs: frozenset[str]
+    naming_verbs: frozenset[str]             # "name the cat Tom": an object with its name or predicate after it
     linking_verbs: frozenset[str]
     direction_words: frozenset[str]
     indefinite_pronouns: dict[str, str]
@@ -57,6 +58,7 @@ class Lexicon:
     dative_verbs: frozenset[str]
     dative_pronouns: frozenset[str]
     speaker_pronouns: frozenset[str]         # "i", "we": the subject pronouns of the speaker
+    hearer_pronouns: frozenset[str]          # "you": the subject pronoun of the one addressed
     tag_words: frozenset[str]
     polite_words: frozenset[str]
     surrogate_verbs: dict[str, str]          # verb spaCy misreads -> synonym it parses well
@@ -107,6 +109,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         location_verbs=s(parser.location_verbs),
         imperative_verbs=s(parser.imperative_verbs),
         bare_infinitive_verbs=s(parser.bare_infinitive_verbs),
+        naming_verbs=s(parser.naming_verbs),
         linking_verbs=s(parser.linking_verbs),
         direction_words=s(parser.direction_words),
         indefinite_pronouns=dict(words.indefinite_pronouns),
@@ -124,6 +127,7 @@ def build_lexicon(words: WordsFile, parser: ParserFile, pre: PreprocessFile, num
         dative_verbs=s(parser.dative_verbs),
         dative_pronouns=s(parser.dative_pronouns),
         speaker_pronouns=s(d.pronoun.lower() for d in words.possessive_determiners.values() if d.owner == "speaker"),
+        hearer_pronouns=s(d.pronoun.lower() for d in words.possessive_determiners.values() if d.owner == "robot"),
         tag_words=s(parser.tag_words),
         polite_words=s(words.polite_words),
         surrogate_verbs=dict(parser.surrogate_verbs),

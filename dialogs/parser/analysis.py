@@ -13,7 +13,7 @@ from bisect import bisect_right
 from dataclasses import replace
 from typing import Callable, Optional
 
-from dialogs.nlp import word_index
+from dialogs.nlp import load_entities, word_index
 from dialogs.parser.build import NOMINAL_POS, SUBJECT_DEPS, VERB_POS, _Builder
 from dialogs.language.lexicon import Lexicon
 from dialogs.parser.model import IndirectComplement, NominalGroup, Sentence, VerbalGroup
@@ -69,13 +69,29 @@ def _social_kind(words, lex: Lexicon) -> Optional[str]:
     """The social kind of a turn: a social phrase, or a social word followed by a social phrase of the
     same kind, which says one thing ("yes, of course", "no, not at all"); else None. A phrase that points
     at something stays apart: "no, not that one" is a refusal and a negated group."""
-    kind = lex.social.get(_phrase(words))
+    kind = lex.social.get(_phrase(words)) or _with_complement(words, lex)
     if kind or not 2 <= len(words) <= _SOCIAL_RUN_WORDS:
         return kind
     first = lex.social.get(words[0].lower_)
     if first and not any(t.lower_ in lex.pronoun_nouns for t in words[1:]) and _social_kind(words[1:], lex) == first:
         return first
     return None
+
+
+def _with_complement(words, lex: Lexicon) -> Optional[str]:
+    """ "Sorry about the noise", "thanks for the coffee", "thank you for your help", "hello from the kitchen": a
+    social phrase of a kind that takes no object (``addressable_social``), with a prepositional complement
+    hung on it that ends the turn, says that one thing; its kind, else None."""
+    prep = next((k for k, t in enumerate(words) if k and t.pos_ == "ADP" and t.dep_ == "prep"), None)
+    if prep is None:
+        return None
+    kind = lex.social.get(_phrase(words[:prep]))
+    aside = {t.i for t in words[prep].subtree if t.dep_ == "appos" for t in t.subtree}   # "..., Jido": addressed
+    inside = {t.i for t in words[prep].subtree} - aside
+    if kind not in lex.addressable_social or words[prep].head.i not in {t.i for t in words[:prep]} \
+            or any(t.i not in inside for t in words[prep:]):
+        return None
+    return kind
 
 
 def _lowercase_addressee(tail, kind: Optional[str], lex: Lexicon) -> bool:
@@ -292,7 +308,8 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             after = after[1:]
         ok_prefix = all(t.pos_ in ("PROPN", "PRON", "CCONJ", "NOUN", "DET", "ADJ") for t in prefix) and any(
             (t.pos_ == "PROPN" or t.lower_ in lex.addressees) for t in prefix) or _title(prefix, lex)
-        if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])):
+        if ok_prefix and after and (_starts_clause(after[0], lex) or _own_subject(prefix, after[0])
+                                    or _named_then_you(prefix, after[0], lex)):
             skip.update(t.i for t in polite)
             heads = [t for t in prefix if t.head.i == t.i or t.head.i not in {p.i for p in prefix}]
             head = next((h for h in heads if h.pos_ in NOMINAL_POS), prefix[-1])
@@ -343,7 +360,31 @@ def _vocative(doc, rest, skip: set[int], lex: Lexicon) -> tuple[Optional[Nominal
             skip.update(t.i for t in tail)
             skip.add(last.i)
             return g, [g]
+    if _trailing_name(doc, rest, lex):          # "please sweep the stage Mila"
+        g = _addressee_group(rest[-1:], lex)
+        skip.add(rest[-1].i)
+        return g, [g]
     return None, []
+
+
+def _trailing_name(doc, rest, lex: Lexicon) -> bool:
+    """ "please sweep the stage Mila", "follow me Tom": a name without comma closing a complete order (the verb
+    has its complement before it) that spaCy hangs on the verb, where it has no other role, addresses
+    someone. Not after a verb of giving, whose name there may be the recipient ("give the cup Mila"), nor
+    after a verb of naming ("name the cat Tom"), nor a date ("clean the kitchen Monday")."""
+    name = rest[-1]
+    verb = name.head
+    if len(rest) < 3 or name.pos_ != "PROPN" or not name.is_alpha or any(not c.is_punct for c in name.children) \
+            or name.dep_ not in ("npadvmod", "dobj") or verb.dep_ != "ROOT" or verb.tag_ != "VB":
+        return False
+    lemma = verb.lemma_.lower()
+    if lemma in lex.dative_verbs or lemma in lex.naming_verbs or any(c.dep_ in SUBJECT_DEPS for c in verb.children):
+        return False
+    before = [c for c in verb.children if verb.i < c.i < name.i and c.dep_ in ("dobj", "prep", "prt", "advmod")]
+    if not before or (name.dep_ == "dobj" and not any(c.dep_ == "dobj" for c in before)):
+        return False                        # "follow Mila": the name is the object
+    load_entities()(doc)
+    return not any(e.label_ in ("DATE", "TIME") and e.start <= name.i < e.end for e in doc.ents)
 
 
 def _title(tokens, lex: Lexicon) -> bool:
@@ -398,6 +439,14 @@ def _own_subject(prefix, first) -> bool:
     ids = {t.i for t in prefix}
     return not any(c.dep_ == "conj" for c in subj.children) and subj.head.i not in ids and \
         not any(t.head.i == subj.i or t.dep_ == "conj" for t in prefix)
+
+
+def _named_then_you(prefix, first, lex: Lexicon) -> bool:
+    """ "Nadia, you and Ivan will guard the gate": the name before a subject list that opens with "you" is the
+    addressee (``repair._relabel_addressed_lists`` hangs it beside the subject)."""
+    if len(prefix) != 1 or first.lower_ not in lex.hearer_pronouns or first.dep_ not in SUBJECT_DEPS:
+        return False
+    return first.head.i == prefix[0].head.i and first.head.pos_ in VERB_POS and prefix[0].dep_ not in SUBJECT_DEPS
 
 
 def _starts_clause(tok, lex: Lexicon) -> bool:

@@ -8,7 +8,10 @@ Two kinds of repair:
   read as one compound; "What is Tom pointing at?" with "Tom" a compound of the
   verb; "Mugs are tableware." with the noun tagged as an adjective; "rang" tagged
   as a present; "the parcel tomorrow" read as a compound; "is broken" read as a
-  passive where it says a state);
+  passive where it says a state; "a wrench, a jack and a torch" with the second
+  item hung on the verb; "at 10 am" with "am" outside the group; "The ship sails
+  at dawn" read as the compound noun "ship sails"; "Nadia, you and Ivan" read as
+  one list of three subjects);
 - parsing a *surrogate* sentence where a word that confuses the small model is
   replaced by one it handles ("does Tom like Jerry?" with "like" read as a
   preposition is parsed as "does Tom enjoy Jerry?"; an id such as "bottle_2",
@@ -630,23 +633,24 @@ def _relabel_predicate_nouns(doc, lex: Lexicon):
 
 # ------------------------------------------------------------------ lists and compounds
 _NOUN_TAGS = ("NN", "NNS")
+_ON_THE_VERB = ("npadvmod", "conj", "dobj")     # how spaCy may hang the second item of an object list
 
 
 def _relabel_split_lists(doc):
-    """ "Put a fork, a spoon and a knife on the tray": spaCy hangs "a spoon" on the verb (npadvmod) with
-    "a knife" its conjunct; after an object and a comma, such a group is the next item of the object list."""
+    """ "Put a fork, a spoon and a knife on the tray", "Get me a wrench, a jack and a torch": spaCy hangs
+    "a spoon" on the verb (npadvmod, a noun conjunct of the verb, a second object) with "a knife" its
+    conjunct; after an object and a comma, such a group is the next item of the object list."""
     found = []
     for t in doc:
-        if t.dep_ not in ("npadvmod", "appos") or t.pos_ not in ("NOUN", "PROPN") or t.i < 2:
+        on_verb = t.dep_ in _ON_THE_VERB and t.head.pos_ in ("VERB", "AUX")
+        if not (on_verb or t.dep_ == "appos") or t.pos_ not in ("NOUN", "PROPN") or t.i < 2:
             continue
         comma = doc[t.left_edge.i - 1] if t.left_edge.i > 0 else None
         if comma is None or comma.text != ",":
             continue
-        if t.dep_ == "npadvmod" and t.head.pos_ not in ("VERB", "AUX"):
-            continue
         prev = doc[comma.i - 1]
         obj = next((o for o in t.head.children if o.dep_ in ("dobj", "pobj") and o.right_edge.i == prev.i
-                    and o.i < t.i), None) if t.dep_ == "npadvmod" else (
+                    and o.i < t.i), None) if on_verb else (
             t.head if t.head.dep_ in ("dobj", "pobj", "nsubj", "nsubjpass") else None)   # "Anna, Tom and you"
         listed = any(c.dep_ == "cc" for c in t.children) and any(c.dep_ == "conj" for c in t.children)
         # "Mary, Jane and I": the apposition before the last item of its head's list is an item too
@@ -661,6 +665,29 @@ def _relabel_split_lists(doc):
     for t, obj, comma in found:
         heads[t.i], deps[t.i] = obj.i, "conj"
         heads[comma.i] = obj.i
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _relabel_addressed_lists(doc, lex: Lexicon):
+    """ "Nadia, you and Ivan will guard the gate": spaCy lists the name with the subjects. Right after one
+    name and its comma, "you" is the one just named, so the name is the addressee and "you and Ivan" the
+    subject; "Anna, Tom and you will cook" stays a list of three ("you" comes last, after a third person)."""
+    words = [t for t in doc if not t.is_space]
+    if len(words) < 5 or words[1].text != ",":
+        return doc
+    name, you = words[0], words[2]
+    if name.pos_ != "PROPN" or name.dep_ not in ("nsubj", "nsubjpass") or name.head.pos_ not in ("VERB", "AUX") \
+            or you.lower_ not in lex.hearer_pronouns:
+        return doc
+    listed = you.dep_ == "conj" and you.head.i == name.i
+    if not (listed or (you.dep_ == name.dep_ and you.head.i == name.head.i)):    # "Sam, you and the kids are"
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    heads[you.i], deps[you.i] = name.head.i, name.dep_
+    heads[name.i], deps[name.i] = name.head.i, "npadvmod"
+    for c in name.children:
+        if c.i > you.i:
+            heads[c.i] = you.i          # "and Ivan" follows "you"
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
 
 
@@ -745,6 +772,66 @@ def _relabel_misread_objects(doc):
     for t in found:
         deps[t.i] = "dobj"
     return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _clock_times(doc):
+    """ "the parade starts at 10 am", "opens at 7 am": spaCy leaves the word after the number of a time
+    outside its group (hung on the verb as a punctuation or an object, or as a second object of the
+    preposition). When the entity recogniser reads the number and that word as one date or time, the word
+    heads the preposition's group with the number as its count, as spaCy parses "at 10 am." itself."""
+    found = [(n, doc[n.i + 1]) for n in doc[:-1] if n.like_num and n.dep_ == "pobj" and _outside(doc[n.i + 1], n)]
+    if not found:
+        return doc
+    load_entities()(doc)
+    spans = [range(e.start, e.end) for e in doc.ents if e.label_ in _TIME_ENTITIES]
+    found = [(n, t) for n, t in found if any(n.i in s and t.i in s for s in spans)]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for n, t in found:
+        heads[t.i], deps[t.i], tags[t.i], pos[t.i], lemmas[t.i] = n.head.i, "pobj", "NN", "NOUN", t.lower_
+        heads[n.i], deps[n.i] = t.i, "nummod"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _outside(t, n) -> bool:
+    """Is ``t``, the word after the number ``n``, hung outside the number's group ("at 10 am", "at 9 a.m."), and
+    no time of its own ("meet me at 5 tomorrow": "tomorrow" is the verb's noun adverb)?"""
+    return t.text.replace(".", "").isalpha() and t.head.i != n.i and t.dep_ not in ("ROOT", "npadvmod") \
+        and not list(t.children)
+
+
+def _verbs_read_as_plurals(doc, nlp):
+    """ "The ship sails to Lisbon at dawn", "the phone rings at night": in a sentence without any verb, spaCy
+    may read a third-person verb after a singular noun as the plural head of a compound noun ("ship sails").
+    A group has no time of its own: when a complement of that plural is a date or a time (the entity
+    recogniser run on the complement alone, as the whole sentence hides it), the sentence tells an event.
+    The plural is then the verb (its singular, which English knows as a verb, is the lemma) and the noun
+    before it the subject; "the coffee cups on the table" stays a group."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None) if nlp is not None else None
+    if root is None or root.tag_ != "NNS" or not root.is_alpha or root.i == 0 \
+            or any(t.pos_ in ("VERB", "AUX") for t in doc):
+        return doc
+    subject, base = doc[root.i - 1], noun_singular(root.lower_)
+    if subject.head.i != root.i or subject.dep_ != "compound" or subject.tag_ not in ("NN", "NNP") \
+            or base is None or base not in word_index("verb"):
+        return doc
+    after = [c for c in root.children if c.i > root.i and c.dep_ in ("prep", "npadvmod")]
+    entities = load_entities()
+    if not any(e.label_ in _TIME_ENTITIES for c in after for e in entities(nlp.make_doc(_span_text(c))).ents):
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    tags[root.i], pos[root.i], lemmas[root.i] = "VBZ", "VERB", base
+    heads[subject.i], deps[subject.i] = root.i, "nsubj"
+    for c in root.children:
+        if c.i < subject.i:
+            heads[c.i] = subject.i          # "the" of "the ship", the words of a longer compound
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
+def _span_text(tok) -> str:
+    """The words of the subtree of ``tok`` as typed."""
+    return tok.doc[tok.left_edge.i:tok.right_edge.i + 1].text
 
 
 def _irregular_pasts(doc):
@@ -895,6 +982,9 @@ def _relabel_verb_compounds(doc):
             for c in t.children:
                 if c.dep_ in ("aux", "auxpass", "neg"):
                     heads[c.i] = v.i            # "did" hung on the name belongs to the verb
+            for c in v.children:
+                if c.i < t.i and c.dep_ in ("det", "poss", "amod", "nummod"):
+                    heads[c.i] = t.i            # "the bus leaves at 9:30": "the" hung on the verb is the noun's
             changed = True
     if not changed:
         return doc
@@ -987,7 +1077,9 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_copula_contrasts(doc)
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
-    doc = _relabel_misread_objects(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
+    doc = _clock_times(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
+    doc = _relabel_misread_objects(_relabel_addressed_lists(doc, lex))
+    doc = _verbs_read_as_plurals(doc, nlp)
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)
     return _relabel_predicate_nouns(_relabel_copula_questions(doc, lex), lex)

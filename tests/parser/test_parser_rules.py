@@ -213,3 +213,64 @@ def test_a_lower_case_word_english_does_not_know_is_parsed_as_a_name(nlp, parse,
     # spaCy: "carl/compound", "know/compound" of "ben/ROOT": no verb at all
     s = parse(text).sentences[0]
     assert s.subject[0].noun == subject and s.verbs and s.verbs[0].verb in ("know", "eat")
+
+
+def test_a_third_person_verb_read_as_a_compound_plural_with_a_time(nlp, parse):
+    # spaCy: "bell/compound" of "rings/NNS", the root; no verb at all
+    assert _raw(nlp, "The bell rings at noon.")["rings"] == ("NNS", "ROOT")
+    s = parse("The bell rings at noon.").sentences[0]
+    assert s.subject[0].noun == "bell" and s.verbs[0].verb == "ring" and s.verbs[0].tense == "present simple"
+    assert [i.prep for i in s.verbs[0].indirect] == ["at"]
+    # a group has no time: with a place only, the compound plural stays one group
+    assert _raw(nlp, "The coffee cups on the table.")["cups"] == ("NNS", "ROOT")
+    s = parse("The coffee cups on the table.").sentences[0]
+    assert s.fragment == "nominal" and s.subject[0].noun == "coffee cup" and not s.verbs
+
+
+@pytest.mark.parametrize("text", ["the train arrives at 11 am", "the store opens at 7 am"])
+def test_the_word_after_the_number_of_a_clock_time_is_the_groups(nlp, parse, text):
+    # spaCy: "am" hung on the verb (punct) or beside the number as a second object of "at"
+    doc = nlp(text)
+    assert doc[-1].head.i != doc[-2].i
+    v = parse(text).sentences[0].verbs[0]
+    assert v.direct_objects == () and v.indirect[0].prep == "at"
+    g = v.indirect[0].groups
+    assert len(g) == 1 and g[0].noun == "am" and g[0].number == int(doc[-2].text)
+
+
+def test_a_name_then_you_and_a_list_is_the_addressee(nlp, parse):
+    # spaCy: "Omar/nsubj" with "you/conj" and "Lina/conj": one subject list of three
+    raw = _raw(nlp, "Omar, you and Lina will cook tonight.")
+    assert raw["Omar"][1] == "nsubj" and raw["you"][1] == "conj"
+    s = parse("Omar, you and Lina will cook tonight.").sentences[0]
+    assert s.vocative.noun == "Omar" and [g.noun for g in s.subject] == ["you", "Lina"]
+    assert s.subject[0].conjunction is None and s.subject[1].conjunction == "and"
+    s = parse("Omar, Lina and you will cook tonight.").sentences[0]
+    assert s.vocative is None and [g.noun for g in s.subject] == ["Omar", "Lina", "you"]
+
+
+@pytest.mark.parametrize("text,vocative", [("wash the car Leo", "Leo"), ("put the box on the shelf Tom", "Tom"),
+                                           ("follow me Leo", "Leo"), ("follow Leo", None),
+                                           ("give the plate Leo", None), ("name the kitten Rex", None),
+                                           ("clean the garage Friday", None)])
+def test_a_trailing_name_without_comma_closing_a_complete_order(nlp, parse, text, vocative):
+    # spaCy: the name hung on the verb (npadvmod or a second dobj); it is addressed after a complete order,
+    # but the object of "follow", the recipient of a verb of giving, a name given, a date are not
+    last = nlp(text)[-1]
+    assert last.head.dep_ == "ROOT" and last.dep_ in ("npadvmod", "dobj")
+    s = parse(text).sentences[0]
+    assert s.type == "imperative" and (s.vocative.noun if s.vocative else None) == vocative
+    if vocative:
+        v = s.verbs[0]
+        assert vocative.lower() not in v.adverbs and all(g.noun != vocative for g in v.direct_objects)
+
+
+@pytest.mark.parametrize("text,kind", [("Thanks for the tea.", "gratitude"), ("Sorry for the wait.", "apology"),
+                                       ("Thank you for your patience.", "gratitude"),
+                                       ("Hello from the garden!", "greeting")])
+def test_a_social_phrase_with_its_complement_is_one_turn(nlp, parse, text, kind):
+    # spaCy: the preposition hung on the social word
+    doc = nlp(text)
+    assert any(t.dep_ == "prep" and t.head.i <= 1 for t in doc)
+    sentences = parse(text).sentences
+    assert [s.type for s in sentences] == [kind]

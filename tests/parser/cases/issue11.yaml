@@ -301,3 +301,42 @@
    s: [{type: imperative, vocative: {noun: robot}, subject: [], verbs: [{verb: carry, direct_objects: ["Ines"], indirect: [{prep: to}]}]}]}
 - {text: "spark fetch me the pliers", why: "a bare noun subject of a base form is the addressee, even a word English uses as an adverb",
    s: [{type: imperative, vocative: {noun: spark}, subject: [], verbs: [{verb: fetch}]}]}
+# round 4 (blind4 misses), sentences of our own
+- {text: "Get us a table, two chairs and a lamp.", why: "the second item of a list hung on the verb as its conjunct",
+   s: [{type: imperative, verbs: [{verb: get, direct_objects: ["a table", {noun: chair, number: 2, conjunction: and}, {noun: lamp, conjunction: and}],
+        indirect: [{prep: null, groups: ["us"]}]}]}]}
+- {text: "Buy us a cake, some candles and a card.", why: "the second item of a list read as a second object",
+   s: [{type: imperative, verbs: [{verb: buy, direct_objects: ["a cake", {noun: candle, conjunction: and}, {noun: card, conjunction: and}]}]}]}
+- {text: "the train arrives at 11 am", why: "the word after the number of a clock time is no object",
+   s: [{type: statement, verbs: [{verb: arrive, direct_objects: [], indirect: [{prep: at, groups: [{noun: am, number: 11}]}]}]}]}
+- {text: "the shop opens at 9 a.m.", why: "a dotted a.m. is one word of the time, not a sentence end nor an adverb",
+   s: [{type: statement, verbs: [{verb: open, direct_objects: [], adverbs: [], indirect: [{prep: at, groups: [{number: 9}]}]}]}]}
+- {text: "we leave at 9:30 a.m. tomorrow", why: "a clock time stays one word, the sentence one",
+   s: [{type: statement, verbs: [{verb: leave, direct_objects: [], adverbs: [tomorrow], indirect: [{prep: at}]}]}]}
+- {text: "meet me at 5 tomorrow", why: "a time word after the number is its own adverb",
+   s: [{type: imperative, verbs: [{verb: meet, adverbs: [tomorrow], indirect: [{prep: at, groups: [{number: 5}]}]}]}]}
+- {text: "The bell rings at noon.", why: "a verb read as the plural of a compound noun: a time complement tells an event",
+   s: [{type: statement, subject: ["the bell"], verbs: [{verb: ring, tense: present simple, indirect: [{prep: at, groups: ["noon"]}]}]}]}
+- {text: "The phone rings every night.", why: "the same with a time noun adverb",
+   s: [{type: statement, subject: ["the phone"], verbs: [{verb: ring, adverbs: [every night]}]}]}
+- {text: "The coffee cups on the table.", why: "a compound plural with a place stays a group",
+   s: [{fragment: nominal, subject: [{noun: coffee cup, relatives: [{verbs: [{verb: be, indirect: [{prep: on}]}]}]}]}]}
+- {text: "Omar, you and Lina will cook tonight.", why: "a name, its comma, then a subject list opening with you: the name is addressed",
+   s: [{type: statement, vocative: {noun: Omar}, subject: ["you", {noun: Lina, conjunction: and}], verbs: [{verb: cook, tense: future simple}]}]}
+- {text: "Maya, you and Leo will wash the car.", why: "the same when spaCy hangs the name beside the subject",
+   s: [{type: statement, vocative: {noun: Maya}, subject: ["you", "Leo"], verbs: [{verb: wash, direct_objects: ["the car"]}]}]}
+- {text: "Maya, Leo and you will wash the car.", why: "'you' last, after a third person: a list of three",
+   s: [{type: statement, vocative: null, subject: ["Maya", "Leo", "you"]}]}
+- {text: "Thanks for the tea.", why: "a social phrase with its complement is one social turn", s: [{type: gratitude}]}
+- {text: "Thank you for your patience.", s: [{type: gratitude}]}
+- {text: "Sorry for the wait, Jido.", why: "with a trailing addressee", s: [{type: apology, vocative: {noun: Jido}}]}
+- {text: "Sorry, I broke the cup.", why: "an apology before a clause of its own stays apart",
+   s: [{type: apology}, {type: statement, verbs: [{verb: break}]}]}
+- {text: "wash the car Leo", why: "a name closing a complete order, without comma, is addressed",
+   s: [{type: imperative, vocative: {noun: Leo}, verbs: [{verb: wash, direct_objects: ["the car"], adverbs: []}]}]}
+- {text: "put the box on the shelf Tom", s: [{type: imperative, vocative: {noun: Tom}, verbs: [{verb: put, direct_objects: ["the box"], indirect: [{prep: on}]}]}]}
+- {text: "follow Leo", why: "the name is the order's object", s: [{type: imperative, vocative: null, verbs: [{verb: follow, direct_objects: ["Leo"]}]}]}
+- {text: "give the plate Leo", why: "after a verb of giving the name may be the recipient: no vocative",
+   s: [{type: imperative, vocative: null}]}
+- {text: "name the kitten Rex", why: "after a verb of naming the name is the object's: no vocative", s: [{type: imperative, vocative: null}]}
+- {text: "clean the garage Friday", why: "a date is no addressee", s: [{type: imperative, vocative: null, verbs: [{verb: clean, adverbs: [friday]}]}]}

@@ -404,8 +404,10 @@ def _leading_addressee(rest, lex: Lexicon) -> bool:
     first, verb = rest[0], rest[1]
     if rest[1].lower_ in lex.polite_words:          # "Ada please turn on the radio"
         verb = rest[2]
-        return first.pos_ in ("PROPN", "NOUN") and first.tag_ in ("NNP", "NN") and verb.tag_ == "VB" \
-            and (first.tag_ == "NNP" or _bare_singular(first))
+        # "Hobbes please guide ...", "kids please sit down": "please" between them, even a word that looks
+        # plural is addressed (a subject would not take "please" before its verb)
+        return first.pos_ in ("PROPN", "NOUN") and first.tag_ in ("NNP", "NNPS", "NN", "NNS") \
+            and verb.tag_ == "VB" and (first.tag_ != "NN" or _bare_singular(first))
     if first.head.i != verb.i or first.dep_ not in ("nsubj", "intj", "npadvmod"):
         return False                                # "Nuko bring me ...": spaCy may hang the name as "intj"
     if first.tag_ == "NNP":

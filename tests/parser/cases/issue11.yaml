@@ -340,3 +340,5 @@
    s: [{type: imperative, vocative: null}]}
 - {text: "name the kitten Rex", why: "after a verb of naming the name is the object's: no vocative", s: [{type: imperative, vocative: null}]}
 - {text: "clean the garage Friday", why: "a date is no addressee", s: [{type: imperative, vocative: null, verbs: [{verb: clean, adverbs: [friday]}]}]}
+- {text: "pilots please fasten your belts", why: "'please' between a plural-looking noun and a base form: addressed, not a subject",
+   s: [{type: imperative, vocative: {noun: pilots}, subject: [], verbs: [{verb: fasten, direct_objects: ["your belt"]}]}]}

@@ -19,7 +19,7 @@ from dialogs import forms
 from dialogs.document import Grounding, Outcome, SaidAction, Speech, Unanswerable, failed
 from dialogs.interpretation.outcome import Interpreter, Reading
 from dialogs.parser.model import NominalGroup, VerbalGroup
-from dialogs.resolution.verbal import complements, role_of
+from dialogs.resolution.verbal import ACTION_SUFFIX, complements, role_of
 from dialogs.statements import Statement
 from dialogs.verbalisation.english import words_of
 
@@ -169,10 +169,11 @@ def said_action(i: Interpreter, sit: str, will: bool = True, verb: Optional[str]
         # a verb of its own ("Eat"): its most specific class, not one of the classes every action has
         generic = set(i.k.superclasses(lib.actions[0].concept)) if lib.actions else set()
         classes = i.k.classes_of(sit, direct=True, models=model) or i.k.classes_of(sit, direct=True)
-        named = sorted(c for c in classes if ":" not in c and c not in generic)
+        hidden = set(i.language.phrases.unspeakable_classes)        # "ActiveConcept"
+        named = sorted(c for c in classes if ":" not in c and c not in generic and c not in hidden)
         if not named:
             return None
-        verb = words_of(named[0])
+        verb = words_of(named[0].removesuffix(ACTION_SUFFIX) or named[0])   # "MilkAction": to milk
         action = lib.unknown(verb)
     performer_pred = subject_predicate(action)
     performer = next((s.o for s in stmts if s.p == performer_pred), None)

@@ -128,7 +128,8 @@ class Reader:
         try:
             self.unit.actions[key] = ground_action(
                 vg, key, performer, self.referent, self.r.k, self.library,
-                lambda noun: self.vocab.pronoun_class(noun) == "anaphoric", theme=self.vocab.theme_predicate)
+                lambda noun: self.vocab.pronoun_class(noun) == "anaphoric", theme=self.vocab.theme_predicate,
+                situation=self.vocab.situation_class)
         except Ungrounded as e:
             action = self.library.lookup(vg.verb) or self.library.unknown(vg.verb)
             cause = e.cause

@@ -56,15 +56,17 @@ def complements(vg: VerbalGroup, key: str) -> list[Complement]:
 
 
 def ground_action(vg: VerbalGroup, key: str, performer: str, ground: Ground, k: Gateway, library: ActionLibrary,
-                  anaphoric: Callable[[Optional[str]], bool], theme: str = "actsOnObject") -> Action:
+                  anaphoric: Callable[[Optional[str]], bool], theme: str = "actsOnObject",
+                  situation: str = "Situation") -> Action:
     """Resolve a verbal group's complements into thematic roles with ``ground`` (which keeps each on the turn
     document); raises Ungrounded for an impossible filler. ``anaphoric(noun)``: is the noun "it"-like?
-    ``theme``: the role of the direct object of a verb the library does not know (thesis 5.3.2)."""
+    ``theme``: the role of the direct object of a verb the library does not know (thesis 5.3.2);
+    ``situation``: the class every action is a kind of."""
     action = library.lookup(vg.verb)
     if action is None:
         action = library.unknown(vg.verb)
-        action = replace(action, roles=action.roles + (LibraryRole(slot="direct_object", predicate=theme,
-                                                                   optional=True),))
+        action = replace(action, concept=_action_class(action.concept, k, situation),
+                         roles=action.roles + (LibraryRole(slot="direct_object", predicate=theme, optional=True),))
     found = complements(vg, key)
     missing = next((r for r in action.roles if r.slot == "direct_object" and not r.optional and not r.default), None)
     if missing and not vg.direct_objects and not any(r.accepts(s, p) and r.predicate == missing.predicate
@@ -89,6 +91,16 @@ def ground_action(vg: VerbalGroup, key: str, performer: str, ground: Ground, k: 
         fillers.append(Filler(role.predicate if role else library.fallback_predicate, g, slot, prep))
     return Action(concept=action.concept, verb=vg.verb, performer=performer, fillers=tuple(fillers),
                   negative=vg.negative)
+
+
+ACTION_SUFFIX = "Action"
+
+
+def _action_class(concept: str, k: Gateway, situation: str) -> str:
+    """The class of a verb the library does not know: its capitalised lemma ("Polish"), unless the KB has a
+    class of that name that no situation can be ("to milk" and the drink Milk): then "MilkAction", so that
+    the action is not refused as a drink."""
+    return concept + ACTION_SUFFIX if k.classes_disjoint(concept, situation) else concept
 
 
 def _fitting(candidates: list[LibraryRole], g: Grounding, k: Gateway, verb: str, dative: bool):

@@ -63,3 +63,23 @@ def test_locating_roles():
     get = default_library().lookup("take")
     assert get.role_for("indirect", "from").locates
     assert not get.role_for("direct_object").locates
+
+
+def test_an_unknown_verb_named_like_a_thing_is_an_action_of_its_own(scene_of, session_for):
+    """'water the fern': the ontology's Water is a drink, which no action can be; the order is not refused as
+    one, its class is WaterAction, and the robot says it back as the verb."""
+    scene_of(["Fern rdfs:subClassOf Plant", "fern_1 rdf:type Fern", "human rdf:type Human"])
+    s = session_for()
+    reply = s.handle("please water the fern")
+    assert "water the fern" in reply.text.lower(), reply.text
+    assert s.kb.find(["?s rdf:type WaterAction", "?s actsOnObject fern_1"])
+    assert "water the fern" in s.handle("what did I ask you?").text.lower()
+
+
+def test_an_unknown_verb_is_said_back_as_itself(scene_of, session_for):
+    """Asked what was ordered, the robot names a verb of its own by its class, never as 'active concept'."""
+    scene_of(["Fern rdfs:subClassOf Plant", "fern_1 rdf:type Fern", "human rdf:type Human"])
+    s = session_for()
+    s.handle("prune the fern")
+    reply = s.handle("what did I ask you?").text.lower()
+    assert "prune the fern" in reply and "active" not in reply, reply

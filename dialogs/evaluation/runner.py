@@ -50,12 +50,14 @@ class TurnResult:
     latency_ms: float
     failures: tuple[str, ...] = ()
     kb_calls: int = 0           # KB requests the turn made (utterance and clarification answers)
+    kb_calls_max: int = 0       # ... the most of them one input made (the utterance or one answer)
 
     def to_json(self) -> dict[str, Any]:
         return {"speaker": self.speaker, "say": self.say, "reply": self.reply,
                 "clarifications": [{"question": q, "answer": a} for q, a in self.clarifications],
                 "added": list(self.added), "removed": list(self.removed),
-                "answer": self.answer, "latency_ms": round(self.latency_ms, 3), "kb_calls": self.kb_calls}
+                "answer": self.answer, "latency_ms": round(self.latency_ms, 3), "kb_calls": self.kb_calls,
+                "kb_calls_max": self.kb_calls_max}
 
 
 @dataclass(frozen=True)
@@ -167,12 +169,14 @@ class Player:
         failures: list[str] = []
         elapsed = 0.0
         calls = self.kb.count
+        most = 0
 
         def say(text: str) -> Any:
-            nonlocal elapsed
-            start = time.perf_counter()
+            nonlocal elapsed, most
+            start, before = time.perf_counter(), self.kb.count
             reply = session.handle(text)
             elapsed += time.perf_counter() - start
+            most = max(most, self.kb.count - before)
             for s in _flatten(getattr(reply, "added", {})):
                 added[s] = None
             for s in _flatten(getattr(reply, "removed", {})):
@@ -203,15 +207,15 @@ class Player:
         if not failures:
             failures.extend(self.check(where, turn.expect, reply, list(added), list(removed)))
         return self._result(turn, reply.text, str(reply.kind), asked, list(added), list(removed),
-                            getattr(reply, "answer", None), elapsed * 1000, failures, self.kb.count - calls)
+                            getattr(reply, "answer", None), elapsed * 1000, failures, self.kb.count - calls, most)
 
     def _result(self, turn: Turn, text: str, kind: str, asked: list, added: list, removed: list, answer: Any,
-                ms: float, failures: list[str], kb_calls: int = 0) -> TurnResult:
+                ms: float, failures: list[str], kb_calls: int = 0, kb_calls_max: int = 0) -> TurnResult:
         """Freeze what a turn did into a TurnResult."""
         if isinstance(answer, (tuple, set, frozenset)):
             answer = sorted(map(str, answer))
         return TurnResult(turn.speaker, turn.say, text, kind, tuple(asked), tuple(added), tuple(removed),
-                          answer, ms, tuple(failures), kb_calls)
+                          answer, ms, tuple(failures), kb_calls, kb_calls_max)
 
     # ------------------------------------------------------------ expectations
     def check(self, where: str, expect: Expect, reply: Any, added: list[str], removed: list[str]) -> list[str]:

@@ -274,8 +274,9 @@ def test_report_shape(run):
         assert set(c) == {"id", "passed", "failures", "turns"}
         for t in c["turns"]:
             assert set(t) == {"speaker", "say", "reply", "clarifications", "added", "removed", "answer", "latency_ms",
-                              "kb_calls"}
+                              "kb_calls", "kb_calls_max"}
             assert isinstance(t["kb_calls"], int) and t["kb_calls"] >= 0
+            assert 0 <= t["kb_calls_max"] <= t["kb_calls"]
             assert t["speaker"] == "human" and isinstance(t["added"], list) and t["latency_ms"] >= 0
     clarified = case(run, "pass-clarify")["turns"][0]
     assert clarified["clarifications"][0]["answer"] == "The green one."

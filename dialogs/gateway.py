@@ -53,6 +53,10 @@ def singular(noun: str) -> str:
     return forms[-1] if len(forms) > 1 and low.endswith("s") and not low.endswith("ss") else noun
 
 
+#: single super-class requests in a turn after which the whole taxonomy is read in one
+TAXONOMY_AFTER = 4
+
+
 class Gateway:
     """KB access for one dialogue: the speaker's and the robot's models, counted and cached per turn."""
 
@@ -205,14 +209,40 @@ class Gateway:
         return self._cached(("classes", term, direct, tuple(self._models(models))), ask)
 
     def superclasses(self, cls: str, direct: bool = False) -> list[str]:
-        """Super-classes of a class (speaker's model)."""
+        """Super-classes of a class (speaker's model). A turn that asks about many classes (the Odd One Out
+        walk down the taxonomy) reads the whole taxonomy in one request after the first few."""
         def ask() -> list:
+            taxonomy = self._taxonomy() if not direct else None
+            if taxonomy is not None:
+                return sorted(taxonomy.get(cls, ()))
             try:
                 return list(self._call("superclassesof", cls, direct=direct,
                                        models=self.kb_models(self.speaker_model)))
             except KbError:
                 return []
         return self._cached(("supers", cls, direct), ask)
+
+    def _taxonomy(self) -> Optional[dict[str, set]]:
+        """class -> its named super-classes, read in one request once the turn has asked about
+        ``TAXONOMY_AFTER`` classes one by one; None before."""
+        asked = self._memo.get(("supers asked",), 0)
+        if asked < TAXONOMY_AFTER:
+            self._memo[("supers asked",)] = asked + 1
+            return None
+
+        def ask() -> dict:
+            try:
+                rows = self._call("find", ["?c rdfs:subClassOf ?s"], vars=["?c", "?s"],
+                                  models=self.kb_models(self.speaker_model))
+            except KbError:
+                return {}
+            out: dict[str, set] = {}
+            for r in rows:
+                c, sup = r.get("c"), r.get("s")
+                if c and sup and c != sup and not sup.startswith("_:"):    # restrictions are no named class
+                    out.setdefault(c, set()).add(sup)
+            return out
+        return self._cached(("taxonomy",), ask)
 
     def direct_classes(self, term: str) -> list[str]:
         """The most specific classes of an individual (speaker's model, else the robot's)."""

@@ -57,3 +57,18 @@ def test_labels_and_disjointness(kb):
     assert k.label("t2") == "Jido-E" and k.label("t1") is None
     assert "Furniture" in k.disjoint_classes("t1", "GraspableObject")
     assert k.disjoint_classes("t2", "GraspableObject") == []
+
+
+def test_a_turn_asking_about_many_classes_reads_the_taxonomy_once_with_the_same_answers(kb):
+    """After TAXONOMY_AFTER single requests, super-classes come from one read of the taxonomy: the answers
+    are those of ``superclassesof`` (named classes only, not the class itself), and the requests stop."""
+    from dialogs.gateway import TAXONOMY_AFTER
+
+    kb.add(["Samovar rdfs:subClassOf Tableware", "Zorglub rdfs:subClassOf Samovar"], models=["human"])
+    classes = sorted({r["c"] for r in kb.find(["?c rdfs:subClassOf ?s"], vars=["?c", "?s"], models=["human"])
+                      if not r["c"].startswith("_:")})
+    k = Gateway(kb, "human")
+    for c in classes:
+        assert sorted(k.superclasses(c)) == sorted(kb.superclassesof(c, direct=False, models=["human"])), c
+    assert k.calls == TAXONOMY_AFTER + 1
+    assert "Tableware" in k.superclasses("Zorglub") and "Zorglub" not in k.superclasses("Zorglub")

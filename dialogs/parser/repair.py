@@ -834,6 +834,22 @@ def _span_text(tok) -> str:
     return tok.doc[tok.left_edge.i:tok.right_edge.i + 1].text
 
 
+def _relabel_split_one(doc):
+    """ "give me the orange one", "take the light one": spaCy reads the adjective, which English also has as a
+    noun, as one object and "one" as a second; "one" is the group's head, the adjective its modifier."""
+    found = [(t, doc[t.i + 1]) for t in doc[:-1] if t.pos_ == "ADJ" and doc[t.i + 1].lower_ == "one"
+             and doc[t.i + 1].pos_ == "NUM" and doc[t.i + 1].head.i == t.head.i != t.i
+             and doc[t.i + 1].dep_ == t.dep_ and not list(doc[t.i + 1].children)]
+    if not found:
+        return doc
+    heads, deps, tags, pos, lemmas = _arrays(doc)
+    for adj, one in found:
+        for c in adj.children:
+            heads[c.i] = one.i                 # "the" of "the orange"
+        heads[adj.i], deps[adj.i] = one.i, "amod"
+    return _rebuilt(doc, doc, heads, deps, tags, pos, lemmas)
+
+
 def _irregular_pasts(doc):
     """ "The two alarms rang at the same moment": an irregular past tagged as a present (VBP) is its own
     lemma; the lemmatizer's exception table knows its base ("ring"), and a form other than the base is a past."""
@@ -1078,7 +1094,7 @@ def repair(doc, lex: Lexicon, nlp: Optional[object] = None):
     doc = _relabel_question_subjects(_relabel_possessed_directions(_relabel_dative_compounds(doc, lex), lex), lex)
     doc = _relabel_progressive_questions(doc, nlp, lex)
     doc = _clock_times(_split_time_compounds(_relabel_split_compounds(_relabel_split_lists(doc))))
-    doc = _relabel_misread_objects(_relabel_addressed_lists(doc, lex))
+    doc = _relabel_split_one(_relabel_misread_objects(_relabel_addressed_lists(doc, lex)))
     doc = _verbs_read_as_plurals(doc, nlp)
     doc = _relabel_verb_compounds(_relabel_do_support_nouns(_bare_word_subject(doc, lex)))
     doc = _relabel_wh_pronoun_determiners(doc)

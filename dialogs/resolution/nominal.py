@@ -201,10 +201,25 @@ class Resolver:
                 self.by, self.among = "last mentioned", tuple(candidates)
                 return self._ref(group, (mentioned,), desc.cls)
         if not candidates:
+            noun = self._adjective_as_noun(group)
+            if noun is not None:
+                return self._resolve(noun, extra)     # "turn on the light": no light thing, but a light
             if self.learn:
                 return self._create(group, desc)
             raise Ungrounded(self._not_found(group, desc))
         return self._select(group, desc, candidates)
+
+    def _adjective_as_noun(self, group: NominalGroup) -> Optional[NominalGroup]:
+        """An elliptic group whose one word the parser took for an adjective ("the light", "the orange"),
+        read as a noun when the KB has something of that name or kind; None otherwise."""
+        if group.noun or group.pronoun or len(group.adjectives) != 1 or group.adjectives[0][1] \
+                or group.relatives or group.complements:
+            return None
+        word = group.adjectives[0][0]
+        cls = self.k.find_class(word)
+        if not self.k.find_instances_named(word) and not (cls and self.k.instances(cls)):
+            return None
+        return replace(group, noun=word, adjectives=())
 
     # ---------------------------------------------------------- pronouns and names
     def _direct(self, group: NominalGroup) -> Optional[Grounding]:

@@ -194,3 +194,23 @@ def test_resolution_writes_nothing(kb):
     unit = resolved(kb, "give me all the cups")
     assert unit.actions["verbs.0"].fillers[0].grounding.ids == ("c1", "c2")
     assert sorted(kb.find(["?s ?p ?o"], vars=["s", "p", "o"], models=["human"]), key=str) == before
+
+
+def test_an_elliptic_adjective_is_a_noun_when_nothing_has_that_feature(scene_of, session_for):
+    """'turn off the light': the parser reads 'light' as the adjective of an elliptic group ('the red'); when no
+    thing is light but something is named or typed so, the group is that thing."""
+    scene_of(["human rdf:type Human", "lamp_3 rdf:type Lamp", 'lamp_3 rdfs:label "light"',
+              "Mandarin rdfs:subClassOf Fruit", "mandarin_1 rdf:type Mandarin", "cup_4 rdf:type Cup",
+              "cup_4 hasColor green"])
+    s = session_for()
+    s.handle("please turn off the light")
+    assert s.kb.find(["human desires ?s", "?s actsOnObject lamp_3"])
+    s.handle("give me the green")
+    assert s.kb.find(["human desires ?s", "?s actsOnObject cup_4"])
+
+
+def test_an_elliptic_adjective_with_no_referent_either_way_is_not_found(scene_of, session_for):
+    scene_of(["human rdf:type Human", "cup_4 rdf:type Cup", "cup_4 hasColor green"])
+    s = session_for()
+    reply = s.handle("give me the light")
+    assert "light" in reply.text and not s.kb.find(["human desires ?s"]), reply.text

@@ -51,3 +51,6 @@
 - {text: "Fold up the blanket, please.", why: "the group after a particle is the object, not an adverbial noun",
    s: [{type: imperative, verbs: [{verb: fold up, direct_objects: ["the blanket"]}]}]}
 - {text: "Wake up the next morning", why: "unless it is a time", s: [{verbs: [{verb: wake up, direct_objects: []}]}]}
+- {text: "take the light one", why: "an adjective English also has as a noun, then 'one': one group headed by 'one'",
+   s: [{type: imperative, verbs: [{verb: take, direct_objects: [{det: the, noun: one, adjectives: [[light, []]]}]}]}]}
+- {text: "hand me the orange one please", s: [{verbs: [{verb: hand, direct_objects: ["the orange one"]}]}]}

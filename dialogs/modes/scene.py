@@ -83,6 +83,12 @@ def kinds(s: Any, ident: str, model: str) -> list[str]:
                   if c not in silent and is_name(c) and placed(s, c))
 
 
+def _ancestors(s: Any, ident: str, model: str) -> set:
+    """The named classes of an individual in a model; of a class, itself and its super-classes."""
+    classes = {c for c in s.k.classes_of(ident, models=[model]) if is_name(c)}
+    return classes or ({ident} | set(s.k.superclasses(ident)) if s.k.superclasses(ident) else set())
+
+
 def unknown(s: Any, ident: str, model: str) -> bool:
     """Does the robot know nothing of what the object is?"""
     return not kinds(s, ident, model)
@@ -96,9 +102,10 @@ def shared(s: Any, ids: Sequence[str], model: str) -> list[str]:
         return []
     if len(ids) == 1:
         return kinds(s, ids[0], model)
-    common = set(s.k.common_ancestors(ids[0], ids[1], models=[model]))
-    for other in ids[2:]:
-        common = {c for a in common for c in s.k.common_ancestors(a, other, models=[model])}
-        common = {c for c in common if not any(d != c and c in s.k.superclasses(d) for d in common)}
+    # algorithm 3.2.1 over the set at once: the classes all share, then the most specific of them (the same
+    # as folding common_ancestors pair by pair, as an individual's classes hold their super-classes), from
+    # the classes the turn has read anyway
+    common = set.intersection(*(_ancestors(s, i, model) for i in ids))
+    common = {c for c in common if not any(d != c and c in s.k.superclasses(d) for d in common)}
     silent = silent_classes(s)
     return sorted(c for c in common if c not in silent)

@@ -208,3 +208,23 @@ def test_a_broken_mode_never_breaks_the_session(scene_session):
     assert str(reply.kind) == "failure" and "something went wrong" in reply.text
     assert session.start_mode(None) is None and session.mode_name == "chat"
     assert session.handle("is the cup on the table?").answer == "yes"
+
+
+def test_shared_classes_are_the_common_ancestors_folded_over_the_set(scene_session):
+    """scene.shared computes algorithm 3.2.1 over a whole set from the classes it reads; it must say what
+    folding the KB's common_ancestors pair by pair says."""
+    from dialogs.modes.scene import shared, silent_classes
+
+    s = scene_session(SPY)
+    model = s.robot
+    things = sorted({r["x"] for r in s.kb.find(["?x rdf:type GraspableObject"], vars=["?x"], models=[model])})
+    assert len(things) >= 3
+    silent = silent_classes(s)
+    for ids in (things[:2], things[:3], things):
+        s.k.new_turn()
+        common = set(s.kb.common_ancestors(ids[0], ids[1], models=[model]))
+        for other in ids[2:]:
+            common = {c for a in common for c in s.kb.common_ancestors(a, other, models=[model])}
+            common = {c for c in common if not any(d != c and c in s.kb.superclassesof(d, models=[model])
+                                                   for d in common)}
+        assert shared(s, ids, model) == sorted(c for c in common if c not in silent), ids

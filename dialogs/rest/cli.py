@@ -7,10 +7,11 @@ from __future__ import annotations
 
 import argparse
 import errno
-import ipaddress
 import os
 import socket
 import sys
+
+from kb_client.access import is_loopback
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -127,18 +128,3 @@ def port_problem(host: str, port: int) -> str:
                 return f"port {port} on {host} is already in use (another dialogs serve?); choose one with --port"
             return f"cannot listen on {host}:{port}: {exc.strerror or exc}"
     return ""
-
-
-def is_loopback(host: str) -> bool:
-    """True if ``host`` (a name or an address) only listens on the loopback interface."""
-    if host in ("localhost", "localhost.localdomain"):
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        pass
-    try:
-        addresses = {info[4][0] for info in socket.getaddrinfo(host, None)}
-    except OSError:
-        return False
-    return bool(addresses) and all(ipaddress.ip_address(a.split("%")[0]).is_loopback for a in addresses)

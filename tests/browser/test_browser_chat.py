@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from cdp import Browser, started_browser
+from cdp import Browser
 from dialogs.rest.launcher import ServerProcess
 
 HERE = Path(__file__).parent
@@ -22,12 +22,6 @@ def server():
     with ServerProcess(scenario=HERE / "bananas.yaml") as proc:
         yield proc
         assert "Traceback" not in proc.output(), proc.output()
-
-
-@pytest.fixture
-def browser():
-    with started_browser() as b:
-        yield b
 
 
 def texts(browser: Browser, selector: str) -> list[str]:

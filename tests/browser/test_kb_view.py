@@ -16,7 +16,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from cdp import Browser, started_browser
+from cdp import Browser
 from dialogs.rest.launcher import ServerProcess
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -32,12 +32,6 @@ def server():
     with ServerProcess(scenario=SCENE) as proc:
         yield proc
         assert "Traceback" not in proc.output(), proc.output()
-
-
-@pytest.fixture
-def browser():
-    with started_browser() as b:
-        yield b
 
 
 def node_ids(browser: Browser, selector: str = "node") -> list[str]:

@@ -224,18 +224,19 @@ class Gateway:
 
     def _taxonomy(self) -> Optional[dict[str, set]]:
         """class -> its named super-classes, read in one request once the turn has asked about
-        ``TAXONOMY_AFTER`` classes one by one; None before."""
+        ``TAXONOMY_AFTER`` classes one by one; None before, and when the KB refuses the read (a result cap
+        of a server): single requests then go on."""
         asked = self._memo.get(("supers asked",), 0)
         if asked < TAXONOMY_AFTER:
             self._memo[("supers asked",)] = asked + 1
             return None
 
-        def ask() -> dict:
+        def ask() -> Optional[dict]:
             try:
                 rows = self._call("find", ["?c rdfs:subClassOf ?s"], vars=["?c", "?s"],
                                   models=self.kb_models(self.speaker_model))
             except KbError:
-                return {}
+                return None
             out: dict[str, set] = {}
             for r in rows:
                 c, sup = r.get("c"), r.get("s")

@@ -86,7 +86,10 @@ def kinds(s: Any, ident: str, model: str) -> list[str]:
 def _ancestors(s: Any, ident: str, model: str) -> set:
     """The named classes of an individual in a model; of a class, itself and its super-classes."""
     classes = {c for c in s.k.classes_of(ident, models=[model]) if is_name(c)}
-    return classes or ({ident} | set(s.k.superclasses(ident)) if s.k.superclasses(ident) else set())
+    if classes:
+        return classes
+    supers = set(s.k.superclasses(ident))
+    return supers | {ident} if supers else set()
 
 
 def unknown(s: Any, ident: str, model: str) -> bool:

@@ -72,3 +72,27 @@ def test_a_turn_asking_about_many_classes_reads_the_taxonomy_once_with_the_same_
         assert sorted(k.superclasses(c)) == sorted(kb.superclassesof(c, direct=False, models=["human"])), c
     assert k.calls == TAXONOMY_AFTER + 1
     assert "Tableware" in k.superclasses("Zorglub") and "Zorglub" not in k.superclasses("Zorglub")
+
+
+def test_a_refused_taxonomy_read_falls_back_to_single_requests(kb):
+    """A server may refuse the whole-taxonomy read (a result cap): super-classes are then asked one by one."""
+    from dialogs.gateway import TAXONOMY_AFTER
+    from kb_client.api import KbError
+
+    class Capped:
+        def __init__(self, inner):
+            self.inner = inner
+
+        def __getattr__(self, name):
+            return getattr(self.inner, name)
+
+        def find(self, patterns, **kw):
+            if patterns == ["?c rdfs:subClassOf ?s"]:
+                raise KbError("too many results")
+            return self.inner.find(patterns, **kw)
+
+    kb.add(["Teacup rdfs:subClassOf Cup"], models=["human"])
+    k = Gateway(Capped(kb), "human")
+    classes = ["Teacup", "Cup", "Plate", "Table", "Bottle", "Mug", "Box"][:TAXONOMY_AFTER + 2]
+    for c in classes:
+        assert sorted(k.superclasses(c)) == sorted(kb.superclassesof(c, direct=False, models=["human"])), c
